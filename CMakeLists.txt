@@ -1,0 +1,100 @@
+cmake_minimum_required(VERSION 3.20)
+project(cmerl VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -march=native -DNDEBUG")
+
+option(WITH_CHOLMOD "Build the SuiteSparse CHOLMOD backend" ON)
+option(WITH_CERES "Build the Ceres least-squares backend" ON)
+option(BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+option(BUILD_TESTING "Build the GoogleTest suite" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(BLAS REQUIRED)
+find_package(LAPACK REQUIRED)
+
+# The code version that manifests carry: the git commit, with "-dirty" for uncommitted changes.
+execute_process(COMMAND git describe --always --dirty --abbrev=12
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE CMERL_GIT_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT CMERL_GIT_VERSION)
+  set(CMERL_GIT_VERSION "unknown")
+endif()
+configure_file(${CMAKE_SOURCE_DIR}/pipelines/version.h.in ${CMAKE_BINARY_DIR}/generated/version.h)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-maybe-uninitialized)
+include_directories(${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+
+# --- backends: numerics behind small interfaces ---------------------------------------------
+file(GLOB BACKEND_SOURCES CONFIGURE_DEPENDS backends/*.cc)
+add_library(backends ${BACKEND_SOURCES})
+target_link_libraries(backends PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES})
+if(WITH_CHOLMOD)
+  list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/Ceres)
+  find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+  find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+  target_include_directories(backends PUBLIC ${CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(backends PUBLIC ${CHOLMOD_LIBRARY})
+  target_compile_definitions(backends PUBLIC CMERL_WITH_CHOLMOD=1)
+endif()
+if(WITH_CERES)
+  find_package(Ceres REQUIRED)
+  target_link_libraries(backends PUBLIC Ceres::ceres)
+  target_compile_definitions(backends PUBLIC CMERL_WITH_CERES=1)
+endif()
+
+# --- data: MDPs, rollouts, datasets ----------------------------------------------------------
+file(GLOB DATA_SOURCES CONFIGURE_DEPENDS data/*.cc data/mdps/*.cc)
+add_library(data ${DATA_SOURCES})
+target_link_libraries(data PUBLIC backends)
+
+# --- algorithms: transition models and planners ----------------------------------------------
+file(GLOB ALGORITHM_SOURCES CONFIGURE_DEPENDS algorithms/*.cc)
+add_library(algorithms ${ALGORITHM_SOURCES})
+target_link_libraries(algorithms PUBLIC data)
+
+# --- reports: results files -> statistics, figures, tables -----------------------------------
+file(GLOB REPORT_SOURCES CONFIGURE_DEPENDS reports/*.cc)
+add_library(reports ${REPORT_SOURCES})
+target_link_libraries(reports PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+
+# --- pipelines: the loop, configs, experiments, the command line -----------------------------
+file(GLOB PIPELINE_SOURCES CONFIGURE_DEPENDS pipelines/*.cc)
+list(FILTER PIPELINE_SOURCES EXCLUDE REGEX ".*/main\\.cc$")
+add_library(pipelines ${PIPELINE_SOURCES})
+target_link_libraries(pipelines PUBLIC algorithms reports yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_definitions(pipelines PUBLIC CMERL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(cmerl pipelines/main.cc)
+target_link_libraries(cmerl PRIVATE pipelines CLI11::CLI11)
+
+if(BUILD_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cc)
+  add_executable(cmerl_tests ${TEST_SOURCES})
+  target_link_libraries(cmerl_tests PRIVATE pipelines GTest::gtest_main)
+  target_compile_definitions(cmerl_tests PRIVATE CMERL_BINARY="$<TARGET_FILE:cmerl>")
+  add_dependencies(cmerl_tests cmerl)
+  include(GoogleTest)
+  gtest_discover_tests(cmerl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endif()
+
+if(BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cc)
+  if(BENCH_SOURCES)
+    add_executable(cmerl_bench ${BENCH_SOURCES})
+    target_link_libraries(cmerl_bench PRIVATE pipelines benchmark::benchmark_main)
+  endif()
+endif()

@@ -1,0 +1,25 @@
+# Thin wrapper: every target installs what it needs (as root), configures and builds Release.
+BUILD ?= build
+JOBS ?= $(shell nproc)
+CMAKE_FLAGS ?=
+
+.PHONY: deps build test reproduce bench clean
+
+deps:
+	@scripts/install_deps.sh
+
+build: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
+	@cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+reproduce: build
+	$(BUILD)/cmerl reproduce --profile quick --results results --reports reports
+
+bench: build
+	$(BUILD)/cmerl_bench --benchmark_out=reports/bench.json --benchmark_out_format=json
+
+clean:
+	rm -rf $(BUILD) $(BUILD).configure.log

@@ -1,0 +1,191 @@
+#include "algorithms/kernel_smoothing.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+namespace cmerl {
+
+bool CrossValidationOptions::IsValid(std::string* error) const {
+  if (folds < 2) {
+    *error = "cv_folds must be >= 2";
+    return false;
+  }
+  if (!(bandwidth_min > 0.0) || !(bandwidth_max >= bandwidth_min) || bandwidth_count < 1) {
+    *error = "cross-validation bandwidths must satisfy 0 < min <= max and count >= 1";
+    return false;
+  }
+  return true;
+}
+
+bool KernelSmoothingOptions::IsValid(int state_dim, int action_dim, std::string* error) const {
+  if (state_action_scaling.size() != state_dim + action_dim) {
+    *error = "state_action_scaling must have " + std::to_string(state_dim + action_dim) +
+             " entries (state then action)";
+    return false;
+  }
+  if (state_scaling.size() != state_dim) {
+    *error = "state_scaling must have " + std::to_string(state_dim) + " entries";
+    return false;
+  }
+  GaussianKernel k{state_action_scaling, bandwidth > 0.0 ? bandwidth : 1.0};
+  if (!k.IsValid(error)) return false;
+  GaussianKernel l{state_scaling, state_bandwidth};
+  if (!l.IsValid(error)) return false;
+  if (bandwidth < 0.0 || !std::isfinite(bandwidth)) {
+    *error = "bandwidth must be > 0 (or absent to cross-validate)";
+    return false;
+  }
+  return cv.IsValid(error);
+}
+
+std::vector<int> AssignFolds(int n, int folds, Rng& rng) {
+  std::vector<int> perm(n);
+  std::iota(perm.begin(), perm.end(), 0);
+  // Fisher–Yates with our own draws: std::shuffle's algorithm is not pinned by the standard.
+  for (int i = n - 1; i > 0; --i) std::swap(perm[i], perm[UniformInt(rng, 0, i)]);
+  std::vector<int> fold_of(n);
+  for (int i = 0; i < n; ++i) fold_of[perm[i]] = i % folds;
+  return fold_of;
+}
+
+KernelSmoothingModel::KernelSmoothingModel(const Mdp& mdp, const KernelSmoothingOptions& options)
+    : mdp_(mdp), options_(options), bandwidth_(options.bandwidth) {}
+
+void KernelSmoothingModel::NormaliseRows(double sigma, Eigen::MatrixXd* D) {
+  const double c = 1.0 / (2.0 * sigma * sigma);
+  const Eigen::Index rows = D->rows(), cols = D->cols();
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    const double dmin = D->row(i).minCoeff();
+    if (!std::isfinite(dmin)) {  // no admissible training point (KBRL, unseen action)
+      D->row(i).setZero();
+      continue;
+    }
+    double total = 0.0;
+    for (Eigen::Index j = 0; j < cols; ++j) {
+      const double w = std::exp(-((*D)(i, j) - dmin) * c);  // exp(-inf) = 0 for masked pairs
+      (*D)(i, j) = w;
+      total += w;
+    }
+    D->row(i) /= total;
+  }
+}
+
+void KernelSmoothingModel::Distances(const RowMatrix& queries, const std::vector<int>& query_actions,
+                                     const RowMatrix& train, const std::vector<int>& train_actions,
+                                     Eigen::MatrixXd* D) const {
+  Eigen::VectorXd m = options_.state_action_scaling;
+  const int state_dim = mdp_.StateDim();
+  if (options_.delta_action_kernel) m.tail(m.size() - state_dim).setZero();
+  ScaledSquaredDistances(queries, train, m, D);
+  if (!options_.delta_action_kernel) return;
+  for (Eigen::Index i = 0; i < D->rows(); ++i)
+    for (Eigen::Index j = 0; j < D->cols(); ++j)
+      if (query_actions[i] != train_actions[j]) (*D)(i, j) = INFINITY;
+}
+
+namespace {
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+}  // namespace
+
+Eigen::VectorXd KernelSmoothingModel::CrossValidationLosses(const Dataset& data,
+                                                            const Eigen::VectorXd& bandwidths,
+                                                            const std::vector<int>& fold_of) const {
+  const int n = data.size();
+  const RowMatrix X = data.StateActions(mdp_);
+  const RowMatrix S1 = data.NextStates();
+  const GaussianKernel L{options_.state_scaling, options_.state_bandwidth};
+  Eigen::VectorXd loss = Eigen::VectorXd::Zero(bandwidths.size());
+  for (int f = 0; f < options_.cv.folds; ++f) {
+    std::vector<int> tr, te;
+    for (int i = 0; i < n; ++i) (fold_of[i] == f ? te : tr).push_back(i);
+    if (te.empty() || tr.empty()) continue;
+    std::vector<int> a_tr, a_te;
+    for (int i : tr) a_tr.push_back(data.actions()[i]);
+    for (int i : te) a_te.push_back(data.actions()[i]);
+    const RowMatrix Str = S1(tr, Eigen::all), Ste = S1(te, Eigen::all);
+    // Everything but the weights is independent of σ_SA: compute it once per fold.
+    Eigen::MatrixXd D, Ltr, Lte;
+    Distances(X(te, Eigen::all), a_te, X(tr, Eigen::all), a_tr, &D);
+    GramMatrix(L, Str, Str, &Ltr);
+    GramMatrix(L, Ste, Str, &Lte);
+    for (Eigen::Index g = 0; g < bandwidths.size(); ++g) {
+      Eigen::MatrixXd W = D;
+      NormaliseRows(bandwidths[g], &W);
+      // Σᵢ L(s'ᵢ, s'ᵢ) − 2 αᵢᵀ L_{S'tr s'ᵢ} + αᵢᵀ L_tr αᵢ, with L(s', s') = 1 (Gaussian).
+      const Eigen::MatrixXd WL = W * Ltr;
+      loss[g] += static_cast<double>(te.size()) - 2.0 * W.cwiseProduct(Lte).sum() +
+                 WL.cwiseProduct(W).sum();
+    }
+  }
+  return loss / n;
+}
+
+bool KernelSmoothingModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary,
+                               std::string* error) {
+  if (data.size() < 2) {
+    *error = Name() + ": need at least two transitions to fit";
+    return false;
+  }
+  train_ = data.StateActions(mdp_);
+  support_ = data.NextStates();
+  actions_ = data.actions();
+  *summary = FitSummary{};
+  if (options_.bandwidth > 0.0) {
+    bandwidth_ = options_.bandwidth;
+  } else {
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<int> fold_of = AssignFolds(data.size(), options_.cv.folds, rng);
+    const Eigen::VectorXd grid = LogSpaced(options_.cv.bandwidth_min, options_.cv.bandwidth_max,
+                                           options_.cv.bandwidth_count);
+    const Eigen::VectorXd losses = CrossValidationLosses(data, grid, fold_of);
+    Eigen::Index best;
+    summary->cv_loss = losses.minCoeff(&best);  // the first minimum on ties
+    bandwidth_ = grid[best];
+    summary->cross_validated = true;
+    summary->cv_seconds = Seconds(start);
+  }
+  summary->bandwidth = bandwidth_;
+  return true;
+}
+
+WeightMatrix KernelSmoothingModel::Weights(const RowMatrix& states, int a) const {
+  const Eigen::VectorXd av = mdp_.ActionValue(a);
+  RowMatrix Q(states.rows(), train_.cols());
+  Q.leftCols(states.cols()) = states;
+  Q.rightCols(av.size()) = av.transpose().replicate(states.rows(), 1);
+  Eigen::MatrixXd W;
+  Distances(Q, std::vector<int>(states.rows(), a), train_, actions_, &W);
+  NormaliseRows(bandwidth_, &W);
+  return WeightMatrix(std::move(W));
+}
+
+bool MakeKernelSmoothingOptions(const Mdp& mdp, bool delta, const Params& p,
+                                KernelSmoothingOptions* o, std::string* error) {
+  o->delta_action_kernel = delta;
+  for (const char* key : {"state_action_scaling", "state_scaling"}) {
+    if (!p.Has(key)) {
+      *error = std::string("missing key kernel.") + key;
+      return false;
+    }
+  }
+  if (!p.Get("state_action_scaling", &o->state_action_scaling, error) ||
+      !p.Get("state_scaling", &o->state_scaling, error) ||
+      !p.Get("state_bandwidth", &o->state_bandwidth, error) ||
+      !p.Get("bandwidth", &o->bandwidth, error) || !p.Get("cv_folds", &o->cv.folds, error) ||
+      !p.Get("cv_bandwidth_min", &o->cv.bandwidth_min, error) ||
+      !p.Get("cv_bandwidth_max", &o->cv.bandwidth_max, error) ||
+      !p.Get("cv_bandwidth_count", &o->cv.bandwidth_count, error))
+    return false;
+  if (p.Has("bandwidth") && !(o->bandwidth > 0.0)) {
+    *error = "bandwidth must be > 0, got " + std::to_string(o->bandwidth);
+    return false;
+  }
+  return o->IsValid(mdp.StateDim(), static_cast<int>(mdp.ActionValue(0).size()), error);
+}
+
+}  // namespace cmerl

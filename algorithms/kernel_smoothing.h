@@ -1,0 +1,78 @@
+#pragma once
+// Kernel smoothing (KS, Nadaraya–Watson; thesis §2.6.2, eq. 2.59) and KBRL (Ormoneit & Sen 2002).
+//
+// KS:   αⱼ(s, a) = K((s, a), (sⱼ, aⱼ)) / Σₗ K((s, a), (sₗ, aₗ)) over all n training pairs,
+//       K the scaled Gaussian on [s, a] with M_SA and bandwidth σ_SA; support S' = {s'ⱼ}.
+// KBRL: the action kernel becomes a delta (σ_a → 0): the sum runs over the pairs with aⱼ = a,
+//       the state kernel being the state block of M_SA with the same σ_SA.
+// Either way α(s, a) is a probability distribution (mass 1, ‖α‖₁ = 1), so no contraction step.
+// The weights are computed relative to the nearest training point (a log-sum-exp shift), so a
+// state far from all data still gets a distribution instead of 0/0. A KBRL action with no
+// training pair gets an all-zero row (the planner then sees only the immediate reward).
+//
+// σ_SA is chosen by the thesis's 5-fold cross-validation (§3.1.3) over a log-spaced grid,
+// scoring the embedding's RKHS loss on held-out successors under the state kernel L (M_S, σ_S):
+//   ‖φ(s'ᵢ) − Σⱼ αⱼ(sᵢ, aᵢ) φ(s'ⱼ)‖² = L(s'ᵢ, s'ᵢ) − 2 αᵀ L_{S's'ᵢ} + αᵀ L_{S'S'} α.
+#include "algorithms/transition_model.h"
+#include "backends/params.h"
+#include "data/mdps/mdp.h"
+
+namespace cmerl {
+
+struct CrossValidationOptions {
+  int folds = 5;
+  double bandwidth_min = 0.01;  // the thesis's grid: 2^linspace(log2 0.01, log2 25, 10)
+  double bandwidth_max = 25.0;
+  int bandwidth_count = 10;
+  bool IsValid(std::string* error) const;
+};
+
+struct KernelSmoothingOptions {
+  bool delta_action_kernel = false;    // true: KBRL
+  Eigen::VectorXd state_action_scaling;  // diag(M_SA), state dims then action dims
+  Eigen::VectorXd state_scaling;         // diag(M_S) for the CV loss
+  double state_bandwidth = 0.5;          // σ_S for the CV loss
+  double bandwidth = 0.0;                // σ_SA; > 0 fixes it and skips cross-validation
+  CrossValidationOptions cv;
+  bool IsValid(int state_dim, int action_dim, std::string* error) const;
+};
+
+class KernelSmoothingModel final : public TransitionModel {
+ public:
+  KernelSmoothingModel(const Mdp& mdp, const KernelSmoothingOptions& options);
+  std::string Name() const override { return options_.delta_action_kernel ? "kbrl" : "ks"; }
+  bool Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::string* error) override;
+  const RowMatrix& Support() const override { return support_; }
+  WeightMatrix Weights(const RowMatrix& states, int a) const override;
+
+  double bandwidth() const { return bandwidth_; }
+  // The mean held-out RKHS loss of each bandwidth over the folds given by fold_of (exposed for
+  // tests against a brute-force loop).
+  Eigen::VectorXd CrossValidationLosses(const Dataset& data, const Eigen::VectorXd& bandwidths,
+                                        const std::vector<int>& fold_of) const;
+
+ private:
+  // Kernel-metric squared distances between query and training state-actions; for KBRL only the
+  // state block counts and pairs with different actions are at distance +inf.
+  void Distances(const RowMatrix& queries, const std::vector<int>& query_actions,
+                 const RowMatrix& train, const std::vector<int>& train_actions,
+                 Eigen::MatrixXd* D) const;
+  // Turns squared distances into Nadaraya–Watson weights, row by row, in place.
+  static void NormaliseRows(double sigma, Eigen::MatrixXd* D);
+
+  const Mdp& mdp_;
+  KernelSmoothingOptions options_;
+  double bandwidth_ = 0.0;
+  RowMatrix train_;    // n × (d + action dims): the training state-actions
+  RowMatrix support_;  // n × d: the successors
+  std::vector<int> actions_;
+};
+
+// Builds KS (delta = false) or KBRL options from config parameters and the MDP's defaults.
+bool MakeKernelSmoothingOptions(const Mdp& mdp, bool delta, const Params& params,
+                                KernelSmoothingOptions* out, std::string* error);
+
+// Assigns each of n points to one of `folds` folds from a seeded shuffle (sizes differ by ≤ 1).
+std::vector<int> AssignFolds(int n, int folds, Rng& rng);
+
+}  // namespace cmerl

@@ -1,0 +1,63 @@
+#include "algorithms/pseudo_mdp.h"
+
+#include <chrono>
+#include <cmath>
+
+namespace cmerl {
+
+namespace {
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+}  // namespace
+
+FiniteMdp BuildPseudoMdp(const Mdp& mdp, const TransitionModel& model, double gamma) {
+  const RowMatrix& support = model.Support();
+  FiniteMdp out;
+  out.gamma = gamma;
+  out.rewards.resize(support.rows(), mdp.NumActions());
+  for (Eigen::Index j = 0; j < support.rows(); ++j) {
+    const State s = support.row(j).transpose();
+    for (int a = 0; a < mdp.NumActions(); ++a) out.rewards(j, a) = mdp.Reward(s, a);
+  }
+  for (int a = 0; a < mdp.NumActions(); ++a) out.transitions.push_back(model.Weights(support, a));
+  return out;
+}
+
+int PseudoMdpGreedyPolicy::Act(const State& s) const {
+  const RowMatrix q = s.transpose();
+  int best = 0;
+  double best_q = -INFINITY;
+  for (int a = 0; a < mdp_.NumActions(); ++a) {
+    const double value = mdp_.Reward(s, a) + gamma_ * model_.Weights(q, a).RowDot(0, values_);
+    if (value > best_q) {
+      best_q = value;
+      best = a;
+    }
+  }
+  return best;
+}
+
+PlanResult PlanPseudoMdp(const Mdp& mdp, const TransitionModel& model, double gamma,
+                         const PolicyIterationOptions& options) {
+  PlanResult out;
+  auto start = std::chrono::steady_clock::now();
+  const FiniteMdp pseudo = BuildPseudoMdp(mdp, model, gamma);
+  out.summary.build_seconds = Seconds(start);
+
+  for (const auto& p : pseudo.transitions) out.summary.nonzeros += p.NonZeros();
+  out.summary.weights = ComputeWeightStats(pseudo.transitions);
+
+  start = std::chrono::steady_clock::now();
+  const FinitePolicy initial = GreedyPolicy(pseudo, Eigen::VectorXd::Zero(pseudo.num_states()));
+  PolicyIterationResult pi = PolicyIteration(pseudo, options, initial);
+  out.summary.solve_seconds = Seconds(start);
+  out.summary.improvements = pi.improvements;
+  out.summary.stable = pi.stable;
+  out.summary.total_sweeps = pi.total_sweeps;
+  out.summary.max_residual = pi.max_residual;
+  out.policy = std::make_unique<PseudoMdpGreedyPolicy>(mdp, model, std::move(pi.values), gamma);
+  return out;
+}
+
+}  // namespace cmerl

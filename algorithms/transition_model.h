@@ -1,0 +1,36 @@
+#pragma once
+// The interface every non-parametric model of chapters 3–6 implements (DESIGN.md), so one
+// planner and one loop serve them all. A model, fitted on D = {(sᵢ, aᵢ, s'ᵢ)}, gives for any
+// state-action (s, a) weights α(s, a) over a finite support of successor states such that
+//   E[v(S') | s, a] ≈ Σⱼ αⱼ(s, a) v(support_j),   with ‖α(s, a)‖₁ ≤ 1 (Lemma 3).
+#include <string>
+#include <vector>
+
+#include "algorithms/weight_matrix.h"
+#include "backends/random.h"
+#include "data/dataset.h"
+
+namespace cmerl {
+
+// What a fit chose and cost; written per iteration into the run's results.
+struct FitSummary {
+  double bandwidth = 0.0;        // the state-action bandwidth σ_SA in use
+  double regulariser = 0.0;      // λ for models that have one (0 otherwise)
+  bool cross_validated = false;  // whether this fit ran cross-validation
+  double cv_loss = 0.0;          // held-out loss at the chosen hyperparameters
+  double cv_seconds = 0.0;
+};
+
+class TransitionModel {
+ public:
+  virtual ~TransitionModel() = default;
+  virtual std::string Name() const = 0;
+  // Fits on all of `data`. Returns false with a message on numerical failure.
+  virtual bool Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::string* error) = 0;
+  // The support states (m × d), in the order of the weights' columns.
+  virtual const RowMatrix& Support() const = 0;
+  // α(q_i, a) for every row q_i of `states`: a states.rows() × m weight matrix.
+  virtual WeightMatrix Weights(const RowMatrix& states, int a) const = 0;
+};
+
+}  // namespace cmerl

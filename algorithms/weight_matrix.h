@@ -1,0 +1,53 @@
+#pragma once
+// Transition weights α(q, a) of a set of query states over a model's support: one row per
+// query state, stored dense (KS, CME) or CSR (L1-projected, lasso, grid interpolation).
+// The planner reads rows only, so both storages serve it through the same few calls.
+#include <Eigen/Dense>
+#include <Eigen/SparseCore>
+#include <vector>
+
+namespace cmerl {
+
+using SparseRowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
+
+class WeightMatrix {
+ public:
+  WeightMatrix() = default;
+  explicit WeightMatrix(Eigen::MatrixXd dense) : dense_(std::move(dense)), is_sparse_(false) {}
+  explicit WeightMatrix(SparseRowMatrix sparse) : sparse_(std::move(sparse)), is_sparse_(true) {
+    sparse_.makeCompressed();
+  }
+
+  bool is_sparse() const { return is_sparse_; }
+  Eigen::Index rows() const { return is_sparse_ ? sparse_.rows() : dense_.rows(); }
+  Eigen::Index cols() const { return is_sparse_ ? sparse_.cols() : dense_.cols(); }
+  Eigen::Index NonZeros() const { return is_sparse_ ? sparse_.nonZeros() : dense_.size(); }
+  const Eigen::MatrixXd& dense() const { return dense_; }
+  const SparseRowMatrix& sparse() const { return sparse_; }
+
+  // α(row)ᵀ v.
+  double RowDot(Eigen::Index row, const Eigen::VectorXd& v) const {
+    if (!is_sparse_) return dense_.row(row).dot(v);
+    double s = 0.0;
+    for (SparseRowMatrix::InnerIterator it(sparse_, row); it; ++it) s += it.value() * v[it.index()];
+    return s;
+  }
+  // Σⱼ αⱼ (the mass) and Σⱼ |αⱼ| (the L1 norm) of one row.
+  double RowSum(Eigen::Index row) const;
+  double RowL1(Eigen::Index row) const;
+
+ private:
+  Eigen::MatrixXd dense_;
+  SparseRowMatrix sparse_;
+  bool is_sparse_ = false;
+};
+
+// Distribution of the rows' mass and L1 norm: the pseudo-MDP's effective discount (SPEC §3).
+struct WeightStats {
+  double mass_median = 0.0, mass_p10 = 0.0;
+  double l1_median = 0.0, l1_p10 = 0.0;
+};
+// Pooled over every row of every matrix (e.g. all actions of a pseudo-MDP).
+WeightStats ComputeWeightStats(const std::vector<WeightMatrix>& matrices);
+
+}  // namespace cmerl

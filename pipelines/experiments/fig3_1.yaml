@@ -1,0 +1,23 @@
+# Thesis figure 3.1 (§3.1.4–3.1.5): mountain car, benchmark pseudo-MDPs in explorative pseudo-PI.
+id: fig3_1
+title: "Mountain car: benchmark algorithms"
+thesis_figure: "3.1"
+caption: >-
+  Explorative pseudo-PI (Alg 8) on mountain car, 200 new transitions per iteration.
+  Choices where the thesis is silent: each decision holds its action for 4 simulator steps
+  (read literally, one step per decision cannot reach the thesis's line: its grid-DP optimum
+  is about 9.6); x and v are clipped to their ranges; the start is N((-0.5, 0), diag(0.01², 0.001²)).
+reference_return: 40
+base:
+  mdp: {name: mountain_car, noise: true, action_repeat: 4, start_sigma: [0.01, 0.001]}
+  kernel:
+    state_scaling: [1, 100]              # M_S (§3.1.4)
+    state_action_scaling: [1, 100, 0.04] # M_SA = diag(1, 100, 1/25)
+    state_bandwidth: 0.5                 # σ_S
+  loop: {horizon: 100, gamma: 0.99, epsilon: 0.3, eval_episodes: 20}
+  planner: {evaluation: tolerance, tolerance: 1.0e-6, improvements: 10}
+runs:
+  - {name: ks, label: "Kernel Smoothing", config: {algorithm: ks}}
+profiles:
+  quick: {seeds: 3, iterations: 10}   # 2000 samples
+  full: {seeds: 20, iterations: 35}   # the thesis's scale

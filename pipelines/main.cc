@@ -1,0 +1,200 @@
+// cmerl: the command line (DESIGN.md, "The command line"). Exceptions stop here: a user gets
+// one line naming the problem and a non-zero exit, never a partial results file.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "algorithms/model_registry.h"
+#include "data/mdps/registry.h"
+#include "data/rollout.h"
+#include "pipelines/config.h"
+#include "pipelines/reproduce.h"
+#include "pipelines/run_loop.h"
+#include "pipelines/run_output.h"
+#include "reports/report.h"
+
+namespace {
+
+using namespace cmerl;
+
+int Fail(const std::string& message) {
+  std::fprintf(stderr, "cmerl: error: %s\n", message.c_str());
+  return 2;
+}
+
+int List(const std::string& what) {
+  std::vector<std::string> names;
+  if (what == "mdps") names = MdpNames();
+  else if (what == "algorithms") names = AlgorithmNames();
+  else if (what == "experiments") {
+    std::string error;
+    std::vector<Experiment> experiments;
+    if (!LoadExperiments(ExperimentsDir(), &experiments, &error)) return Fail(error);
+    for (const auto& e : experiments) names.push_back(e.id + "\t" + e.title);
+  } else if (what == "backends") names = {"eigen"};
+  else return Fail("list: expected mdps, algorithms, experiments or backends, got '" + what + "'");
+  for (const auto& n : names) std::printf("%s\n", n.c_str());
+  return 0;
+}
+
+int Simulate(const std::string& mdp_name, int steps, long long seed, const std::string& noise,
+             const std::string& policy_name, const std::vector<std::string>& sets) {
+  if (noise != "on" && noise != "off") return Fail("--noise must be on or off");
+  if (steps < 0) return Fail("--steps must be >= 0");
+  if (seed < 0) return Fail("--seed must be >= 0");
+  Params params;
+  for (const auto& s : sets) {
+    YAML::Node node(YAML::NodeType::Map);
+    std::string error;
+    if (!ApplyOverride(s, &node, &error) || !YamlToParams(node, "mdp", &params, &error))
+      return Fail(error);
+  }
+  std::string error;
+  auto mdp = MakeMdp(mdp_name, noise == "on", params, &error);
+  if (!mdp) return Fail(error);
+  int fixed = -1;
+  if (policy_name != "random") {
+    char* end = nullptr;
+    const long a = std::strtol(policy_name.c_str(), &end, 10);
+    if (end == policy_name.c_str() || *end != '\0' || a < 0 || a >= mdp->NumActions())
+      return Fail("--policy must be 'random' or an action index in [0, " +
+                  std::to_string(mdp->NumActions() - 1) + "]");
+    fixed = static_cast<int>(a);
+  }
+  Rng rng(static_cast<std::uint64_t>(seed));
+  const int d = mdp->StateDim();
+  std::printf("t");
+  for (int i = 0; i < d; ++i) std::printf(",s%d", i);
+  std::printf(",a,r");
+  for (int i = 0; i < d; ++i) std::printf(",s'%d", i);
+  std::printf("\n");
+  State s = mdp->Reset(rng);
+  for (int t = 0; t < steps; ++t) {
+    const int a = fixed >= 0 ? fixed : UniformInt(rng, 0, mdp->NumActions() - 1);
+    const double r = mdp->Reward(s, a);
+    const State next = mdp->Step(s, a, rng);
+    std::printf("%d", t);
+    for (int i = 0; i < d; ++i) std::printf(",%.10g", s[i]);
+    std::printf(",%d,%.10g", a, r);
+    for (int i = 0; i < d; ++i) std::printf(",%.10g", next[i]);
+    std::printf("\n");
+    s = next;
+  }
+  return 0;
+}
+
+int Run(const std::string& config_path, const std::vector<std::string>& sets,
+        const std::string& out, bool quiet) {
+  RunConfig config;
+  std::string error;
+  if (!LoadRunConfig(config_path, sets, &config, &error)) return Fail(error);
+  if (!ValidateRunConfig(config, &error)) return Fail(config_path + ": " + error);
+  RunResult result;
+  auto progress = [&](const IterationRecord& r) {
+    if (quiet) return;
+    std::fprintf(stderr,
+                 "%s %s seed %llu  iter %2d/%d  n=%5d  return %7.3f  model %.2fs  plan %.2fs "
+                 "(%d impr., %d sweeps)  bw %.3g\n",
+                 config.algorithm.c_str(), config.mdp.c_str(),
+                 static_cast<unsigned long long>(config.seed), r.iteration, config.loop.iterations,
+                 r.samples, r.mean_return, r.model_seconds, r.planning_seconds,
+                 r.plan.improvements, r.plan.total_sweeps, r.fit.bandwidth);
+  };
+  if (!RunExplorativePseudoPi(config, progress, &result, &error)) return Fail(error);
+  if (!WriteRunOutputs(out, config, result, &error)) return Fail(error);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "cmerl: model-based RL with kernel conditional mean embeddings, reproducing the thesis's\n"
+      "experiments (explorative pseudo-PI, Alg 8) with swappable numerical backends.\n\n"
+      "  cmerl list algorithms                      what can be run\n"
+      "  cmerl simulate --mdp mountain_car --steps 5 --noise off\n"
+      "  cmerl run --config pipelines/experiments/examples/ks_mountain_car.yaml --out out/ks\n"
+      "  cmerl reproduce --profile quick            every figure's runs, then the report\n"};
+  app.require_subcommand(0, 1);
+  bool version = false;
+  app.add_flag("--version", version, "print the version and exit");
+
+  auto* list = app.add_subcommand("list", "list mdps, algorithms, experiments or backends");
+  std::string what;
+  list->add_option("what", what, "mdps | algorithms | experiments | backends")->required();
+
+  auto* sim = app.add_subcommand(
+      "simulate", "roll out an MDP and print CSV: t, s0.., a, r, s'0.. (a is 0-based)");
+  std::string mdp_name, noise = "on", policy = "random";
+  int steps = 10;
+  long long seed = 1;
+  std::vector<std::string> sim_sets;
+  sim->add_option("--mdp", mdp_name, "MDP name (cmerl list mdps)")->required();
+  sim->add_option("--steps", steps, "decisions to simulate")->capture_default_str();
+  sim->add_option("--seed", seed, "random seed")->capture_default_str();
+  sim->add_option("--noise", noise, "on | off (off: deterministic start and steps)")
+      ->capture_default_str();
+  sim->add_option("--policy", policy, "random | an action index")->capture_default_str();
+  sim->add_option("--set", sim_sets, "MDP parameter override, e.g. action_repeat=1");
+
+  auto* run = app.add_subcommand(
+      "run", "run one (MDP, algorithm, seed) for K policy iterations; writes DIR/results.csv, "
+             "timings.csv, dataset.csv and manifest.json");
+  std::string config_path, out;
+  std::vector<std::string> sets;
+  bool quiet = false;
+  run->add_option("--config", config_path, "YAML run config")->required();
+  run->add_option("--set", sets, "override a config key, e.g. --set model.bandwidth=0.3");
+  run->add_option("--out", out, "output directory")->required();
+  run->add_flag("--quiet", quiet, "no per-iteration progress on stderr");
+
+  auto* rep = app.add_subcommand("reproduce",
+                                 "run every experiment's runs for a profile, then the report");
+  ReproduceOptions ro;
+  std::string only;
+  rep->add_option("--profile", ro.profile, "quick | full")->capture_default_str();
+  rep->add_option("--only", only, "comma-separated experiment ids");
+  rep->add_option("--jobs", ro.jobs, "runs in parallel")->capture_default_str();
+  rep->add_option("--results", ro.results_dir, "where runs are written")->capture_default_str();
+  rep->add_option("--reports", ro.reports_dir, "where figures are written")->capture_default_str();
+
+  auto* report = app.add_subcommand("report", "figures and tables from saved results");
+  std::string results_dir = "results/quick", reports_dir = "reports";
+  report->add_option("--results", results_dir, "results directory")->capture_default_str();
+  report->add_option("--out", reports_dir, "report directory")->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    return Fail(e.what());
+  }
+  try {
+    if (version) {
+      std::printf("cmerl %s\n", CodeVersion().c_str());
+      return 0;
+    }
+    if (*list) return List(what);
+    if (*sim) return Simulate(mdp_name, steps, seed, noise, policy, sim_sets);
+    if (*run) return Run(config_path, sets, out, quiet);
+    if (*rep) {
+      std::stringstream ss(only);
+      for (std::string id; std::getline(ss, id, ',');)
+        if (!id.empty()) ro.only.push_back(id);
+      std::string error;
+      if (!Reproduce(ro, &error)) return Fail(error);
+      return 0;
+    }
+    if (*report) {
+      std::string error;
+      if (!BuildReport(results_dir, reports_dir, &error)) return Fail(error);
+      return 0;
+    }
+    std::printf("%s", app.help().c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    return Fail(e.what());
+  }
+}

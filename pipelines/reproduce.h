@@ -1,0 +1,51 @@
+#pragma once
+// Experiments (one YAML file per thesis figure in pipelines/experiments/) and `cmerl reproduce`:
+// every (experiment, run, seed) of a profile, each written to
+//   RESULTS/<profile>/<experiment>/<run>/seed_<s>/
+// and skipped when a manifest with the same config hash and code version is already there;
+// then the grid-DP optimum of each experiment's MDP and the report.
+#include <yaml-cpp/yaml.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace cmerl {
+
+struct ExperimentRun {
+  std::string name;       // directory name and key, e.g. "ks"
+  std::string label;      // legend text, e.g. "Kernel Smoothing"
+  YAML::Node config;      // merged over the experiment's base: at least `algorithm`
+};
+
+struct Profile {
+  int seeds = 1;
+  int iterations = 1;
+};
+
+struct Experiment {
+  std::string id, title, thesis_figure, caption;
+  double reference_return = 0.0;  // the thesis's near-optimal line
+  int reference_grid_points = 401;
+  YAML::Node base;
+  std::vector<ExperimentRun> runs;
+  std::map<std::string, Profile> profiles;
+};
+
+std::string ExperimentsDir();  // $CMERL_EXPERIMENTS or the source tree's pipelines/experiments
+bool LoadExperiments(const std::string& dir, std::vector<Experiment>* out, std::string* error);
+
+// The run config of one (run, seed) of a profile: base ⊕ run.config ⊕ {seed, iterations}.
+YAML::Node RunConfigNode(const Experiment& e, const ExperimentRun& run, int seed, int iterations);
+
+struct ReproduceOptions {
+  std::string profile = "quick";
+  std::vector<std::string> only;  // experiment ids; empty = all
+  int jobs = 1;                   // runs in parallel (OpenMP threads are divided among them)
+  std::string results_dir = "results";
+  std::string reports_dir = "reports";
+};
+
+bool Reproduce(const ReproduceOptions& options, std::string* error);
+
+}  // namespace cmerl

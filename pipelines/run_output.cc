@@ -1,0 +1,134 @@
+#include "pipelines/run_output.h"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <Eigen/Core>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "version.h"
+
+namespace cmerl {
+
+namespace fs = std::filesystem;
+
+std::string CodeVersion() { return std::string(CMERL_VERSION) + "+" + CMERL_GIT_VERSION; }
+
+bool WriteFileAtomically(const std::string& path, const std::string& text, std::string* error) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.flush();
+    if (!out) {
+      *error = "cannot write " + tmp;
+      return false;
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    *error = "cannot rename " + tmp + ": " + ec.message();
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
+std::string Format(const char* fmt, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, x);
+  return buf;
+}
+std::string G(double x) { return Format("%.12g", x); }
+
+std::string ResultsCsv(const RunConfig& c, const RunResult& r) {
+  std::ostringstream o;
+  o << "experiment,algorithm,mdp,seed,iteration,samples,return,return_std,support_size,"
+       "basis_size,bandwidth,regulariser,cross_validated,cv_loss,improvements,policy_stable,"
+       "sweeps,residual,nonzeros,mass_median,mass_p10,l1_median,l1_p10\n";
+  for (const auto& it : r.iterations) {
+    o << c.experiment << ',' << c.algorithm << ',' << c.mdp << ',' << c.seed << ','
+      << it.iteration << ',' << it.samples << ',' << G(it.mean_return) << ','
+      << G(it.return_std) << ',' << it.support_size << ',' << it.basis_size << ','
+      << G(it.fit.bandwidth) << ',' << G(it.fit.regulariser) << ',' << it.fit.cross_validated
+      << ',' << G(it.fit.cv_loss) << ',' << it.plan.improvements << ',' << it.plan.stable << ','
+      << it.plan.total_sweeps << ',' << G(it.plan.max_residual) << ',' << it.plan.nonzeros << ','
+      << G(it.plan.weights.mass_median) << ',' << G(it.plan.weights.mass_p10) << ','
+      << G(it.plan.weights.l1_median) << ',' << G(it.plan.weights.l1_p10) << '\n';
+  }
+  return o.str();
+}
+
+std::string TimingsCsv(const RunConfig& c, const RunResult& r) {
+  std::ostringstream o;
+  o << "experiment,algorithm,mdp,seed,iteration,samples,model_seconds,planning_seconds,"
+       "iteration_seconds,collect_seconds,evaluate_seconds,cv_seconds,weights_seconds,"
+       "solve_seconds\n";
+  auto s = [](double x) { return Format("%.6f", x); };
+  for (const auto& it : r.iterations) {
+    o << c.experiment << ',' << c.algorithm << ',' << c.mdp << ',' << c.seed << ','
+      << it.iteration << ',' << it.samples << ',' << s(it.model_seconds) << ','
+      << s(it.planning_seconds) << ',' << s(it.iteration_seconds) << ','
+      << s(it.collect_seconds) << ',' << s(it.evaluate_seconds) << ',' << s(it.fit.cv_seconds)
+      << ',' << s(it.plan.build_seconds) << ',' << s(it.plan.solve_seconds) << '\n';
+  }
+  return o.str();
+}
+
+std::string Manifest(const RunConfig& c) {
+  char host[256] = "unknown";
+  gethostname(host, sizeof host - 1);
+  nlohmann::ordered_json m;
+  m["experiment"] = c.experiment;
+  m["algorithm"] = c.algorithm;
+  m["mdp"] = c.mdp;
+  m["seed"] = c.seed;
+  m["backend"] = c.backend;
+  m["config_hash"] = c.hash;
+  m["config_yaml"] = c.canonical_yaml;
+  m["code_version"] = CodeVersion();
+  m["build"] = {{"compiler", __VERSION__},
+                {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." +
+                              std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                              std::to_string(EIGEN_MINOR_VERSION)},
+                {"openmp_threads", omp_get_max_threads()}};
+  m["machine"] = {{"hostname", host}, {"hardware_threads", std::thread::hardware_concurrency()}};
+  m["files"] = {{"results", "results.csv"},
+                {"timings", "timings.csv"},
+                {"dataset", "dataset.csv"}};
+  return m.dump(2) + "\n";
+}
+
+}  // namespace
+
+bool WriteRunOutputs(const std::string& dir, const RunConfig& config, const RunResult& result,
+                     std::string* error) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) {
+    *error = "cannot create " + dir + ": " + ec.message();
+    return false;
+  }
+  fs::remove(fs::path(dir) / "manifest.json", ec);  // an old manifest must not mark new files
+  const std::string data_tmp = (fs::path(dir) / "dataset.csv.tmp").string();
+  if (!result.data.Save(data_tmp, error)) return false;
+  fs::rename(data_tmp, fs::path(dir) / "dataset.csv", ec);
+  if (ec) {
+    *error = "cannot rename " + data_tmp;
+    return false;
+  }
+  return WriteFileAtomically((fs::path(dir) / "results.csv").string(), ResultsCsv(config, result),
+                             error) &&
+         WriteFileAtomically((fs::path(dir) / "timings.csv").string(), TimingsCsv(config, result),
+                             error) &&
+         WriteFileAtomically((fs::path(dir) / "manifest.json").string(), Manifest(config), error);
+}
+
+}  // namespace cmerl

@@ -1,0 +1,26 @@
+#pragma once
+// The files of one run, in its output directory:
+//   results.csv   a row per policy iteration: returns, sizes, the fit's and the planner's summary.
+//                 A pure function of (config, seed, build): the same bytes on every repeat.
+//   timings.csv   the same rows' seconds per stage (machine-dependent, so kept apart).
+//   dataset.csv   the transitions collected (Dataset CSV).
+//   manifest.json the effective config, its hash, the code version, backend and machine;
+//                 written last, so its presence marks a complete run.
+// Each file is written to a temporary name and renamed, so a killed run leaves no partial file.
+#include <string>
+
+#include "pipelines/config.h"
+#include "pipelines/run_loop.h"
+
+namespace cmerl {
+
+bool WriteRunOutputs(const std::string& dir, const RunConfig& config, const RunResult& result,
+                     std::string* error);
+
+// Writes `text` to path via path.tmp and a rename.
+bool WriteFileAtomically(const std::string& path, const std::string& text, std::string* error);
+
+// The manifest's description of this build and machine.
+std::string CodeVersion();
+
+}  // namespace cmerl

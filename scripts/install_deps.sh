@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages cmerl builds and runs with. Idempotent: installs only what is
+# missing and prints nothing when everything is present. Must run as root (CI and the Dockerfile do).
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake pkg-config git
+  libeigen3-dev            # dense linear algebra
+  libopenblas-dev liblapacke-dev  # LAPACK potrf/potrs for the 'lapack' backend
+  libsuitesparse-dev       # CHOLMOD
+  libceres-dev             # FLAM least-squares step (pulls glog/gflags)
+  libyaml-cpp-dev          # configs
+  nlohmann-json3-dev       # manifests
+  libcli11-dev             # command line
+  libgtest-dev libgmock-dev
+  libbenchmark-dev
+  gnuplot-nox              # figures (PNG via pngcairo, SVG)
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install_deps: missing Debian packages (${missing[*]}); run 'sudo scripts/install_deps.sh'" >&2
+  exit 1
+fi
+echo "install_deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
