@@ -53,7 +53,7 @@ std::vector<int> AssignFolds(int n, int folds, Rng& rng) {
 KernelSmoothingModel::KernelSmoothingModel(const Mdp& mdp, const KernelSmoothingOptions& options)
     : mdp_(mdp), options_(options), bandwidth_(options.bandwidth) {}
 
-void KernelSmoothingModel::NormaliseRows(double sigma, Eigen::MatrixXd* D) {
+void KernelSmoothingModel::NormaliseRows(double sigma, RowMatrix* D) {
   const double c = 1.0 / (2.0 * sigma * sigma);
   const Eigen::Index rows = D->rows(), cols = D->cols();
 #pragma omp parallel for schedule(static)
@@ -75,7 +75,7 @@ void KernelSmoothingModel::NormaliseRows(double sigma, Eigen::MatrixXd* D) {
 
 void KernelSmoothingModel::Distances(const RowMatrix& queries, const std::vector<int>& query_actions,
                                      const RowMatrix& train, const std::vector<int>& train_actions,
-                                     Eigen::MatrixXd* D) const {
+                                     RowMatrix* D) const {
   Eigen::VectorXd m = options_.state_action_scaling;
   const int state_dim = mdp_.StateDim();
   if (options_.delta_action_kernel) m.tail(m.size() - state_dim).setZero();
@@ -109,15 +109,15 @@ Eigen::VectorXd KernelSmoothingModel::CrossValidationLosses(const Dataset& data,
     for (int i : te) a_te.push_back(data.actions()[i]);
     const RowMatrix Str = S1(tr, Eigen::all), Ste = S1(te, Eigen::all);
     // Everything but the weights is independent of σ_SA: compute it once per fold.
-    Eigen::MatrixXd D, Ltr, Lte;
+    RowMatrix D, Ltr, Lte;
     Distances(X(te, Eigen::all), a_te, X(tr, Eigen::all), a_tr, &D);
     GramMatrix(L, Str, Str, &Ltr);
     GramMatrix(L, Ste, Str, &Lte);
     for (Eigen::Index g = 0; g < bandwidths.size(); ++g) {
-      Eigen::MatrixXd W = D;
+      RowMatrix W = D;
       NormaliseRows(bandwidths[g], &W);
       // Σᵢ L(s'ᵢ, s'ᵢ) − 2 αᵢᵀ L_{S'tr s'ᵢ} + αᵢᵀ L_tr αᵢ, with L(s', s') = 1 (Gaussian).
-      const Eigen::MatrixXd WL = W * Ltr;
+      const RowMatrix WL = W * Ltr;
       loss[g] += static_cast<double>(te.size()) - 2.0 * W.cwiseProduct(Lte).sum() +
                  WL.cwiseProduct(W).sum();
     }
@@ -158,7 +158,7 @@ WeightMatrix KernelSmoothingModel::Weights(const RowMatrix& states, int a) const
   RowMatrix Q(states.rows(), train_.cols());
   Q.leftCols(states.cols()) = states;
   Q.rightCols(av.size()) = av.transpose().replicate(states.rows(), 1);
-  Eigen::MatrixXd W;
+  RowMatrix W;
   Distances(Q, std::vector<int>(states.rows(), a), train_, actions_, &W);
   NormaliseRows(bandwidth_, &W);
   return WeightMatrix(std::move(W));

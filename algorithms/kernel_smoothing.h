@@ -56,9 +56,9 @@ class KernelSmoothingModel final : public TransitionModel {
   // state block counts and pairs with different actions are at distance +inf.
   void Distances(const RowMatrix& queries, const std::vector<int>& query_actions,
                  const RowMatrix& train, const std::vector<int>& train_actions,
-                 Eigen::MatrixXd* D) const;
+                 RowMatrix* D) const;
   // Turns squared distances into Nadaraya–Watson weights, row by row, in place.
-  static void NormaliseRows(double sigma, Eigen::MatrixXd* D);
+  static void NormaliseRows(double sigma, RowMatrix* D);
 
   const Mdp& mdp_;
   KernelSmoothingOptions options_;

@@ -6,6 +6,8 @@
 #include <Eigen/SparseCore>
 #include <vector>
 
+#include "backends/kernel.h"
+
 namespace cmerl {
 
 using SparseRowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
@@ -13,7 +15,7 @@ using SparseRowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 class WeightMatrix {
  public:
   WeightMatrix() = default;
-  explicit WeightMatrix(Eigen::MatrixXd dense) : dense_(std::move(dense)), is_sparse_(false) {}
+  explicit WeightMatrix(RowMatrix dense) : dense_(std::move(dense)), is_sparse_(false) {}
   explicit WeightMatrix(SparseRowMatrix sparse) : sparse_(std::move(sparse)), is_sparse_(true) {
     sparse_.makeCompressed();
   }
@@ -22,7 +24,7 @@ class WeightMatrix {
   Eigen::Index rows() const { return is_sparse_ ? sparse_.rows() : dense_.rows(); }
   Eigen::Index cols() const { return is_sparse_ ? sparse_.cols() : dense_.cols(); }
   Eigen::Index NonZeros() const { return is_sparse_ ? sparse_.nonZeros() : dense_.size(); }
-  const Eigen::MatrixXd& dense() const { return dense_; }
+  const RowMatrix& dense() const { return dense_; }
   const SparseRowMatrix& sparse() const { return sparse_; }
 
   // α(row)ᵀ v.
@@ -37,7 +39,7 @@ class WeightMatrix {
   double RowL1(Eigen::Index row) const;
 
  private:
-  Eigen::MatrixXd dense_;
+  RowMatrix dense_;  // row-major: the planner reads rows
   SparseRowMatrix sparse_;
   bool is_sparse_ = false;
 };

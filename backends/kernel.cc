@@ -25,7 +25,7 @@ double GaussianKernel::operator()(const Eigen::Ref<const Eigen::VectorXd>& x,
 }
 
 void ScaledSquaredDistances(const RowMatrix& X, const RowMatrix& Y,
-                            const Eigen::VectorXd& scaling, Eigen::MatrixXd* D) {
+                            const Eigen::VectorXd& scaling, RowMatrix* D) {
   // Scale once by sqrt(M), then one GEMM: |x|² + |y|² - 2 xᵀy.
   const Eigen::VectorXd root = scaling.cwiseSqrt();
   const RowMatrix Xs = X * root.asDiagonal();
@@ -40,7 +40,7 @@ void ScaledSquaredDistances(const RowMatrix& X, const RowMatrix& Y,
 }
 
 void GramMatrix(const GaussianKernel& kernel, const RowMatrix& X, const RowMatrix& Y,
-                Eigen::MatrixXd* G) {
+                RowMatrix* G) {
   ScaledSquaredDistances(X, Y, kernel.scaling, G);
   const double c = -1.0 / (2.0 * kernel.bandwidth * kernel.bandwidth);
   *G = (*G * c).array().exp().matrix();

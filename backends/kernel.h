@@ -22,11 +22,11 @@ struct GaussianKernel {
 // D(i, j) = (x_i - y_j)ᵀ M (x_i - y_j), the scaled squared distances between the rows of X and
 // Y, clamped at zero (the expansion |x|² + |y|² - 2xᵀy can go slightly negative).
 void ScaledSquaredDistances(const RowMatrix& X, const RowMatrix& Y,
-                            const Eigen::VectorXd& scaling, Eigen::MatrixXd* D);
+                            const Eigen::VectorXd& scaling, RowMatrix* D);
 
 // G(i, j) = k(x_i, y_j).
 void GramMatrix(const GaussianKernel& kernel, const RowMatrix& X, const RowMatrix& Y,
-                Eigen::MatrixXd* G);
+                RowMatrix* G);
 
 // Log-spaced grid of `count` values from lo to hi inclusive (2^linspace(log2 lo, log2 hi)).
 Eigen::VectorXd LogSpaced(double lo, double hi, int count);

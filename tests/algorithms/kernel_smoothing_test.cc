@@ -1,0 +1,205 @@
+#include "algorithms/kernel_smoothing.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "algorithms/model_registry.h"
+#include "data/mdps/mountain_car.h"
+#include "data/rollout.h"
+
+namespace cmerl {
+namespace {
+
+class KernelSmoothingTest : public ::testing::Test {
+ protected:
+  KernelSmoothingTest() : mdp_(MountainCarOptions{}), data_(2) {
+    Rng rng(5);
+    for (int e = 0; e < 3; ++e) Rollout(mdp_, ConstantPolicy(e), 0.5, 40, 0.99, rng, &data_);
+    options_.state_action_scaling = Eigen::Vector3d(1, 100, 1.0 / 25);
+    options_.state_scaling = Eigen::Vector2d(1, 100);
+    options_.state_bandwidth = 0.5;
+  }
+  // αⱼ(s, a) by the formula, one loop per term (eq. 2.59), as an independent reference.
+  std::vector<double> BruteForceWeights(const State& s, int a, double sigma, bool delta) const {
+    const Eigen::VectorXd& m = options_.state_action_scaling;
+    std::vector<double> w(data_.size());
+    double total = 0.0;
+    for (int j = 0; j < data_.size(); ++j) {
+      const State sj = data_.state(j);
+      double d = m[0] * (s[0] - sj[0]) * (s[0] - sj[0]) + m[1] * (s[1] - sj[1]) * (s[1] - sj[1]);
+      if (!delta) {
+        const double da = (a - 1.0) - (data_.actions()[j] - 1.0);
+        d += m[2] * da * da;
+      }
+      w[j] = (delta && data_.actions()[j] != a) ? 0.0 : std::exp(-d / (2 * sigma * sigma));
+      total += w[j];
+    }
+    for (double& x : w) x /= total;
+    return w;
+  }
+
+  MountainCar mdp_;
+  Dataset data_;
+  KernelSmoothingOptions options_;
+};
+
+TEST_F(KernelSmoothingTest, WeightsMatchTheNadarayaWatsonFormula) {
+  for (bool delta : {false, true}) {
+    KernelSmoothingOptions o = options_;
+    o.delta_action_kernel = delta;
+    o.bandwidth = 0.3;
+    KernelSmoothingModel model(mdp_, o);
+    Rng rng(1);
+    FitSummary summary;
+    std::string error;
+    ASSERT_TRUE(model.Fit(data_, rng, &summary, &error)) << error;
+    EXPECT_FALSE(summary.cross_validated);
+    RowMatrix queries(2, 2);
+    queries << -0.45, 0.01, -0.8, -0.03;
+    for (int a = 0; a < 3; ++a) {
+      const WeightMatrix w = model.Weights(queries, a);
+      ASSERT_EQ(w.cols(), data_.size());
+      for (int q = 0; q < 2; ++q) {
+        const auto ref = BruteForceWeights(queries.row(q).transpose(), a, 0.3, delta);
+        for (int j = 0; j < data_.size(); ++j)
+          ASSERT_NEAR(w.dense()(q, j), ref[j], 1e-12) << "delta " << delta << " a " << a;
+        EXPECT_NEAR(w.RowSum(q), 1.0, 1e-12);
+        EXPECT_NEAR(w.RowL1(q), 1.0, 1e-12);
+      }
+    }
+  }
+}
+
+TEST_F(KernelSmoothingTest, FarAwayStatesStillGetADistribution) {
+  KernelSmoothingOptions o = options_;
+  o.bandwidth = 0.01;  // every kernel value underflows at this distance without the shift
+  KernelSmoothingModel model(mdp_, o);
+  Rng rng(1);
+  FitSummary summary;
+  std::string error;
+  ASSERT_TRUE(model.Fit(data_, rng, &summary, &error));
+  RowMatrix far(1, 2);
+  far << 50.0, 3.0;
+  const WeightMatrix w = model.Weights(far, 1);
+  EXPECT_NEAR(w.RowSum(0), 1.0, 1e-12);
+  EXPECT_TRUE(w.dense().allFinite());
+}
+
+TEST_F(KernelSmoothingTest, CrossValidationLossMatchesABruteForceLoop) {
+  for (bool delta : {false, true}) {
+    KernelSmoothingOptions o = options_;
+    o.delta_action_kernel = delta;
+    KernelSmoothingModel model(mdp_, o);
+    Rng rng(3);
+    const std::vector<int> fold_of = AssignFolds(data_.size(), 5, rng);
+    const Eigen::VectorXd grid = LogSpaced(0.01, 25, 10);
+    const Eigen::VectorXd fast = model.CrossValidationLosses(data_, grid, fold_of);
+    const GaussianKernel L{o.state_scaling, o.state_bandwidth};
+    for (int g = 0; g < grid.size(); ++g) {
+      double loss = 0.0;
+      for (int i = 0; i < data_.size(); ++i) {
+        std::vector<int> tr;
+        for (int j = 0; j < data_.size(); ++j)
+          if (fold_of[j] != fold_of[i]) tr.push_back(j);
+        // α over the training folds, by the formula.
+        std::vector<double> w(tr.size());
+        double total = 0.0, dmin = INFINITY;
+        std::vector<double> d(tr.size());
+        for (size_t k = 0; k < tr.size(); ++k) {
+          const Eigen::VectorXd x = StateAction(mdp_, data_.state(i), data_.actions()[i]);
+          const Eigen::VectorXd y = StateAction(mdp_, data_.state(tr[k]), data_.actions()[tr[k]]);
+          Eigen::VectorXd m = o.state_action_scaling;
+          if (delta) m[2] = 0.0;
+          d[k] = ((x - y).array().square() * m.array()).sum();
+          if (delta && data_.actions()[tr[k]] != data_.actions()[i]) d[k] = INFINITY;
+          dmin = std::min(dmin, d[k]);
+        }
+        for (size_t k = 0; k < tr.size(); ++k) {
+          w[k] = std::exp(-(d[k] - dmin) / (2 * grid[g] * grid[g]));
+          total += w[k];
+        }
+        for (double& x : w) x /= total;
+        double term = L(data_.next_state(i), data_.next_state(i));
+        for (size_t k = 0; k < tr.size(); ++k) {
+          term -= 2 * w[k] * L(data_.next_state(tr[k]), data_.next_state(i));
+          for (size_t l = 0; l < tr.size(); ++l)
+            term += w[k] * w[l] * L(data_.next_state(tr[k]), data_.next_state(tr[l]));
+        }
+        loss += term;
+      }
+      EXPECT_NEAR(fast[g], loss / data_.size(), 1e-10) << "delta " << delta << " σ " << grid[g];
+    }
+  }
+}
+
+TEST_F(KernelSmoothingTest, FitChoosesTheBandwidthWithTheLowestHeldOutLoss) {
+  KernelSmoothingModel model(mdp_, options_);
+  Rng rng(8), replay(8);
+  FitSummary summary;
+  std::string error;
+  ASSERT_TRUE(model.Fit(data_, rng, &summary, &error));
+  EXPECT_TRUE(summary.cross_validated);
+  const std::vector<int> folds = AssignFolds(data_.size(), 5, replay);
+  const Eigen::VectorXd grid = LogSpaced(0.01, 25, 10);
+  const Eigen::VectorXd losses = model.CrossValidationLosses(data_, grid, folds);
+  Eigen::Index best;
+  losses.minCoeff(&best);
+  EXPECT_EQ(summary.bandwidth, grid[best]);
+  EXPECT_EQ(model.bandwidth(), grid[best]);
+  EXPECT_DOUBLE_EQ(summary.cv_loss, losses[best]);
+  // Neither end of the thesis's grid is optimal on this data (a loss that cannot be read
+  // would pick one).
+  EXPECT_GT(best, 0);
+  EXPECT_LT(best, grid.size() - 1);
+}
+
+TEST(AssignFolds, BalancedAndSeeded) {
+  Rng a(1), b(1);
+  const auto f = AssignFolds(103, 5, a);
+  EXPECT_EQ(f, AssignFolds(103, 5, b));
+  std::vector<int> count(5, 0);
+  for (int x : f) ++count[x];
+  for (int c : count) EXPECT_TRUE(c == 20 || c == 21);
+}
+
+TEST(LogSpaced, ThesisGrid) {
+  const Eigen::VectorXd g = LogSpaced(0.01, 25, 10);
+  EXPECT_DOUBLE_EQ(g[0], 0.01);
+  EXPECT_NEAR(g[9], 25.0, 1e-12);
+  for (int i = 1; i < 10; ++i) EXPECT_NEAR(g[i] / g[i - 1], std::pow(2500.0, 1.0 / 9), 1e-12);
+}
+
+TEST(ModelRegistry, BadParametersAreOneLineErrors) {
+  MountainCar mdp{MountainCarOptions{}};
+  std::string error;
+  Params p;
+  p.Set("state_action_scaling", {1, 100, 0.04});
+  p.Set("state_scaling", {1, 100});
+  EXPECT_NE(MakeModel("ks", mdp, p, &error), nullptr) << error;
+  EXPECT_EQ(MakeModel("kss", mdp, p, &error), nullptr);
+  EXPECT_NE(error.find("unknown algorithm 'kss'"), std::string::npos);
+  Params zero = p;
+  zero.Set("bandwidth", 0.0);
+  EXPECT_EQ(MakeModel("ks", mdp, zero, &error), nullptr);
+  EXPECT_NE(error.find("bandwidth must be > 0"), std::string::npos);
+  Params negative = p;
+  negative.Set("state_bandwidth", -1.0);
+  EXPECT_EQ(MakeModel("kbrl", mdp, negative, &error), nullptr);
+  EXPECT_NE(error.find("bandwidth must be a finite number > 0"), std::string::npos);
+  Params missing;
+  missing.Set("state_scaling", {1, 100});
+  EXPECT_EQ(MakeModel("ks", mdp, missing, &error), nullptr);
+  EXPECT_NE(error.find("missing key kernel.state_action_scaling"), std::string::npos);
+  Params wrong = p;
+  wrong.Set("state_action_scaling", {1, 100});
+  EXPECT_EQ(MakeModel("ks", mdp, wrong, &error), nullptr);
+  EXPECT_NE(error.find("3 entries"), std::string::npos);
+  Params typo = p;
+  typo.Set("bandwith", 0.2);
+  EXPECT_EQ(MakeModel("ks", mdp, typo, &error), nullptr);
+  EXPECT_NE(error.find("unknown parameter 'bandwith'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cmerl

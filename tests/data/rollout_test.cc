@@ -1,0 +1,82 @@
+#include "data/rollout.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "data/mdps/cart_pole.h"
+#include "data/mdps/mountain_car.h"
+
+namespace cmerl {
+namespace {
+
+TEST(Rollout, DiscountedReturnMatchesASumByHand) {
+  CartPoleOptions o;
+  o.noise = false;
+  CartPole mdp(o);
+  ConstantPolicy stay(1);
+  Rng rng(1);
+  Dataset data(2);
+  // Hanging at rest with u = 0 stays put: reward (1 + cos π)/2 = 0 every step.
+  EXPECT_NEAR(Rollout(mdp, stay, 0.0, 50, 0.99, rng, &data).discounted_return, 0.0, 1e-12);
+  EXPECT_EQ(data.size(), 50);
+  // Mountain car parked past the goal: r = 1 every decision, return Σ γᵗ = (1 − γ^H)/(1 − γ).
+  MountainCarOptions m;
+  m.noise = false;
+  m.start_mean = Eigen::Vector2d(0.6, 0.0);
+  MountainCar car(m);
+  const auto r = Rollout(car, ConstantPolicy(2), 0.0, 100, 0.99, rng, nullptr);
+  EXPECT_NEAR(r.discounted_return, (1.0 - std::pow(0.99, 100)) / 0.01, 1e-9);
+  EXPECT_NEAR(r.undiscounted_return, 100.0, 1e-12);
+}
+
+TEST(Rollout, EpsilonGreedyTakesRandomActionsAtTheStatedRate) {
+  MountainCarOptions o;
+  MountainCar mdp(o);
+  ConstantPolicy left(0);
+  Rng rng(11);
+  Dataset data(2);
+  const int episodes = 200, horizon = 100;
+  for (int e = 0; e < episodes; ++e) Rollout(mdp, left, 0.3, horizon, 0.99, rng, &data);
+  int other = 0;
+  for (int a : data.actions()) other += a != 0;
+  // A random action differs from the policy's with probability ε·2/3 = 0.2.
+  const double rate = static_cast<double>(other) / data.size();
+  const double se = std::sqrt(0.2 * 0.8 / data.size());
+  EXPECT_NEAR(rate, 0.2, 5 * se);
+  // ε = 0 never deviates.
+  Dataset greedy(2);
+  Rollout(mdp, left, 0.0, horizon, 0.99, rng, &greedy);
+  for (int a : greedy.actions()) EXPECT_EQ(a, 0);
+}
+
+TEST(Rollout, TransitionsChainAndCarryTheReward) {
+  MountainCarOptions o;
+  MountainCar mdp(o);
+  Rng rng(2);
+  Dataset data(2);
+  Rollout(mdp, ConstantPolicy(2), 0.0, 20, 0.99, rng, &data);
+  for (int i = 0; i + 1 < data.size(); ++i) EXPECT_EQ(data.next_state(i), data.state(i + 1));
+  for (int i = 0; i < data.size(); ++i)
+    EXPECT_EQ(data.rewards()[i], mdp.Reward(data.state(i), data.actions()[i]));
+}
+
+TEST(EvaluatePolicy, MeanAndSpreadOverEpisodes) {
+  MountainCarOptions o;
+  o.noise = false;
+  MountainCar mdp(o);
+  Rng rng(3);
+  const auto e = EvaluatePolicy(mdp, ConstantPolicy(1), 5, 30, 0.9, rng);
+  const double single = Rollout(mdp, ConstantPolicy(1), 0.0, 30, 0.9, rng, nullptr).discounted_return;
+  EXPECT_DOUBLE_EQ(e.mean_return, single);  // deterministic: every episode is the same
+  EXPECT_NEAR(e.std_return, 0.0, 1e-12);
+}
+
+TEST(RewardGreedyPolicy, PicksTheFirstBestAction) {
+  MountainCarOptions o;
+  MountainCar mdp(o);
+  EXPECT_EQ(RewardGreedyPolicy(mdp).Act(Eigen::Vector2d(0.0, 0.0)), 0);  // r ignores a: ties
+}
+
+}  // namespace
+}  // namespace cmerl
