@@ -182,7 +182,7 @@ bool MakeKernelSmoothingOptions(const Mdp& mdp, bool delta, const Params& p,
       !p.Get("cv_bandwidth_count", &o->cv.bandwidth_count, error))
     return false;
   if (p.Has("bandwidth") && !(o->bandwidth > 0.0)) {
-    *error = "bandwidth must be > 0, got " + std::to_string(o->bandwidth);
+    *error = "bandwidth must be > 0, got " + FormatNumber(o->bandwidth);
     return false;
   }
   return o->IsValid(mdp.StateDim(), static_cast<int>(mdp.ActionValue(0).size()), error);

@@ -2,11 +2,13 @@
 
 #include <cmath>
 
+#include "backends/params.h"
+
 namespace cmerl {
 
 bool GaussianKernel::IsValid(std::string* error) const {
   if (!(bandwidth > 0.0) || !std::isfinite(bandwidth)) {
-    *error = "kernel bandwidth must be a finite number > 0, got " + std::to_string(bandwidth);
+    *error = "kernel bandwidth must be a finite number > 0, got " + FormatNumber(bandwidth);
     return false;
   }
   for (Eigen::Index i = 0; i < scaling.size(); ++i) {

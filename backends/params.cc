@@ -1,6 +1,7 @@
 #include "backends/params.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace cmerl {
 
@@ -68,4 +69,12 @@ bool CheckAllUsed(const Params& params, const std::string& context, std::string*
   return false;
 }
 
+}  // namespace cmerl
+
+namespace cmerl {
+std::string FormatNumber(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
 }  // namespace cmerl

@@ -47,3 +47,8 @@ class Params {
 bool CheckAllUsed(const Params& params, const std::string& context, std::string* error);
 
 }  // namespace cmerl
+
+namespace cmerl {
+// A number as a user wrote it (%g), for error messages.
+std::string FormatNumber(double x);
+}  // namespace cmerl

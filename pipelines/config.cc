@@ -19,7 +19,7 @@ bool LoopOptions::IsValid(std::string* error) const {
     return false;
   }
   if (!(gamma >= 0.0 && gamma < 1.0)) {
-    *error = "loop.gamma must be in [0, 1), got " + std::to_string(gamma);
+    *error = "loop.gamma must be in [0, 1), got " + FormatNumber(gamma);
     return false;
   }
   if (!(epsilon >= 0.0 && epsilon <= 1.0)) {

@@ -1,0 +1,185 @@
+// Integration tests of the `cmerl` command line (DESIGN.md contract): bad input gets one line
+// on stderr, a non-zero exit and no results file; a fixed seed gives byte-identical results.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Output {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("cmerl_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Output Run(const std::string& args) {
+    const std::string out = (dir_ / "stdout").string(), err = (dir_ / "stderr").string();
+    const std::string cmd = std::string(CMERL_BINARY) + " " + args + " >" + out + " 2>" + err;
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, Slurp(out), Slurp(err)};
+  }
+
+  std::string WriteConfig(const std::string& name, const std::string& yaml) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << yaml;
+    return p.string();
+  }
+
+  // A small, fast, valid KS run on mountain car.
+  std::string SmallConfig(const std::string& extra = "") {
+    return "algorithm: ks\nseed: 3\niterations: 3\n"
+           "mdp: {name: mountain_car, noise: true, action_repeat: 4}\n"
+           "kernel: {state_scaling: [1, 100], state_action_scaling: [1, 100, 0.04], "
+           "state_bandwidth: 0.5}\n"
+           "loop: {horizon: 100, gamma: 0.99, epsilon: 0.3, eval_episodes: 5}\n"
+           "planner: {evaluation: direct}\n" +
+           extra;
+  }
+
+  // The contract for bad input: exit non-zero, exactly one line naming the problem, no files.
+  void ExpectBadInput(const std::string& args, const std::string& message) {
+    const fs::path out = dir_ / "out";
+    fs::remove_all(out);
+    const Output o = Run(args + " --out " + out.string());
+    EXPECT_NE(o.exit_code, 0) << args;
+    EXPECT_NE(o.err.find(message), std::string::npos) << "stderr: " << o.err;
+    EXPECT_EQ(o.err.rfind("cmerl: error: ", 0), 0u) << o.err;
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << "one line: " << o.err;
+    EXPECT_FALSE(fs::exists(out / "results.csv"));
+    EXPECT_FALSE(fs::exists(out / "manifest.json"));
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, HelpAndVersionAndList) {
+  const Output help = Run("--help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("simulate"), std::string::npos);
+  EXPECT_NE(help.out.find("reproduce"), std::string::npos);
+  const Output v = Run("--version");
+  EXPECT_EQ(v.exit_code, 0);
+  EXPECT_EQ(v.out.rfind("cmerl ", 0), 0u);
+  const Output mdps = Run("list mdps");
+  EXPECT_EQ(mdps.out, "mountain_car\ncart_pole\n");
+  const Output algs = Run("list algorithms");
+  EXPECT_NE(algs.out.find("ks\n"), std::string::npos);
+  EXPECT_NE(algs.out.find("kbrl\n"), std::string::npos);
+  const Output exps = Run("list experiments");
+  EXPECT_NE(exps.out.find("fig3_1"), std::string::npos);
+  EXPECT_NE(Run("list nonsense").exit_code, 0);
+}
+
+TEST_F(Cli, SimulateWritesTheContractCsvAndIsDeterministicWithNoiseOff) {
+  const Output a = Run("simulate --mdp mountain_car --steps 4 --seed 1 --noise off --policy 2");
+  const Output b = Run("simulate --mdp mountain_car --steps 4 --seed 99 --noise off --policy 2");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  std::istringstream lines(a.out);
+  std::string header, first;
+  std::getline(lines, header);
+  std::getline(lines, first);
+  EXPECT_EQ(header, "t,s0,s1,a,r,s'0,s'1");
+  EXPECT_EQ(first.rfind("0,-0.5,0,2,", 0), 0u) << first;
+  EXPECT_EQ(std::count(a.out.begin(), a.out.end(), '\n'), 5);
+  const Output noisy1 = Run("simulate --mdp cart_pole --steps 4 --seed 1");
+  const Output noisy2 = Run("simulate --mdp cart_pole --steps 4 --seed 2");
+  EXPECT_NE(noisy1.out, noisy2.out);
+  EXPECT_EQ(noisy1.out, Run("simulate --mdp cart_pole --steps 4 --seed 1").out);
+}
+
+TEST_F(Cli, SimulateBadInput) {
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"simulate --mdp nope", "unknown MDP 'nope'"},
+           {"simulate --mdp cart_pole --policy 7", "--policy must be"},
+           {"simulate --mdp cart_pole --noise maybe", "--noise must be on or off"},
+           {"simulate --mdp mountain_car --set action_repeat=0", "action_repeat must be >= 1"},
+           {"simulate", "--mdp is required"}}) {
+    const Output o = Run(args);
+    EXPECT_NE(o.exit_code, 0) << args;
+    EXPECT_NE(o.err.find(message), std::string::npos) << args << ": " << o.err;
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+  }
+}
+
+TEST_F(Cli, RunIsByteIdenticalForAFixedSeed) {
+  const std::string config = WriteConfig("ok.yaml", SmallConfig());
+  const fs::path a = dir_ / "a", b = dir_ / "b", c = dir_ / "c";
+  ASSERT_EQ(Run("run --quiet --config " + config + " --out " + a.string()).exit_code, 0);
+  ASSERT_EQ(Run("run --quiet --config " + config + " --out " + b.string()).exit_code, 0);
+  ASSERT_EQ(Run("run --quiet --config " + config + " --set seed=4 --out " + c.string()).exit_code, 0);
+  const std::string ra = Slurp(a / "results.csv");
+  EXPECT_EQ(ra, Slurp(b / "results.csv"));
+  EXPECT_EQ(Slurp(a / "dataset.csv"), Slurp(b / "dataset.csv"));
+  EXPECT_NE(ra, Slurp(c / "results.csv"));
+  // The contract's columns, a row per iteration.
+  EXPECT_EQ(ra.rfind("experiment,algorithm,mdp,seed,iteration,samples,return,", 0), 0u);
+  EXPECT_EQ(std::count(ra.begin(), ra.end(), '\n'), 4);
+  const std::string timings = Slurp(a / "timings.csv");
+  EXPECT_NE(timings.find("model_seconds,planning_seconds,iteration_seconds"), std::string::npos);
+  const std::string manifest = Slurp(a / "manifest.json");
+  for (const char* key : {"\"config_hash\"", "\"config_yaml\"", "\"code_version\"", "\"backend\"",
+                          "\"machine\""})
+    EXPECT_NE(manifest.find(key), std::string::npos) << key;
+  EXPECT_FALSE(fs::exists(a / "results.csv.tmp"));
+}
+
+TEST_F(Cli, RunBadInputIsOneLineAndNoResults) {
+  const std::string ok = SmallConfig();
+  ExpectBadInput("run --config " + WriteConfig("mdp.yaml", SmallConfig() + "") +
+                     " --set mdp.name=moon_car",
+                 "unknown MDP 'moon_car'");
+  ExpectBadInput("run --config " + WriteConfig("alg.yaml", ok) + " --set algorithm=cme9",
+                 "unknown algorithm 'cme9'");
+  ExpectBadInput("run --config " + WriteConfig("bad.yaml", "algorithm: ks\nmdp: {name: [\n"),
+                 "malformed YAML");
+  ExpectBadInput("run --config " +
+                     WriteConfig("missing.yaml", "seed: 1\nmdp: {name: mountain_car}\n"),
+                 "missing key 'algorithm'");
+  ExpectBadInput("run --config " + WriteConfig("bw0.yaml", ok) + " --set model.bandwidth=0",
+                 "bandwidth must be > 0");
+  ExpectBadInput("run --config " + WriteConfig("bwneg.yaml", ok) + " --set model.bandwidth=-0.5",
+                 "bandwidth must be > 0");
+  ExpectBadInput("run --config " + WriteConfig("gamma.yaml", ok) + " --set loop.gamma=1",
+                 "loop.gamma must be in [0, 1)");
+  ExpectBadInput("run --config " + WriteConfig("gamma2.yaml", ok) + " --set loop.gamma=-0.1",
+                 "loop.gamma must be in [0, 1)");
+  ExpectBadInput("run --config " + WriteConfig("h0.yaml", ok) + " --set loop.horizon=0",
+                 "loop.horizon must be >= 1");
+  ExpectBadInput("run --config " + WriteConfig("key.yaml", ok + "colour: blue\n"),
+                 "unknown key 'colour'");
+  ExpectBadInput("run --config " + WriteConfig("nan.yaml", ok) + " --set model.bandwidth=.nan",
+                 "expected a number");
+  ExpectBadInput("run --config /nonexistent.yaml", "cannot read config");
+  ExpectBadInput("run --config " + WriteConfig("flag.yaml", ok) + " --frobnicate", "frobnicate");
+  // A NaN in a loaded dataset.
+  const fs::path data = dir_ / "nan.csv";
+  std::ofstream(data) << "s0,s1,a,r,s'0,s'1\n-0.5,0,1,0.1,-0.49,0.001\n-0.49,nan,1,0.1,-0.48,0\n";
+  ExpectBadInput("run --config " + WriteConfig("data.yaml", ok + "data: {initial: " +
+                                                                data.string() + "}\n"),
+                 "nan.csv:3: non-finite value");
+}
+
+}  // namespace

@@ -1,0 +1,61 @@
+#include "pipelines/run_loop.h"
+
+#include <gtest/gtest.h>
+
+namespace cmerl {
+namespace {
+
+RunConfig Parse(const std::string& yaml) {
+  RunConfig c;
+  std::string error;
+  EXPECT_TRUE(ParseRunConfig(YAML::Load(yaml), &c, &error)) << error;
+  return c;
+}
+
+const char* kCartPoleKs = R"(
+algorithm: ks
+seed: 1
+iterations: 8
+mdp: {name: cart_pole, noise: true}
+kernel: {state_scaling: [1, 0.25], state_action_scaling: [1, 0.25, 0.0001], state_bandwidth: 0.5}
+model: {bandwidth: 0.136}
+loop: {horizon: 100, gamma: 0.99, epsilon: 0.3, eval_episodes: 20}
+planner: {evaluation: direct}
+)";
+
+TEST(RunLoop, CollectsTwoTrajectoriesPerIterationAndRecordsEachIteration) {
+  RunConfig c = Parse(kCartPoleKs);
+  c.loop.iterations = 2;
+  RunResult r;
+  std::string error;
+  int calls = 0;
+  ASSERT_TRUE(RunExplorativePseudoPi(c, [&](const IterationRecord&) { ++calls; }, &r, &error))
+      << error;
+  ASSERT_EQ(r.iterations.size(), 2u);
+  EXPECT_EQ(calls, 2);
+  EXPECT_EQ(r.iterations[0].samples, 200);
+  EXPECT_EQ(r.iterations[1].samples, 400);
+  EXPECT_EQ(r.iterations[1].support_size, 400);
+  EXPECT_EQ(r.data.size(), 400);
+  EXPECT_DOUBLE_EQ(r.iterations[1].fit.bandwidth, 0.136);
+  EXPECT_LE(r.iterations[1].plan.max_residual, 1e-8);
+}
+
+// A learning test with a fixed seed and a margin. Baselines on this MDP (100 episodes each):
+// the best constant action returns 26.3, uniformly random actions 24.3; the noise-free optimum
+// is 52.7. KS at the bandwidth its CV picks here (0.136) averages 38.2 over iterations 6–8
+// (1200–1600 samples) with seed 1; assert 33, well clear of every baseline.
+TEST(RunLoop, KernelSmoothingLearnsTheCartPoleSwingUp) {
+  const RunConfig c = Parse(kCartPoleKs);
+  RunResult r;
+  std::string error;
+  ASSERT_TRUE(RunExplorativePseudoPi(c, nullptr, &r, &error)) << error;
+  for (const auto& it : r.iterations)
+    std::printf("iteration %d  n=%d  return %.3f\n", it.iteration, it.samples, it.mean_return);
+  const double last3 = (r.iterations[5].mean_return + r.iterations[6].mean_return +
+                        r.iterations[7].mean_return) / 3.0;
+  EXPECT_GE(last3, 33.0);
+}
+
+}  // namespace
+}  // namespace cmerl
