@@ -13,7 +13,9 @@ build: deps
 	@cmake --build $(BUILD) -j $(JOBS)
 
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	@# One OpenMP thread per test process: ctest runs $(JOBS) at once, and spinning OpenMP teams
+	@# oversubscribing two cores made the suite 3x slower. Results do not depend on thread counts.
+	cd $(BUILD) && OMP_NUM_THREADS=1 ctest --output-on-failure -j $(JOBS)
 
 reproduce: build
 	$(BUILD)/cmerl reproduce --profile quick --results results --reports reports

@@ -35,22 +35,22 @@ double BetaContinuedFraction(double a, double b, double x) {
   return h;
 }
 
-// I_x(a, b).
-double RegularisedIncompleteBeta(double a, double b, double x) {
+// I_x(a, b), given x and y = 1 − x computed separately (no cancellation when x ≈ 1).
+double RegularisedIncompleteBeta(double a, double b, double x, double y) {
   if (x <= 0.0) return 0.0;
-  if (x >= 1.0) return 1.0;
+  if (y <= 0.0) return 1.0;
   const double log_front = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) +
-                           a * std::log(x) + b * std::log1p(-x);
+                           a * std::log(x) + b * std::log(y);
   if (x < (a + 1.0) / (a + b + 2.0))
     return std::exp(log_front) * BetaContinuedFraction(a, b, x) / a;
-  return 1.0 - std::exp(log_front) * BetaContinuedFraction(b, a, 1.0 - x) / b;
+  return 1.0 - std::exp(log_front) * BetaContinuedFraction(b, a, y) / b;
 }
 
 }  // namespace
 
 double StudentTCdf(double t, double dof) {
-  const double x = dof / (dof + t * t);
-  const double tail = 0.5 * RegularisedIncompleteBeta(dof / 2.0, 0.5, x);
+  const double x = dof / (dof + t * t), y = t * t / (dof + t * t);
+  const double tail = 0.5 * RegularisedIncompleteBeta(dof / 2.0, 0.5, x, y);
   return t >= 0.0 ? 1.0 - tail : tail;
 }
 

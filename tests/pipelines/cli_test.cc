@@ -34,9 +34,9 @@ class Cli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  Output Run(const std::string& args) {
+  Output Run(const std::string& args, const std::string& env = "") {
     const std::string out = (dir_ / "stdout").string(), err = (dir_ / "stderr").string();
-    const std::string cmd = std::string(CMERL_BINARY) + " " + args + " >" + out + " 2>" + err;
+    const std::string cmd = env + " " + std::string(CMERL_BINARY) + " " + args + " >" + out + " 2>" + err;
     const int status = std::system(cmd.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, Slurp(out), Slurp(err)};
   }
@@ -124,11 +124,15 @@ TEST_F(Cli, SimulateBadInput) {
   }
 }
 
-TEST_F(Cli, RunIsByteIdenticalForAFixedSeed) {
+TEST_F(Cli, RunIsByteIdenticalForAFixedSeedWhateverTheThreadCount) {
   const std::string config = WriteConfig("ok.yaml", SmallConfig());
   const fs::path a = dir_ / "a", b = dir_ / "b", c = dir_ / "c";
   ASSERT_EQ(Run("run --quiet --config " + config + " --out " + a.string()).exit_code, 0);
-  ASSERT_EQ(Run("run --quiet --config " + config + " --out " + b.string()).exit_code, 0);
+  // The repeat runs with a different OpenMP thread count: rows are split between threads, never
+  // a floating-point reduction, so the bytes must not change.
+  ASSERT_EQ(Run("run --quiet --config " + config + " --out " + b.string(), "OMP_NUM_THREADS=2")
+                .exit_code,
+            0);
   ASSERT_EQ(Run("run --quiet --config " + config + " --set seed=4 --out " + c.string()).exit_code, 0);
   const std::string ra = Slurp(a / "results.csv");
   EXPECT_EQ(ra, Slurp(b / "results.csv"));
