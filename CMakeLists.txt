@@ -21,6 +21,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(BLAS REQUIRED)
 find_package(LAPACK REQUIRED)
+find_library(LAPACKE_LIBRARY lapacke REQUIRED)
 
 # The code version that manifests carry: the git commit, with "-dirty" for uncommitted changes.
 execute_process(COMMAND git describe --always --dirty --abbrev=12
@@ -38,7 +39,7 @@ include_directories(${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 # --- backends: numerics behind small interfaces ---------------------------------------------
 file(GLOB BACKEND_SOURCES CONFIGURE_DEPENDS backends/*.cc)
 add_library(backends ${BACKEND_SOURCES})
-target_link_libraries(backends PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES})
+target_link_libraries(backends PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${LAPACKE_LIBRARY} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES})
 if(WITH_CHOLMOD)
   list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/Ceres)
   find_library(CHOLMOD_LIBRARY cholmod REQUIRED)

@@ -1,4 +1,5 @@
 # Thin wrapper: every target installs what it needs (as root), configures and builds Release.
+MAKEFLAGS += --no-print-directory
 BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=

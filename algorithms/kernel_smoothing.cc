@@ -153,7 +153,7 @@ bool KernelSmoothingModel::Fit(const Dataset& data, Rng& rng, FitSummary* summar
   return true;
 }
 
-WeightMatrix KernelSmoothingModel::Weights(const RowMatrix& states, int a) const {
+WeightMatrix KernelSmoothingModel::Weights(const RowMatrix& states, int a, RowNorms*) const {
   const Eigen::VectorXd av = mdp_.ActionValue(a);
   RowMatrix Q(states.rows(), train_.cols());
   Q.leftCols(states.cols()) = states;

@@ -43,7 +43,8 @@ class KernelSmoothingModel final : public TransitionModel {
   std::string Name() const override { return options_.delta_action_kernel ? "kbrl" : "ks"; }
   bool Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::string* error) override;
   const RowMatrix& Support() const override { return support_; }
-  WeightMatrix Weights(const RowMatrix& states, int a) const override;
+  using TransitionModel::Weights;
+  WeightMatrix Weights(const RowMatrix& states, int a, RowNorms* raw) const override;
 
   double bandwidth() const { return bandwidth_; }
   // The mean held-out RKHS loss of each bandwidth over the folds given by fold_of (exposed for

@@ -1,5 +1,5 @@
 #pragma once
-// Transition models by name ("ks", "kbrl", ...): one registry line per model.
+// Transition models by name ("ks", "kbrl", "cme", ...): one registry line per model.
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,10 +10,17 @@
 
 namespace cmerl {
 
+struct AlgorithmInfo {
+  std::string name, description;
+};
+std::vector<AlgorithmInfo> Algorithms();
 std::vector<std::string> AlgorithmNames();
-// `params` holds the kernel's and the model's parameters. Returns nullptr and sets *error for
-// an unknown name, a missing or unknown parameter, or an out-of-range value.
+
+// `params` holds the kernel's and the model's parameters; `backend` names the linear-algebra
+// backend (`cmerl list backends`), empty for the model's default. Returns nullptr and sets
+// *error for an unknown name, a missing or unknown parameter, or an out-of-range value.
 std::unique_ptr<TransitionModel> MakeModel(const std::string& name, const Mdp& mdp,
-                                           const Params& params, std::string* error);
+                                           const Params& params, const std::string& backend,
+                                           std::string* error);
 
 }  // namespace cmerl

@@ -11,7 +11,8 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 }
 }  // namespace
 
-FiniteMdp BuildPseudoMdp(const Mdp& mdp, const TransitionModel& model, double gamma) {
+FiniteMdp BuildPseudoMdp(const Mdp& mdp, const TransitionModel& model, double gamma,
+                         RowNorms* raw) {
   const RowMatrix& support = model.Support();
   FiniteMdp out;
   out.gamma = gamma;
@@ -20,7 +21,8 @@ FiniteMdp BuildPseudoMdp(const Mdp& mdp, const TransitionModel& model, double ga
     const State s = support.row(j).transpose();
     for (int a = 0; a < mdp.NumActions(); ++a) out.rewards(j, a) = mdp.Reward(s, a);
   }
-  for (int a = 0; a < mdp.NumActions(); ++a) out.transitions.push_back(model.Weights(support, a));
+  for (int a = 0; a < mdp.NumActions(); ++a)
+    out.transitions.push_back(model.Weights(support, a, raw));
   return out;
 }
 
@@ -42,11 +44,16 @@ PlanResult PlanPseudoMdp(const Mdp& mdp, const TransitionModel& model, double ga
                          const PolicyIterationOptions& options) {
   PlanResult out;
   auto start = std::chrono::steady_clock::now();
-  const FiniteMdp pseudo = BuildPseudoMdp(mdp, model, gamma);
+  RowNorms raw;
+  const FiniteMdp pseudo = BuildPseudoMdp(mdp, model, gamma, &raw);
   out.summary.build_seconds = Seconds(start);
 
   for (const auto& p : pseudo.transitions) out.summary.nonzeros += p.NonZeros();
   out.summary.weights = ComputeWeightStats(pseudo.transitions);
+  // Models without a contraction step report nothing: their raw rows are the final ones.
+  out.summary.raw_weights = raw.mass.empty()
+                                ? out.summary.weights
+                                : ComputeWeightStats(std::move(raw.mass), std::move(raw.l1));
 
   start = std::chrono::steady_clock::now();
   const FinitePolicy initial = GreedyPolicy(pseudo, Eigen::VectorXd::Zero(pseudo.num_states()));

@@ -11,8 +11,10 @@
 
 namespace cmerl {
 
-// R(j, a) = r(s'ⱼ, a), P_a(j, ·) = α(s'ⱼ, a).
-FiniteMdp BuildPseudoMdp(const Mdp& mdp, const TransitionModel& model, double gamma);
+// R(j, a) = r(s'ⱼ, a), P_a(j, ·) = α(s'ⱼ, a). `raw` (optional) receives the rows' norms before
+// the model's contraction step.
+FiniteMdp BuildPseudoMdp(const Mdp& mdp, const TransitionModel& model, double gamma,
+                         RowNorms* raw = nullptr);
 
 // The greedy policy at continuous states. It reads the model, so it is valid until the model is
 // refitted (Alg 8 uses π_k to collect data before fitting the next model).
@@ -38,6 +40,7 @@ struct PlanSummary {
   double max_residual = 0.0;   // worst ‖T^π v − v‖∞ at the end of an evaluation
   long long nonzeros = 0;      // stored weights over all actions
   WeightStats weights;         // mass and L1 norm of the support rows, all actions pooled
+  WeightStats raw_weights;     // the same before the model's contraction step
   double build_seconds = 0.0;  // computing α over the support
   double solve_seconds = 0.0;  // policy iteration
 };

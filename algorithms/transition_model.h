@@ -21,6 +21,12 @@ struct FitSummary {
   double cv_seconds = 0.0;
 };
 
+// Mass Σⱼαⱼ and L1 norm ‖α‖₁ of weight rows before a model's contraction step, so the report
+// can show what the contraction did to the pseudo-MDP's effective discount (SPEC §3).
+struct RowNorms {
+  std::vector<double> mass, l1;
+};
+
 class TransitionModel {
  public:
   virtual ~TransitionModel() = default;
@@ -29,8 +35,12 @@ class TransitionModel {
   virtual bool Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::string* error) = 0;
   // The support states (m × d), in the order of the weights' columns.
   virtual const RowMatrix& Support() const = 0;
-  // α(q_i, a) for every row q_i of `states`: a states.rows() × m weight matrix.
-  virtual WeightMatrix Weights(const RowMatrix& states, int a) const = 0;
+  // α(q_i, a) for every row q_i of `states`: a states.rows() × m weight matrix. When `raw` is
+  // non-null, appends each row's norms before contraction (models without one append nothing).
+  virtual WeightMatrix Weights(const RowMatrix& states, int a, RowNorms* raw) const = 0;
+  WeightMatrix Weights(const RowMatrix& states, int a) const { return Weights(states, a, nullptr); }
+  // The numerical backend in use, for manifests ("none" when the model solves no system).
+  virtual std::string Backend() const { return "none"; }
 };
 
 }  // namespace cmerl

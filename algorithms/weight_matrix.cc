@@ -38,6 +38,10 @@ WeightStats ComputeWeightStats(const std::vector<WeightMatrix>& matrices) {
       l1.push_back(w.RowL1(i));
     }
   }
+  return ComputeWeightStats(std::move(mass), std::move(l1));
+}
+
+WeightStats ComputeWeightStats(std::vector<double> mass, std::vector<double> l1) {
   return {Quantile(mass, 0.5), Quantile(mass, 0.1), Quantile(l1, 0.5), Quantile(l1, 0.1)};
 }
 

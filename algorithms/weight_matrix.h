@@ -51,5 +51,7 @@ struct WeightStats {
 };
 // Pooled over every row of every matrix (e.g. all actions of a pseudo-MDP).
 WeightStats ComputeWeightStats(const std::vector<WeightMatrix>& matrices);
+// From per-row masses and L1 norms.
+WeightStats ComputeWeightStats(std::vector<double> mass, std::vector<double> l1);
 
 }  // namespace cmerl

@@ -250,11 +250,7 @@ bool ParseRunConfig(const YAML::Node& root, RunConfig* out, std::string* error) 
       !plan.Get("warm_start", &c.planner.warm_start, error) || !c.planner.IsValid(error))
     return false;
 
-  if (root["backend"]) c.backend = root["backend"].as<std::string>();
-  if (c.backend != "eigen") {
-    *error = "unknown backend '" + c.backend + "' (compiled in: eigen)";
-    return false;
-  }
+  if (root["backend"]) c.backend = root["backend"].as<std::string>();  // checked by the model
   if (!CheckKeys(root["data"], "data", {"initial"}, error)) return false;
   if (root["data"] && root["data"]["initial"]) c.initial_data = root["data"]["initial"].as<std::string>();
 

@@ -11,6 +11,7 @@
 //   model:  {}                  # algorithm parameters (e.g. bandwidth: 0.2 fixes σ_SA, no CV)
 //   loop:   {horizon: 100, gamma: 0.99, epsilon: 0.3, eval_episodes: 20}
 //   planner: {evaluation: tolerance, improvements: 10, tolerance: 1.0e-6}
+//   backend: lapack             # optional: `cmerl list backends`; default: the model's own
 //   data:   {initial: file.csv}  # optional transitions to start from (Dataset CSV)
 #include <yaml-cpp/yaml.h>
 
@@ -43,7 +44,7 @@ struct RunConfig {
   Params model_params;  // kernel.* and model.* together
   LoopOptions loop;
   PolicyIterationOptions planner;
-  std::string backend = "eigen";
+  std::string backend;  // linear-algebra backend by name; empty: the model's default
   std::string initial_data;  // optional dataset file
   std::string canonical_yaml;  // the effective config, as YAML, for the manifest
   std::string hash;            // FNV-1a 64 of canonical_yaml, hex

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "algorithms/model_registry.h"
+#include "backends/kernel_system.h"
 #include "data/mdps/registry.h"
 #include "data/rollout.h"
 #include "pipelines/config.h"
@@ -25,13 +26,15 @@ int Fail(const std::string& message) {
 int List(const std::string& what) {
   std::vector<std::string> names;
   if (what == "mdps") names = MdpNames();
-  else if (what == "algorithms") names = AlgorithmNames();
+  else if (what == "algorithms") {
+    for (const auto& a : Algorithms()) names.push_back(a.name + "\t" + a.description);
+  }
   else if (what == "experiments") {
     std::string error;
     std::vector<Experiment> experiments;
     if (!LoadExperiments(ExperimentsDir(), &experiments, &error)) return Fail(error);
     for (const auto& e : experiments) names.push_back(e.id + "\t" + e.title);
-  } else if (what == "backends") names = {"eigen"};
+  } else if (what == "backends") names = KernelSystemNames();
   else return Fail("list: expected mdps, algorithms, experiments or backends, got '" + what + "'");
   for (const auto& n : names) std::printf("%s\n", n.c_str());
   return 0;

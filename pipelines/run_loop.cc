@@ -23,7 +23,7 @@ struct Parts {
 bool Build(const RunConfig& config, Parts* parts, std::string* error) {
   parts->mdp = MakeMdp(config.mdp, config.noise, config.mdp_params, error);
   if (!parts->mdp) return false;
-  parts->model = MakeModel(config.algorithm, *parts->mdp, config.model_params, error);
+  parts->model = MakeModel(config.algorithm, *parts->mdp, config.model_params, config.backend, error);
   if (!parts->model) return false;
   parts->initial = Dataset(parts->mdp->StateDim());
   if (!config.initial_data.empty()) {
@@ -102,6 +102,7 @@ bool RunExplorativePseudoPi(const RunConfig& config, const ProgressFn& progress,
     if (progress) progress(rec);
   }
   result->data = std::move(data);
+  result->backend = model.Backend();
   return true;
 }
 

@@ -32,6 +32,7 @@ struct IterationRecord {
 struct RunResult {
   std::vector<IterationRecord> iterations;
   Dataset data;
+  std::string backend;  // the model's linear-algebra backend, as it resolved it
 };
 
 // Called after every iteration (progress lines on long runs).

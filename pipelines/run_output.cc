@@ -52,7 +52,8 @@ std::string ResultsCsv(const RunConfig& c, const RunResult& r) {
   std::ostringstream o;
   o << "experiment,algorithm,mdp,seed,iteration,samples,return,return_std,support_size,"
        "basis_size,bandwidth,regulariser,cross_validated,cv_loss,improvements,policy_stable,"
-       "sweeps,residual,nonzeros,mass_median,mass_p10,l1_median,l1_p10\n";
+       "sweeps,residual,nonzeros,raw_mass_median,raw_mass_p10,raw_l1_median,raw_l1_p10,"
+       "mass_median,mass_p10,l1_median,l1_p10\n";
   for (const auto& it : r.iterations) {
     o << c.experiment << ',' << c.algorithm << ',' << c.mdp << ',' << c.seed << ','
       << it.iteration << ',' << it.samples << ',' << G(it.mean_return) << ','
@@ -60,6 +61,8 @@ std::string ResultsCsv(const RunConfig& c, const RunResult& r) {
       << G(it.fit.bandwidth) << ',' << G(it.fit.regulariser) << ',' << it.fit.cross_validated
       << ',' << G(it.fit.cv_loss) << ',' << it.plan.improvements << ',' << it.plan.stable << ','
       << it.plan.total_sweeps << ',' << G(it.plan.max_residual) << ',' << it.plan.nonzeros << ','
+      << G(it.plan.raw_weights.mass_median) << ',' << G(it.plan.raw_weights.mass_p10) << ','
+      << G(it.plan.raw_weights.l1_median) << ',' << G(it.plan.raw_weights.l1_p10) << ','
       << G(it.plan.weights.mass_median) << ',' << G(it.plan.weights.mass_p10) << ','
       << G(it.plan.weights.l1_median) << ',' << G(it.plan.weights.l1_p10) << '\n';
   }
@@ -82,7 +85,7 @@ std::string TimingsCsv(const RunConfig& c, const RunResult& r) {
   return o.str();
 }
 
-std::string Manifest(const RunConfig& c) {
+std::string Manifest(const RunConfig& c, const RunResult& r) {
   char host[256] = "unknown";
   gethostname(host, sizeof host - 1);
   nlohmann::ordered_json m;
@@ -90,7 +93,7 @@ std::string Manifest(const RunConfig& c) {
   m["algorithm"] = c.algorithm;
   m["mdp"] = c.mdp;
   m["seed"] = c.seed;
-  m["backend"] = c.backend;
+  m["backend"] = r.backend;
   m["config_hash"] = c.hash;
   m["config_yaml"] = c.canonical_yaml;
   m["code_version"] = CodeVersion();
@@ -128,7 +131,7 @@ bool WriteRunOutputs(const std::string& dir, const RunConfig& config, const RunR
                              error) &&
          WriteFileAtomically((fs::path(dir) / "timings.csv").string(), TimingsCsv(config, result),
                              error) &&
-         WriteFileAtomically((fs::path(dir) / "manifest.json").string(), Manifest(config), error);
+         WriteFileAtomically((fs::path(dir) / "manifest.json").string(), Manifest(config, result), error);
 }
 
 }  // namespace cmerl

@@ -176,28 +176,28 @@ TEST(ModelRegistry, BadParametersAreOneLineErrors) {
   Params p;
   p.Set("state_action_scaling", {1, 100, 0.04});
   p.Set("state_scaling", {1, 100});
-  EXPECT_NE(MakeModel("ks", mdp, p, &error), nullptr) << error;
-  EXPECT_EQ(MakeModel("kss", mdp, p, &error), nullptr);
+  EXPECT_NE(MakeModel("ks", mdp, p, "", &error), nullptr) << error;
+  EXPECT_EQ(MakeModel("kss", mdp, p, "", &error), nullptr);
   EXPECT_NE(error.find("unknown algorithm 'kss'"), std::string::npos);
   Params zero = p;
   zero.Set("bandwidth", 0.0);
-  EXPECT_EQ(MakeModel("ks", mdp, zero, &error), nullptr);
+  EXPECT_EQ(MakeModel("ks", mdp, zero, "", &error), nullptr);
   EXPECT_NE(error.find("bandwidth must be > 0"), std::string::npos);
   Params negative = p;
   negative.Set("state_bandwidth", -1.0);
-  EXPECT_EQ(MakeModel("kbrl", mdp, negative, &error), nullptr);
+  EXPECT_EQ(MakeModel("kbrl", mdp, negative, "", &error), nullptr);
   EXPECT_NE(error.find("bandwidth must be a finite number > 0"), std::string::npos);
   Params missing;
   missing.Set("state_scaling", {1, 100});
-  EXPECT_EQ(MakeModel("ks", mdp, missing, &error), nullptr);
+  EXPECT_EQ(MakeModel("ks", mdp, missing, "", &error), nullptr);
   EXPECT_NE(error.find("missing key kernel.state_action_scaling"), std::string::npos);
   Params wrong = p;
   wrong.Set("state_action_scaling", {1, 100});
-  EXPECT_EQ(MakeModel("ks", mdp, wrong, &error), nullptr);
+  EXPECT_EQ(MakeModel("ks", mdp, wrong, "", &error), nullptr);
   EXPECT_NE(error.find("3 entries"), std::string::npos);
   Params typo = p;
   typo.Set("bandwith", 0.2);
-  EXPECT_EQ(MakeModel("ks", mdp, typo, &error), nullptr);
+  EXPECT_EQ(MakeModel("ks", mdp, typo, "", &error), nullptr);
   EXPECT_NE(error.find("unknown parameter 'bandwith'"), std::string::npos);
 }
 

@@ -85,8 +85,10 @@ TEST_F(Cli, HelpAndVersionAndList) {
   const Output mdps = Run("list mdps");
   EXPECT_EQ(mdps.out, "mountain_car\ncart_pole\n");
   const Output algs = Run("list algorithms");
-  EXPECT_NE(algs.out.find("ks\n"), std::string::npos);
-  EXPECT_NE(algs.out.find("kbrl\n"), std::string::npos);
+  EXPECT_EQ(algs.out.rfind("ks\t", 0), 0u);
+  EXPECT_NE(algs.out.find("\nkbrl\t"), std::string::npos);
+  EXPECT_NE(algs.out.find("\ncme_schur_l1proj\t"), std::string::npos);
+  EXPECT_EQ(Run("list backends").out, "eigen\nlapack\nschur\n");
   const Output exps = Run("list experiments");
   EXPECT_NE(exps.out.find("fig3_1"), std::string::npos);
   EXPECT_NE(Run("list nonsense").exit_code, 0);

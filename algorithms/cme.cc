@@ -1,0 +1,250 @@
+#include "algorithms/cme.h"
+
+#include <lapacke.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "algorithms/kernel_smoothing.h"  // AssignFolds
+#include "backends/kernel.h"
+#include "backends/l1_projection.h"
+
+namespace cmerl {
+
+bool CmeOptions::IsValid(int state_dim, int action_dim, std::string* error) const {
+  if (state_action_scaling.size() != state_dim + action_dim) {
+    *error = "state_action_scaling must have " + std::to_string(state_dim + action_dim) +
+             " entries (state then action)";
+    return false;
+  }
+  if (state_scaling.size() != state_dim) {
+    *error = "state_scaling must have " + std::to_string(state_dim) + " entries";
+    return false;
+  }
+  if (!GaussianKernel{state_scaling, state_bandwidth}.IsValid(error) ||
+      !GaussianKernel{state_action_scaling, 1.0}.IsValid(error))
+    return false;
+  if ((bandwidth > 0.0) != (regulariser > 0.0)) {
+    *error = "set both bandwidth and regulariser (> 0) to skip cross-validation, or neither";
+    return false;
+  }
+  if (bandwidth < 0.0 || regulariser < 0.0) {
+    *error = "bandwidth and regulariser must be > 0";
+    return false;
+  }
+  if (cv_folds < 2 || !(cv_bandwidth_min > 0) || cv_bandwidth_max < cv_bandwidth_min ||
+      cv_bandwidth_count < 1 || !(cv_lambda_min > 0) || cv_lambda_max < cv_lambda_min ||
+      cv_lambda_count < 1) {
+    *error = "cross-validation grid must have folds >= 2 and 0 < min <= max, count >= 1";
+    return false;
+  }
+  return true;
+}
+
+CmeModel::CmeModel(const Mdp& mdp, std::string name, const CmeOptions& options)
+    : mdp_(mdp), name_(std::move(name)), options_(options),
+      system_(CreateKernelSystem(options.system)) {}
+
+namespace {
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+Eigen::MatrixXd Gram(const GaussianKernel& k, const RowMatrix& X, const RowMatrix& Y) {
+  RowMatrix g;
+  GramMatrix(k, X, Y, &g);
+  return g;  // column-major for the solvers
+}
+
+// Symmetric eigendecomposition by LAPACK's divide and conquer: A = U diag(w) Uᵀ.
+bool SymmetricEigen(Eigen::MatrixXd* A, Eigen::VectorXd* w) {
+  const int n = static_cast<int>(A->rows());
+  w->resize(n);
+  return LAPACKE_dsyevd(LAPACK_COL_MAJOR, 'V', 'L', n, A->data(), n, w->data()) == 0;
+}
+
+}  // namespace
+
+bool CmeModel::CrossValidate(const Dataset& data, const std::vector<int>& fold_of,
+                             CmeCvGrid* grid, std::string* error) const {
+  const int n = data.size();
+  const RowMatrix X = data.StateActions(mdp_);
+  const RowMatrix S1 = data.NextStates();
+  const GaussianKernel L{options_.state_scaling, options_.state_bandwidth};
+  grid->bandwidths =
+      LogSpaced(options_.cv_bandwidth_min, options_.cv_bandwidth_max, options_.cv_bandwidth_count);
+  grid->lambdas =
+      LogSpaced(options_.cv_lambda_min, options_.cv_lambda_max, options_.cv_lambda_count);
+  grid->losses = Eigen::MatrixXd::Zero(grid->bandwidths.size(), grid->lambdas.size());
+  for (int f = 0; f < options_.cv_folds; ++f) {
+    std::vector<int> tr, te;
+    for (int i = 0; i < n; ++i) (fold_of[i] == f ? te : tr).push_back(i);
+    if (te.empty() || tr.empty()) continue;
+    const RowMatrix Xtr = X(tr, Eigen::all), Xte = X(te, Eigen::all);
+    const Eigen::MatrixXd Ltr = Gram(L, S1(tr, Eigen::all), S1(tr, Eigen::all));
+    const Eigen::MatrixXd Lte = Gram(L, S1(tr, Eigen::all), S1(te, Eigen::all));  // tr × te
+    const double ntr = static_cast<double>(tr.size());
+    for (Eigen::Index g = 0; g < grid->bandwidths.size(); ++g) {
+      const GaussianKernel k{options_.state_action_scaling, grid->bandwidths[g]};
+      Eigen::MatrixXd U = Gram(k, Xtr, Xtr);
+      Eigen::VectorXd eig;
+      if (!SymmetricEigen(&U, &eig)) {
+        *error = "cross-validation: eigendecomposition failed";
+        return false;
+      }
+      const Eigen::MatrixXd B = U.transpose() * Gram(k, Xtr, Xte);  // tr × te
+      const Eigen::MatrixXd C = U.transpose() * Lte;
+      const Eigen::MatrixXd M = U.transpose() * Ltr * U;
+      Eigen::MatrixXd H(B.rows(), B.rows());
+      H.setZero();
+      H.selfadjointView<Eigen::Lower>().rankUpdate(B);  // B Bᵀ
+      H = H.selfadjointView<Eigen::Lower>();
+      H = H.cwiseProduct(M);
+      const Eigen::VectorXd c = B.cwiseProduct(C).rowwise().sum();
+      for (Eigen::Index l = 0; l < grid->lambdas.size(); ++l) {
+        const Eigen::VectorXd d = (eig.array() + ntr * grid->lambdas[l]).inverse().matrix();
+        grid->losses(g, l) += static_cast<double>(te.size()) - 2.0 * d.dot(c) + d.dot(H * d);
+      }
+    }
+  }
+  grid->losses /= n;
+  return true;
+}
+
+bool CmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::string* error) {
+  const int n = data.size();
+  if (n < options_.cv_folds) {
+    *error = name_ + ": need at least " + std::to_string(options_.cv_folds) + " transitions";
+    return false;
+  }
+  ++fits_;
+  *summary = FitSummary{};
+  const int n_old = static_cast<int>(train_.rows());
+  const bool relearn = !options_.incremental || system_->size() == 0 || n < n_old ||
+                       std::find(options_.relearn_at.begin(), options_.relearn_at.end(), fits_) !=
+                           options_.relearn_at.end();
+  const RowMatrix X = data.StateActions(mdp_);
+  if (relearn) {
+    if (options_.bandwidth > 0.0) {
+      bandwidth_ = options_.bandwidth;
+      lambda_ = options_.regulariser;
+    } else {
+      const auto start = std::chrono::steady_clock::now();
+      CmeCvGrid grid;
+      if (!CrossValidate(data, AssignFolds(n, options_.cv_folds, rng), &grid, error)) return false;
+      Eigen::Index g, l;
+      summary->cv_loss = grid.losses.minCoeff(&g, &l);
+      bandwidth_ = grid.bandwidths[g];
+      lambda_ = grid.lambdas[l];
+      summary->cross_validated = true;
+      summary->cv_seconds = Seconds(start);
+    }
+    ridge_ = n * lambda_;
+    Eigen::MatrixXd A = Gram({options_.state_action_scaling, bandwidth_}, X, X);
+    A.diagonal().array() += ridge_;
+    if (!system_->Factor(A, error)) return false;
+  } else {
+    const GaussianKernel k{options_.state_action_scaling, bandwidth_};
+    const RowMatrix Xnew = X.bottomRows(n - n_old);
+    Eigen::MatrixXd D = Gram(k, Xnew, Xnew);
+    D.diagonal().array() += ridge_;
+    if (!system_->Append(Gram(k, X.topRows(n_old), Xnew), D, error)) return false;
+  }
+  train_ = X;
+  support_ = data.NextStates();
+  summary->bandwidth = bandwidth_;
+  summary->regulariser = ridge_;
+  return true;
+}
+
+RowMatrix CmeModel::QueryPoints(const RowMatrix& states, int a) const {
+  const Eigen::VectorXd av = mdp_.ActionValue(a);
+  RowMatrix Q(states.rows(), states.cols() + av.size());
+  Q.leftCols(states.cols()) = states;
+  Q.rightCols(av.size()) = av.transpose().replicate(states.rows(), 1);
+  return Q;
+}
+
+Eigen::MatrixXd CmeModel::RawWeights(const RowMatrix& states, int a) const {
+  Eigen::MatrixXd alpha;
+  system_->Solve(Gram({options_.state_action_scaling, bandwidth_}, train_, QueryPoints(states, a)),
+                 &alpha);
+  return alpha;
+}
+
+WeightMatrix CmeModel::Weights(const RowMatrix& states, int a, RowNorms* raw) const {
+  Eigen::MatrixXd alpha = RawWeights(states, a);  // n × q, one column per query
+  const Eigen::Index q = alpha.cols();
+  if (raw) {
+    for (Eigen::Index i = 0; i < q; ++i) {
+      raw->mass.push_back(alpha.col(i).sum());
+      raw->l1.push_back(alpha.col(i).lpNorm<1>());
+    }
+  }
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index i = 0; i < q; ++i) {
+    auto col = alpha.col(i);
+    switch (options_.contraction) {
+      case Contraction::kNormalise: {
+        const double norm = col.lpNorm<1>();
+        if (norm > 0.0) col /= norm;
+        break;
+      }
+      case Contraction::kL1Projection:
+        ProjectOrNormaliseL1(col);
+        break;
+      case Contraction::kClip: {
+        col = col.cwiseMax(0.0);
+        const double mass = col.sum();
+        if (mass > 0.0) col /= mass;
+        break;
+      }
+    }
+  }
+  if (options_.contraction != Contraction::kL1Projection) return WeightMatrix(RowMatrix(alpha.transpose()));
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (Eigen::Index i = 0; i < q; ++i)
+    for (Eigen::Index j = 0; j < alpha.rows(); ++j)
+      if (alpha(j, i) != 0.0) triplets.emplace_back(static_cast<int>(i), static_cast<int>(j), alpha(j, i));
+  SparseRowMatrix sparse(q, alpha.rows());
+  sparse.setFromTriplets(triplets.begin(), triplets.end());
+  return WeightMatrix(std::move(sparse));
+}
+
+bool MakeCmeOptions(const Mdp& mdp, const Params& p, CmeOptions* o, std::string* error) {
+  for (const char* key : {"state_action_scaling", "state_scaling"}) {
+    if (!p.Has(key)) {
+      *error = std::string("missing key kernel.") + key;
+      return false;
+    }
+  }
+  Eigen::VectorXd relearn = Eigen::Map<const Eigen::VectorXi>(o->relearn_at.data(),
+                                                               o->relearn_at.size()).cast<double>();
+  if (!p.Get("state_action_scaling", &o->state_action_scaling, error) ||
+      !p.Get("state_scaling", &o->state_scaling, error) ||
+      !p.Get("state_bandwidth", &o->state_bandwidth, error) ||
+      !p.Get("bandwidth", &o->bandwidth, error) || !p.Get("regulariser", &o->regulariser, error) ||
+      !p.Get("cv_folds", &o->cv_folds, error) ||
+      !p.Get("cv_bandwidth_min", &o->cv_bandwidth_min, error) ||
+      !p.Get("cv_bandwidth_max", &o->cv_bandwidth_max, error) ||
+      !p.Get("cv_bandwidth_count", &o->cv_bandwidth_count, error) ||
+      !p.Get("cv_lambda_min", &o->cv_lambda_min, error) ||
+      !p.Get("cv_lambda_max", &o->cv_lambda_max, error) ||
+      !p.Get("cv_lambda_count", &o->cv_lambda_count, error) ||
+      !p.Get("relearn_at", &relearn, error))
+    return false;
+  o->relearn_at.assign(relearn.data(), relearn.data() + relearn.size());
+  if (p.Has("bandwidth") && !(o->bandwidth > 0.0)) {
+    *error = "bandwidth must be > 0, got " + FormatNumber(o->bandwidth);
+    return false;
+  }
+  if (p.Has("regulariser") && !(o->regulariser > 0.0)) {
+    *error = "regulariser must be > 0, got " + FormatNumber(o->regulariser);
+    return false;
+  }
+  return o->IsValid(mdp.StateDim(), static_cast<int>(mdp.ActionValue(0).size()), error);
+}
+
+}  // namespace cmerl

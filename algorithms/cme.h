@@ -1,0 +1,96 @@
+#pragma once
+// The conditional mean embedding as a transition model (Grünewälder et al. 2012; thesis §2.6.1,
+// §3.1.2, eq. 2.49–2.58) and its chapter-3 variants.
+//
+//   α(s, a) = (K + κI)⁻¹ k(s, a),   κ = nλ,
+// K the Gram matrix of the n training state-actions under the scaled Gaussian (M_SA, σ_SA),
+// k(s, a) the kernel column of the query; the support is the successors S'. A contraction step
+// then enforces ‖α‖₁ ≤ 1 (Lemma 3):
+//   normalise      α / ‖α‖₁ (eq. 2.58; the plain CME and CME-Schur),
+//   l1_projection  Euclidean projection onto the unit L1 ball when outside, normalisation when
+//                  inside (§3.1.2; CME-Schur-L1ProjSparse): sparse, stored CSR,
+//   clip           max(α, 0) / Σ max(α, 0): keeps the mass at 1 so the pseudo-MDP's effective
+//                  discount stays γ. Not in the thesis: an addition (SPEC §3), named as such.
+//
+// Cross-validation (§3.1.3): 5 folds × 10 σ_SA × 20 λ, scored by the held-out RKHS loss
+//   ‖φ(s'ᵢ) − Σⱼ αⱼ φ(s'ⱼ)‖² = 1 − 2αᵀ L_{S's'ᵢ} + αᵀ L_{S'S'} α  (state kernel L: M_S, σ_S)
+// of the raw α. One symmetric eigendecomposition K_tr = U Λ Uᵀ per (fold, σ) serves all λ:
+// with B = UᵀK_{tr,te}, C = UᵀL_{tr,te}, M = UᵀL_tr U and dₚ = 1/(Λₚ + n_tr λ),
+//   Σᵢ loss = n_te − 2 Σₚ dₚ (B∘C 1)ₚ + dᵀ (M ∘ BBᵀ) d,   O(n_tr²) per λ.
+//
+// CME-Schur (§3.1.2) relearns with CV only at the iterations in `relearn_at` (the thesis: 1, 2,
+// 5) and otherwise extends the previous system by the new rows, keeping σ_SA and κ from the last
+// relearn (the block formula needs the same ridge on the old and new blocks, so κ stays fixed
+// between relearns rather than following n). The extension is the thesis's Schur-grown inverse
+// (backend `schur`) or an appended Cholesky factor (`eigen`, `lapack`).
+#include <memory>
+
+#include "algorithms/transition_model.h"
+#include "backends/kernel_system.h"
+#include "backends/params.h"
+#include "data/mdps/mdp.h"
+
+namespace cmerl {
+
+enum class Contraction { kNormalise, kL1Projection, kClip };
+
+struct CmeOptions {
+  Eigen::VectorXd state_action_scaling;  // diag(M_SA)
+  Eigen::VectorXd state_scaling;         // diag(M_S), for the CV loss
+  double state_bandwidth = 0.5;          // σ_S
+  double bandwidth = 0.0;    // σ_SA; > 0 together with regulariser > 0 fixes both (no CV)
+  double regulariser = 0.0;  // λ
+  int cv_folds = 5;
+  double cv_bandwidth_min = 0.01, cv_bandwidth_max = 25.0;
+  int cv_bandwidth_count = 10;
+  double cv_lambda_min = 1e-7, cv_lambda_max = 1000.0;
+  int cv_lambda_count = 20;
+  Contraction contraction = Contraction::kNormalise;
+  bool incremental = false;            // CME-Schur
+  std::vector<int> relearn_at = {1, 2, 5};
+  KernelSystemType system = KernelSystemType::kLapack;
+  bool IsValid(int state_dim, int action_dim, std::string* error) const;
+};
+
+// The held-out losses of a CV grid: losses(g, l) for bandwidth g and λ index l, averaged over
+// all points. Exposed for tests against a naive per-(fold, σ, λ) solve.
+struct CmeCvGrid {
+  Eigen::VectorXd bandwidths, lambdas;
+  Eigen::MatrixXd losses;
+};
+
+class CmeModel final : public TransitionModel {
+ public:
+  CmeModel(const Mdp& mdp, std::string name, const CmeOptions& options);
+  std::string Name() const override { return name_; }
+  bool Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::string* error) override;
+  const RowMatrix& Support() const override { return support_; }
+  using TransitionModel::Weights;
+  WeightMatrix Weights(const RowMatrix& states, int a, RowNorms* raw) const override;
+  std::string Backend() const override { return ToString(options_.system); }
+
+  double bandwidth() const { return bandwidth_; }
+  double ridge() const { return ridge_; }
+  // Raw α (before contraction) of each row of `states` for action a, as columns (n × q).
+  Eigen::MatrixXd RawWeights(const RowMatrix& states, int a) const;
+
+  bool CrossValidate(const Dataset& data, const std::vector<int>& fold_of, CmeCvGrid* grid,
+                     std::string* error) const;
+
+ private:
+  RowMatrix QueryPoints(const RowMatrix& states, int a) const;
+
+  const Mdp& mdp_;
+  std::string name_;
+  CmeOptions options_;
+  std::unique_ptr<KernelSystem> system_;
+  double bandwidth_ = 0.0, lambda_ = 0.0, ridge_ = 0.0;
+  int fits_ = 0;
+  RowMatrix train_;    // n × (d + action dims)
+  RowMatrix support_;  // n × d
+};
+
+// Options for the registry's CME variants from config parameters.
+bool MakeCmeOptions(const Mdp& mdp, const Params& params, CmeOptions* out, std::string* error);
+
+}  // namespace cmerl

@@ -1,0 +1,24 @@
+#pragma once
+// Euclidean projection onto the L1 ball {x : ‖x‖₁ ≤ z} (thesis §3.1.2, App. B.4.5):
+//   minimise ½‖x − y‖²  subject to ‖x‖₁ ≤ z.
+// Outside the ball the solution is sign(y)·max(|y| − τ, 0) with τ the simplex threshold of |y|;
+// zeros appear wherever |y| ≤ τ, which is what makes projected weights sparse.
+// The threshold is found by Condat's algorithm (Condat 2016, "Fast projection onto the simplex
+// and the l1 ball", Math. Program. 158), O(n) in practice and deterministic; the sort-based
+// method of Duchi et al. (2008, Fig. 1) is the tests' reference.
+#include <Eigen/Dense>
+
+namespace cmerl {
+
+// τ ≥ 0 such that Σ max(|yᵢ| − τ, 0) = z, for ‖y‖₁ > z > 0 (returns 0 when ‖y‖₁ ≤ z).
+double L1BallThreshold(const Eigen::Ref<const Eigen::VectorXd>& y, double z);
+
+// x = argmin_{‖x‖₁ ≤ z} ‖x − y‖ in place.
+void ProjectOntoL1Ball(double z, Eigen::Ref<Eigen::VectorXd> y);
+
+// The thesis's contraction step for CME weights (§3.1.2): project onto the unit L1 ball when
+// outside it, and normalise to ‖α‖₁ = 1 when inside ("the vector is normalised if it already
+// exists in the interior"). An all-zero vector stays zero.
+void ProjectOrNormaliseL1(Eigen::Ref<Eigen::VectorXd> alpha);
+
+}  // namespace cmerl

@@ -1,0 +1,104 @@
+#include "backends/l1_projection.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+
+#include "backends/random.h"
+
+namespace cmerl {
+namespace {
+
+// Duchi et al. (2008), Fig. 1: sort |y| descending, ρ = max{j : μⱼ − (Σ_{r≤j} μᵣ − z)/j > 0},
+// θ = (Σ_{r≤ρ} μᵣ − z)/ρ, x = sign(y) max(|y| − θ, 0).
+Eigen::VectorXd SortReference(const Eigen::VectorXd& y, double z) {
+  if (y.lpNorm<1>() <= z) return y;
+  std::vector<double> mu(y.size());
+  for (Eigen::Index i = 0; i < y.size(); ++i) mu[i] = std::abs(y[i]);
+  std::sort(mu.begin(), mu.end(), std::greater<>());
+  double cumulative = 0.0, theta = 0.0;
+  for (size_t j = 0; j < mu.size(); ++j) {
+    cumulative += mu[j];
+    const double t = (cumulative - z) / (j + 1);
+    if (mu[j] - t > 0) theta = t;
+  }
+  Eigen::VectorXd x(y.size());
+  for (Eigen::Index i = 0; i < y.size(); ++i)
+    x[i] = std::copysign(std::max(std::abs(y[i]) - theta, 0.0), y[i]);
+  return x;
+}
+
+void ExpectMatchesReference(const Eigen::VectorXd& y, double z) {
+  Eigen::VectorXd x = y;
+  ProjectOntoL1Ball(z, x);
+  const Eigen::VectorXd ref = SortReference(y, z);
+  EXPECT_LT((x - ref).lpNorm<Eigen::Infinity>(), 1e-12 * std::max(1.0, y.lpNorm<Eigen::Infinity>()));
+  EXPECT_LE(x.lpNorm<1>(), z * (1 + 1e-12));
+  if (y.lpNorm<1>() > z) EXPECT_NEAR(x.lpNorm<1>(), z, 1e-10 * z);
+}
+
+TEST(L1Projection, MatchesTheSortReferenceOnRandomVectors) {
+  Rng rng(42);
+  for (int trial = 0; trial < 500; ++trial) {
+    const int n = UniformInt(rng, 1, 300);
+    Eigen::VectorXd y(n);
+    const double scale = std::exp(Uniform(rng, -3, 3));
+    for (int i = 0; i < n; ++i) y[i] = scale * StandardNormal(rng);
+    ExpectMatchesReference(y, Uniform(rng, 0.05, 3.0));
+  }
+}
+
+TEST(L1Projection, TiesZerosAndSingleEntries) {
+  ExpectMatchesReference(Eigen::VectorXd::Constant(7, 0.5), 1.0);             // all tied
+  ExpectMatchesReference((Eigen::VectorXd(6) << 1, -1, 1, -1, 0, 0).finished(), 1.0);
+  ExpectMatchesReference((Eigen::VectorXd(5) << 0, 0, 3, 0, 0).finished(), 1.0);  // one spike
+  ExpectMatchesReference((Eigen::VectorXd(1) << -4.0).finished(), 1.0);
+  ExpectMatchesReference((Eigen::VectorXd(4) << 2, 2, 2, 1e-17).finished(), 1.0);
+  Eigen::VectorXd one_hot = Eigen::VectorXd::Zero(5);
+  one_hot[2] = -3;
+  ProjectOntoL1Ball(1.0, one_hot);
+  EXPECT_EQ(one_hot, (Eigen::VectorXd(5) << 0, 0, -1, 0, 0).finished());
+}
+
+TEST(L1Projection, VectorsInsideTheBallAreUnchanged) {
+  Eigen::VectorXd y(3);
+  y << 0.2, -0.3, 0.1;
+  Eigen::VectorXd x = y;
+  ProjectOntoL1Ball(1.0, x);
+  EXPECT_EQ(x, y);
+  Eigen::VectorXd zero = Eigen::VectorXd::Zero(4);
+  ProjectOntoL1Ball(1.0, zero);
+  EXPECT_EQ(zero, Eigen::VectorXd::Zero(4));
+}
+
+TEST(L1Projection, ProjectionIsOptimal) {
+  // KKT: every kept entry moves by exactly τ toward zero, every zeroed one had |y| ≤ τ.
+  Rng rng(7);
+  Eigen::VectorXd y(50);
+  for (int i = 0; i < 50; ++i) y[i] = StandardNormal(rng);
+  const double tau = L1BallThreshold(y, 1.0);
+  Eigen::VectorXd x = y;
+  ProjectOntoL1Ball(1.0, x);
+  for (int i = 0; i < 50; ++i) {
+    if (x[i] != 0.0) EXPECT_NEAR(std::abs(y[i]) - std::abs(x[i]), tau, 1e-12);
+    else EXPECT_LE(std::abs(y[i]), tau + 1e-12);
+  }
+}
+
+TEST(ProjectOrNormaliseL1, TheThesissContractionStep) {
+  Eigen::VectorXd inside(3);
+  inside << 0.2, -0.2, 0.1;  // ‖·‖₁ = 0.5 → normalised
+  ProjectOrNormaliseL1(inside);
+  EXPECT_NEAR(inside.lpNorm<1>(), 1.0, 1e-15);
+  EXPECT_NEAR(inside[0], 0.4, 1e-15);
+  Eigen::VectorXd outside(3);
+  outside << 2.0, 1.5, -0.1;  // (2 − τ) + (1.5 − τ) = 1 ⇒ τ = 1.25 > 0.1
+  ProjectOrNormaliseL1(outside);
+  EXPECT_NEAR(outside[0], 0.75, 1e-15);
+  EXPECT_NEAR(outside[1], 0.25, 1e-15);
+  EXPECT_EQ(outside[2], 0.0);
+}
+
+}  // namespace
+}  // namespace cmerl
