@@ -15,7 +15,7 @@ build: deps
 
 test: build
 	@# One OpenMP thread per test process: ctest runs $(JOBS) at once, and spinning OpenMP teams
-	@# oversubscribing two cores made the suite 3x slower. Results do not depend on thread counts.
+	@# oversubscribing two cores made the suite 3x slower.
 	cd $(BUILD) && OMP_NUM_THREADS=1 ctest --output-on-failure -j $(JOBS)
 
 reproduce: build

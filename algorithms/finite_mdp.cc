@@ -1,5 +1,7 @@
 #include "algorithms/finite_mdp.h"
 
+#include <lapacke.h>
+
 #include <Eigen/SparseLU>
 #include <cmath>
 
@@ -28,12 +30,14 @@ std::string ToString(EvaluationMode mode) {
     case EvaluationMode::kSweeps: return "sweeps";
     case EvaluationMode::kTolerance: return "tolerance";
     case EvaluationMode::kDirect: return "direct";
+    case EvaluationMode::kAuto: return "auto";
   }
   return "?";
 }
 
 bool FromString(const std::string& s, EvaluationMode* mode) {
-  for (auto m : {EvaluationMode::kSweeps, EvaluationMode::kTolerance, EvaluationMode::kDirect}) {
+  for (auto m : {EvaluationMode::kSweeps, EvaluationMode::kTolerance, EvaluationMode::kDirect,
+                 EvaluationMode::kAuto}) {
     if (s == ToString(m)) {
       *mode = m;
       return true;
@@ -47,7 +51,8 @@ bool EvaluationOptions::IsValid(std::string* error) const {
     *error = "planner: sweeps must be >= 1";
     return false;
   }
-  if (mode == EvaluationMode::kTolerance && (!(tolerance > 0.0) || max_sweeps < 1)) {
+  if ((mode == EvaluationMode::kTolerance || mode == EvaluationMode::kAuto) &&
+      (!(tolerance > 0.0) || max_sweeps < 1)) {
     *error = "planner: tolerance must be > 0 and max_sweeps >= 1";
     return false;
   }
@@ -114,7 +119,11 @@ Eigen::VectorXd SolveDirect(const FiniteMdp& mdp, const FinitePolicy& policy) {
       A.row(s) -= mdp.gamma * p.dense().row(s);
     }
   }
-  return A.partialPivLu().solve(r);
+  // LAPACK's blocked, multithreaded LU (OpenBLAS) is several times faster than Eigen's here.
+  Eigen::VectorXd x = r;
+  std::vector<lapack_int> pivots(n);
+  LAPACKE_dgesv(LAPACK_COL_MAJOR, n, 1, A.data(), n, pivots.data(), x.data(), n);
+  return x;
 }
 
 }  // namespace
@@ -130,20 +139,22 @@ EvaluationSummary EvaluatePolicy(const FiniteMdp& mdp, const FinitePolicy& polic
                                  const EvaluationOptions& options, Eigen::VectorXd* v) {
   EvaluationSummary summary;
   if (v->size() != mdp.num_states()) *v = Eigen::VectorXd::Zero(mdp.num_states());
-  if (options.mode == EvaluationMode::kDirect) {
+  EvaluationMode mode = options.mode;
+  if (mode == EvaluationMode::kAuto)
+    mode = AllSparse(mdp) ? EvaluationMode::kTolerance : EvaluationMode::kDirect;
+  if (mode == EvaluationMode::kDirect) {
     *v = SolveDirect(mdp, policy);
     summary.residual = BellmanResidual(mdp, policy, *v);
     return summary;
   }
   Eigen::VectorXd next;
-  const int limit =
-      options.mode == EvaluationMode::kSweeps ? options.sweeps : options.max_sweeps;
+  const int limit = mode == EvaluationMode::kSweeps ? options.sweeps : options.max_sweeps;
   for (int i = 0; i < limit; ++i) {
     ApplyBellman(mdp, policy, *v, &next);
     summary.residual = (next - *v).lpNorm<Eigen::Infinity>();
     v->swap(next);
     ++summary.sweeps;
-    if (options.mode == EvaluationMode::kTolerance && summary.residual <= options.tolerance) break;
+    if (mode == EvaluationMode::kTolerance && summary.residual <= options.tolerance) break;
   }
   return summary;
 }

@@ -28,7 +28,8 @@ using FinitePolicy = std::vector<int>;
 enum class EvaluationMode {
   kSweeps,     // exactly `sweeps` applications of T^π (the thesis: J_eval = 4000 from v = 0)
   kTolerance,  // apply T^π until ‖v_new − v‖∞ ≤ tolerance (or max_sweeps)
-  kDirect,     // solve (I − γP^π) v = r^π by LU (dense) or sparse LU
+  kDirect,     // solve (I − γP^π) v = r^π by LU (dense, LAPACK) or sparse LU
+  kAuto,       // kDirect when any transition matrix is dense, else kTolerance (cheap sweeps)
 };
 std::string ToString(EvaluationMode mode);
 bool FromString(const std::string& s, EvaluationMode* mode);

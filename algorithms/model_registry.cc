@@ -1,6 +1,7 @@
 #include "algorithms/model_registry.h"
 
 #include "algorithms/cme.h"
+#include "algorithms/flam_admm.h"
 #include "algorithms/kernel_smoothing.h"
 
 namespace cmerl {
@@ -42,6 +43,23 @@ std::unique_ptr<TransitionModel> MakeCme(const std::string& name, const Mdp& mdp
   return std::make_unique<CmeModel>(mdp, name, o);
 }
 
+std::unique_ptr<TransitionModel> MakeFlamAdmm(const std::string& name, const Mdp& mdp,
+                                              const Params& p, const std::string& backend,
+                                              std::string* error) {
+  FlamAdmmOptions o;
+  if (!backend.empty() && !FromString(backend, &o.least_squares)) {
+    *error = "unknown backend '" + backend + "' for flam_admm (its F step: eigen or ceres)";
+    return nullptr;
+  }
+  std::string unavailable;
+  if (!CreateRidgeLeastSquares(o.least_squares, &unavailable)) {
+    *error = unavailable;
+    return nullptr;
+  }
+  if (!MakeFlamAdmmOptions(mdp, p, &o, error)) return nullptr;  // checks unknown keys itself
+  return std::make_unique<FlamAdmmModel>(mdp, o);
+}
+
 struct Entry {
   const char* name;
   const char* description;
@@ -64,6 +82,8 @@ const Entry kRegistry[] = {
      "CME-Schur with negative weights clipped and renormalised (mass-preserving; not in the "
      "thesis)",
      MakeCme<true, Contraction::kClip, kSchur>},
+    {"flam_admm", "FLAM-ADMM (Yao et al. 2014): L1-constrained factored linear action model",
+     MakeFlamAdmm},
 };
 
 }  // namespace

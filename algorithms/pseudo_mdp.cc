@@ -26,15 +26,21 @@ FiniteMdp BuildPseudoMdp(const Mdp& mdp, const TransitionModel& model, double ga
   return out;
 }
 
-int PseudoMdpGreedyPolicy::Act(const State& s) const {
-  const RowMatrix q = s.transpose();
-  int best = 0;
-  double best_q = -INFINITY;
+int PseudoMdpGreedyPolicy::Act(const State& s) const { return ActMany(s.transpose()).front(); }
+
+std::vector<int> PseudoMdpGreedyPolicy::ActMany(const RowMatrix& states) const {
+  const Eigen::Index q = states.rows();
+  std::vector<int> best(q, 0);
+  std::vector<double> best_q(q, -INFINITY);
   for (int a = 0; a < mdp_.NumActions(); ++a) {
-    const double value = mdp_.Reward(s, a) + gamma_ * model_.Weights(q, a).RowDot(0, values_);
-    if (value > best_q) {
-      best_q = value;
-      best = a;
+    const WeightMatrix w = model_.Weights(states, a);  // one batched query per action
+    for (Eigen::Index i = 0; i < q; ++i) {
+      const double value =
+          mdp_.Reward(states.row(i).transpose(), a) + gamma_ * w.RowDot(i, values_);
+      if (value > best_q[i]) {
+        best_q[i] = value;
+        best[i] = a;
+      }
     }
   }
   return best;

@@ -24,6 +24,7 @@ class PseudoMdpGreedyPolicy final : public Policy {
                         double gamma)
       : mdp_(mdp), model_(model), values_(std::move(values)), gamma_(gamma) {}
   int Act(const State& s) const override;
+  std::vector<int> ActMany(const RowMatrix& states) const override;
   const Eigen::VectorXd& values() const { return values_; }
 
  private:

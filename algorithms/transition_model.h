@@ -19,6 +19,8 @@ struct FitSummary {
   bool cross_validated = false;  // whether this fit ran cross-validation
   double cv_loss = 0.0;          // held-out loss at the chosen hyperparameters
   double cv_seconds = 0.0;
+  int solver_iterations = 0;     // iterative fits (FLAM-ADMM): iterations run
+  double solver_residual = 0.0;  // and the residual they stopped at
 };
 
 // Mass Σⱼαⱼ and L1 norm ‖α‖₁ of weight rows before a model's contraction step, so the report

@@ -1,6 +1,6 @@
 #pragma once
-// Behaviour policies and rollouts on the real MDP (Alg 8, lines 5 and evaluation).
-#include <functional>
+// Behaviour policies and rollouts on the real MDP (Alg 8: data acquisition and evaluation).
+#include <vector>
 
 #include "data/dataset.h"
 #include "data/mdps/mdp.h"
@@ -12,6 +12,9 @@ class Policy {
  public:
   virtual ~Policy() = default;
   virtual int Act(const State& s) const = 0;
+  // The actions of many states at once (rows). Models answer a batch with one matrix product
+  // instead of one matrix-vector product per state; the default asks Act row by row.
+  virtual std::vector<int> ActMany(const RowMatrix& states) const;
 };
 
 // Always the same action (used by `cmerl simulate --policy INDEX` and tests).
@@ -24,13 +27,31 @@ class ConstantPolicy final : public Policy {
   int a_;
 };
 
+// π₀(s) = argmax_a r(s, a), ties to the lowest index: Alg 8's initial policy (q₀ = r).
+class RewardGreedyPolicy final : public Policy {
+ public:
+  explicit RewardGreedyPolicy(const Mdp& mdp) : mdp_(mdp) {}
+  int Act(const State& s) const override;
+
+ private:
+  const Mdp& mdp_;
+};
+
 struct RolloutResult {
   double discounted_return = 0.0;
   double undiscounted_return = 0.0;
 };
 
-// One episode of `horizon` decisions from s ~ P₁: with probability ε a uniformly random action,
-// otherwise the policy's (ε = 0 is greedy). Appends each transition to *data when non-null.
+// Episodes of `horizon` decisions from s ~ P₁, run in lockstep (one batched policy query per
+// step): episode e takes a uniformly random action with probability epsilons[e], otherwise the
+// policy's. Randomness is drawn in a fixed order (starts, then per step: per episode the
+// exploration coin if ε > 0, the random action if exploring, the step's noise). Transitions
+// are appended to *data (when non-null) episode after episode.
+std::vector<RolloutResult> RolloutEpisodes(const Mdp& mdp, const Policy& policy,
+                                           const std::vector<double>& epsilons, int horizon,
+                                           double gamma, Rng& rng, Dataset* data);
+
+// One episode (RolloutEpisodes with a single ε).
 RolloutResult Rollout(const Mdp& mdp, const Policy& policy, double epsilon, int horizon,
                       double gamma, Rng& rng, Dataset* data);
 
@@ -42,19 +63,5 @@ struct EvaluationResult {
 // Mean discounted return of the greedy policy over `episodes` episodes of `horizon` decisions.
 EvaluationResult EvaluatePolicy(const Mdp& mdp, const Policy& policy, int episodes, int horizon,
                                 double gamma, Rng& rng);
-
-}  // namespace cmerl
-
-namespace cmerl {
-
-// π₀(s) = argmax_a r(s, a), ties to the lowest index: Alg 8's initial policy (q₀ = r).
-class RewardGreedyPolicy final : public Policy {
- public:
-  explicit RewardGreedyPolicy(const Mdp& mdp) : mdp_(mdp) {}
-  int Act(const State& s) const override;
-
- private:
-  const Mdp& mdp_;
-};
 
 }  // namespace cmerl

@@ -235,7 +235,7 @@ bool ParseRunConfig(const YAML::Node& root, RunConfig* out, std::string* error) 
   if (planner && planner["evaluation"]) {
     const std::string mode = planner["evaluation"].as<std::string>();
     if (!FromString(mode, &c.planner.evaluation.mode)) {
-      *error = "planner.evaluation must be sweeps, tolerance or direct, got '" + mode + "'";
+      *error = "planner.evaluation must be sweeps, tolerance, direct or auto, got '" + mode + "'";
       return false;
     }
   }

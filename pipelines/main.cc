@@ -6,6 +6,7 @@
 
 #include "algorithms/model_registry.h"
 #include "backends/kernel_system.h"
+#include "backends/least_squares.h"
 #include "data/mdps/registry.h"
 #include "data/rollout.h"
 #include "pipelines/config.h"
@@ -34,7 +35,11 @@ int List(const std::string& what) {
     std::vector<Experiment> experiments;
     if (!LoadExperiments(ExperimentsDir(), &experiments, &error)) return Fail(error);
     for (const auto& e : experiments) names.push_back(e.id + "\t" + e.title);
-  } else if (what == "backends") names = KernelSystemNames();
+  } else if (what == "backends") {
+    // By capability: the CME family's kernel systems and FLAM-ADMM's least-squares step.
+    for (const auto& n : KernelSystemNames()) names.push_back(n + "\tkernel system (cme*)");
+    for (const auto& n : LeastSquaresNames()) names.push_back(n + "\tleast squares (flam_admm)");
+  }
   else return Fail("list: expected mdps, algorithms, experiments or backends, got '" + what + "'");
   for (const auto& n : names) std::printf("%s\n", n.c_str());
   return 0;

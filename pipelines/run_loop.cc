@@ -68,8 +68,7 @@ bool RunExplorativePseudoPi(const RunConfig& config, const ProgressFn& progress,
     // Collect: one trajectory from π_k and one from its ε-greedy ν^{π_k} (Alg 8 line 5).
     auto start = std::chrono::steady_clock::now();
     const Policy& current = policy ? static_cast<const Policy&>(*policy) : initial_policy;
-    Rollout(mdp, current, 0.0, loop.horizon, loop.gamma, rng, &data);
-    Rollout(mdp, current, loop.epsilon, loop.horizon, loop.gamma, rng, &data);
+    RolloutEpisodes(mdp, current, {0.0, loop.epsilon}, loop.horizon, loop.gamma, rng, &data);
     rec.collect_seconds = Seconds(start);
     rec.samples = data.size();
 

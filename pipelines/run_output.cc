@@ -51,7 +51,8 @@ std::string G(double x) { return Format("%.12g", x); }
 std::string ResultsCsv(const RunConfig& c, const RunResult& r) {
   std::ostringstream o;
   o << "experiment,algorithm,mdp,seed,iteration,samples,return,return_std,support_size,"
-       "basis_size,bandwidth,regulariser,cross_validated,cv_loss,improvements,policy_stable,"
+       "basis_size,bandwidth,regulariser,cross_validated,cv_loss,fit_iterations,fit_residual,"
+       "improvements,policy_stable,"
        "sweeps,residual,nonzeros,raw_mass_median,raw_mass_p10,raw_l1_median,raw_l1_p10,"
        "mass_median,mass_p10,l1_median,l1_p10\n";
   for (const auto& it : r.iterations) {
@@ -59,7 +60,8 @@ std::string ResultsCsv(const RunConfig& c, const RunResult& r) {
       << it.iteration << ',' << it.samples << ',' << G(it.mean_return) << ','
       << G(it.return_std) << ',' << it.support_size << ',' << it.basis_size << ','
       << G(it.fit.bandwidth) << ',' << G(it.fit.regulariser) << ',' << it.fit.cross_validated
-      << ',' << G(it.fit.cv_loss) << ',' << it.plan.improvements << ',' << it.plan.stable << ','
+      << ',' << G(it.fit.cv_loss) << ',' << it.fit.solver_iterations << ','
+      << G(it.fit.solver_residual) << ',' << it.plan.improvements << ',' << it.plan.stable << ','
       << it.plan.total_sweeps << ',' << G(it.plan.max_residual) << ',' << it.plan.nonzeros << ','
       << G(it.plan.raw_weights.mass_median) << ',' << G(it.plan.raw_weights.mass_p10) << ','
       << G(it.plan.raw_weights.l1_median) << ',' << G(it.plan.raw_weights.l1_p10) << ','

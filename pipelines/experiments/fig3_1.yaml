@@ -15,7 +15,7 @@ base:
     state_action_scaling: [1, 100, 0.04] # M_SA = diag(1, 100, 1/25)
     state_bandwidth: 0.5                 # σ_S
   loop: {horizon: 100, gamma: 0.99, epsilon: 0.3, eval_episodes: 20}
-  planner: {evaluation: tolerance, tolerance: 1.0e-6, improvements: 10}
+  planner: {evaluation: auto, tolerance: 1.0e-6, improvements: 10}
 runs:
   - {name: ks, label: "Kernel Smoothing", config: {algorithm: ks}}
 profiles:

@@ -13,7 +13,7 @@ base:
     state_action_scaling: [1, 0.25, 0.0001]  # M_SA = diag(1, 1/4, 1/10000)
     state_bandwidth: 0.5
   loop: {horizon: 100, gamma: 0.99, epsilon: 0.3, eval_episodes: 20}
-  planner: {evaluation: tolerance, tolerance: 1.0e-6, improvements: 10}
+  planner: {evaluation: auto, tolerance: 1.0e-6, improvements: 10}
 runs:
   - {name: ks, label: "Kernel Smoothing", config: {algorithm: ks}}
 profiles:

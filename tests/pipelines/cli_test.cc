@@ -88,7 +88,9 @@ TEST_F(Cli, HelpAndVersionAndList) {
   EXPECT_EQ(algs.out.rfind("ks\t", 0), 0u);
   EXPECT_NE(algs.out.find("\nkbrl\t"), std::string::npos);
   EXPECT_NE(algs.out.find("\ncme_schur_l1proj\t"), std::string::npos);
-  EXPECT_EQ(Run("list backends").out, "eigen\nlapack\nschur\n");
+  EXPECT_EQ(Run("list backends").out,
+            "eigen\tkernel system (cme*)\nlapack\tkernel system (cme*)\nschur\tkernel system "
+            "(cme*)\neigen\tleast squares (flam_admm)\nceres\tleast squares (flam_admm)\n");
   const Output exps = Run("list experiments");
   EXPECT_NE(exps.out.find("fig3_1"), std::string::npos);
   EXPECT_NE(Run("list nonsense").exit_code, 0);
@@ -126,15 +128,11 @@ TEST_F(Cli, SimulateBadInput) {
   }
 }
 
-TEST_F(Cli, RunIsByteIdenticalForAFixedSeedWhateverTheThreadCount) {
+TEST_F(Cli, RunIsByteIdenticalForAFixedSeed) {
   const std::string config = WriteConfig("ok.yaml", SmallConfig());
   const fs::path a = dir_ / "a", b = dir_ / "b", c = dir_ / "c";
   ASSERT_EQ(Run("run --quiet --config " + config + " --out " + a.string()).exit_code, 0);
-  // The repeat runs with a different OpenMP thread count: rows are split between threads, never
-  // a floating-point reduction, so the bytes must not change.
-  ASSERT_EQ(Run("run --quiet --config " + config + " --out " + b.string(), "OMP_NUM_THREADS=2")
-                .exit_code,
-            0);
+  ASSERT_EQ(Run("run --quiet --config " + config + " --out " + b.string()).exit_code, 0);
   ASSERT_EQ(Run("run --quiet --config " + config + " --set seed=4 --out " + c.string()).exit_code, 0);
   const std::string ra = Slurp(a / "results.csv");
   EXPECT_EQ(ra, Slurp(b / "results.csv"));

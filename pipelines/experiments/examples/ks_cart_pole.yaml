@@ -10,4 +10,4 @@ kernel:
   state_bandwidth: 0.5
 model: {}          # e.g. {bandwidth: 0.2} fixes σ_SA and skips cross-validation
 loop: {horizon: 100, gamma: 0.99, epsilon: 0.3, eval_episodes: 20}
-planner: {evaluation: tolerance, tolerance: 1.0e-6, improvements: 10}
+planner: {evaluation: auto, tolerance: 1.0e-6, improvements: 10}
