@@ -40,6 +40,9 @@ include_directories(${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 file(GLOB BACKEND_SOURCES CONFIGURE_DEPENDS backends/*.cc)
 add_library(backends ${BACKEND_SOURCES})
 target_link_libraries(backends PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${LAPACKE_LIBRARY} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES})
+# Eigen's large products go to the system BLAS (OpenBLAS): measured 105 against 61 GFLOP/s for a
+# 4000² GEMM on two cores.
+target_compile_definitions(backends PUBLIC EIGEN_USE_BLAS)
 if(WITH_CHOLMOD)
   list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/Ceres)
   find_library(CHOLMOD_LIBRARY cholmod REQUIRED)

@@ -176,6 +176,23 @@ Eigen::MatrixXd CmeModel::RawWeights(const RowMatrix& states, int a) const {
 
 WeightMatrix CmeModel::Weights(const RowMatrix& states, int a, RowNorms* raw) const {
   Eigen::MatrixXd alpha = RawWeights(states, a);  // n × q, one column per query
+  return Contract(alpha, raw);
+}
+
+std::vector<WeightMatrix> CmeModel::WeightsAllActions(const RowMatrix& states, int num_actions,
+                                                      RowNorms* raw) const {
+  // All actions' kernel columns side by side: one solve reads the system once.
+  const Eigen::Index q = states.rows();
+  RowMatrix queries(q * num_actions, train_.cols());
+  for (int a = 0; a < num_actions; ++a) queries.middleRows(a * q, q) = QueryPoints(states, a);
+  Eigen::MatrixXd alpha;
+  system_->Solve(Gram({options_.state_action_scaling, bandwidth_}, train_, queries), &alpha);
+  std::vector<WeightMatrix> out;
+  for (int a = 0; a < num_actions; ++a) out.push_back(Contract(alpha.middleCols(a * q, q), raw));
+  return out;
+}
+
+WeightMatrix CmeModel::Contract(Eigen::Ref<Eigen::MatrixXd> alpha, RowNorms* raw) const {
   const Eigen::Index q = alpha.cols();
   if (raw) {
     for (Eigen::Index i = 0; i < q; ++i) {

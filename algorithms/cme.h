@@ -67,6 +67,8 @@ class CmeModel final : public TransitionModel {
   const RowMatrix& Support() const override { return support_; }
   using TransitionModel::Weights;
   WeightMatrix Weights(const RowMatrix& states, int a, RowNorms* raw) const override;
+  std::vector<WeightMatrix> WeightsAllActions(const RowMatrix& states, int num_actions,
+                                              RowNorms* raw) const override;
   std::string Backend() const override { return ToString(options_.system); }
 
   double bandwidth() const { return bandwidth_; }
@@ -79,6 +81,8 @@ class CmeModel final : public TransitionModel {
 
  private:
   RowMatrix QueryPoints(const RowMatrix& states, int a) const;
+  // Contracts raw α (one column per query) and stores it dense or CSR.
+  WeightMatrix Contract(Eigen::Ref<Eigen::MatrixXd> alpha, RowNorms* raw) const;
 
   const Mdp& mdp_;
   std::string name_;

@@ -65,7 +65,7 @@ void KernelSmoothingModel::NormaliseRows(double sigma, RowMatrix* D) {
     }
     double total = 0.0;
     for (Eigen::Index j = 0; j < cols; ++j) {
-      const double w = std::exp(-((*D)(i, j) - dmin) * c);  // exp(-inf) = 0 for masked pairs
+      const double w = KernelExp(-((*D)(i, j) - dmin) * c);  // exp(-inf) = 0 for masked pairs
       (*D)(i, j) = w;
       total += w;
     }

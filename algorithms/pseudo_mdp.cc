@@ -21,8 +21,7 @@ FiniteMdp BuildPseudoMdp(const Mdp& mdp, const TransitionModel& model, double ga
     const State s = support.row(j).transpose();
     for (int a = 0; a < mdp.NumActions(); ++a) out.rewards(j, a) = mdp.Reward(s, a);
   }
-  for (int a = 0; a < mdp.NumActions(); ++a)
-    out.transitions.push_back(model.Weights(support, a, raw));
+  out.transitions = model.WeightsAllActions(support, mdp.NumActions(), raw);
   return out;
 }
 
@@ -32,8 +31,10 @@ std::vector<int> PseudoMdpGreedyPolicy::ActMany(const RowMatrix& states) const {
   const Eigen::Index q = states.rows();
   std::vector<int> best(q, 0);
   std::vector<double> best_q(q, -INFINITY);
+  const std::vector<WeightMatrix> weights =
+      model_.WeightsAllActions(states, mdp_.NumActions(), nullptr);
   for (int a = 0; a < mdp_.NumActions(); ++a) {
-    const WeightMatrix w = model_.Weights(states, a);  // one batched query per action
+    const WeightMatrix& w = weights[a];
     for (Eigen::Index i = 0; i < q; ++i) {
       const double value =
           mdp_.Reward(states.row(i).transpose(), a) + gamma_ * w.RowDot(i, values_);

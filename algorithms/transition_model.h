@@ -41,6 +41,14 @@ class TransitionModel {
   // non-null, appends each row's norms before contraction (models without one append nothing).
   virtual WeightMatrix Weights(const RowMatrix& states, int a, RowNorms* raw) const = 0;
   WeightMatrix Weights(const RowMatrix& states, int a) const { return Weights(states, a, nullptr); }
+  // α(q_i, a) for every action at once (index a of the result). Models whose weights come from
+  // one linear system answer all actions with one pass over it; the default asks per action.
+  virtual std::vector<WeightMatrix> WeightsAllActions(const RowMatrix& states, int num_actions,
+                                                      RowNorms* raw) const {
+    std::vector<WeightMatrix> out;
+    for (int a = 0; a < num_actions; ++a) out.push_back(Weights(states, a, raw));
+    return out;
+  }
   // The numerical backend in use, for manifests ("none" when the model solves no system).
   virtual std::string Backend() const { return "none"; }
 };

@@ -23,7 +23,7 @@ bool GaussianKernel::IsValid(std::string* error) const {
 double GaussianKernel::operator()(const Eigen::Ref<const Eigen::VectorXd>& x,
                                   const Eigen::Ref<const Eigen::VectorXd>& y) const {
   const double d = ((x - y).array().square() * scaling.array()).sum();
-  return std::exp(-d / (2.0 * bandwidth * bandwidth));
+  return KernelExp(-d / (2.0 * bandwidth * bandwidth));
 }
 
 void ScaledSquaredDistances(const RowMatrix& X, const RowMatrix& Y,
@@ -41,11 +41,20 @@ void ScaledSquaredDistances(const RowMatrix& X, const RowMatrix& Y,
   *D = D->cwiseMax(0.0);
 }
 
+double KernelExp(double exponent) {
+  // Below e^-708 the result is subnormal, and products with subnormals run ~10x slower on
+  // x86 (measured: a 4000² × 3800 GEMM with a Gaussian kernel took 10.8 s instead of ~1 s).
+  return exponent < -708.0 ? 0.0 : std::exp(exponent);
+}
+
 void GramMatrix(const GaussianKernel& kernel, const RowMatrix& X, const RowMatrix& Y,
                 RowMatrix* G) {
   ScaledSquaredDistances(X, Y, kernel.scaling, G);
   const double c = -1.0 / (2.0 * kernel.bandwidth * kernel.bandwidth);
-  *G = (*G * c).array().exp().matrix();
+  double* g = G->data();
+  const Eigen::Index size = G->size();
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index i = 0; i < size; ++i) g[i] = KernelExp(c * g[i]);
 }
 
 Eigen::VectorXd LogSpaced(double lo, double hi, int count) {

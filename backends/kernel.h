@@ -28,6 +28,10 @@ void ScaledSquaredDistances(const RowMatrix& X, const RowMatrix& Y,
 void GramMatrix(const GaussianKernel& kernel, const RowMatrix& X, const RowMatrix& Y,
                 RowMatrix* G);
 
+// exp(x), flushed to 0 where it would be subnormal (x < −708): kernel values that small carry
+// no information, and subnormal operands slow dense products down by an order of magnitude.
+double KernelExp(double exponent);
+
 // Log-spaced grid of `count` values from lo to hi inclusive (2^linspace(log2 lo, log2 hi)).
 Eigen::VectorXd LogSpaced(double lo, double hi, int count);
 

@@ -18,6 +18,11 @@ base:
   planner: {evaluation: auto, tolerance: 1.0e-6, improvements: 10}
 runs:
   - {name: ks, label: "Kernel Smoothing", config: {algorithm: ks}}
+  - {name: cme, label: "CME", config: {algorithm: cme}}
+  - {name: flam_admm, label: "FLAM-ADMM", config: {algorithm: flam_admm}}
+  - {name: cme_schur, label: "*CME-Schur", config: {algorithm: cme_schur}}
+  - {name: cme_schur_l1proj, label: "*CME-Schur-L1ProjSparse", config: {algorithm: cme_schur_l1proj}}
+  - {name: cme_schur_clip, label: "CME-Schur-Clip (mass-preserving; not in the thesis)", config: {algorithm: cme_schur_clip}}
 profiles:
   quick: {seeds: 3, iterations: 10}   # 2000 samples
   full: {seeds: 20, iterations: 35}   # the thesis's scale
