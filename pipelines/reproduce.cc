@@ -58,6 +58,9 @@ bool ParseExperiment(const fs::path& path, Experiment* e, std::string* error) {
       run.name = r["name"].as<std::string>();
       run.label = r["label"].as<std::string>(run.name);
       run.config = r["config"];
+      for (const auto& p : r["profiles"])
+        run.profiles[p.first.as<std::string>()] = {p.second["seeds"].as<int>(),
+                                                   p.second["iterations"].as<int>()};
       e->runs.push_back(run);
     }
     for (const auto& p : root["profiles"])
@@ -191,11 +194,13 @@ bool Reproduce(const ReproduceOptions& options, std::string* error) {
     }
     selected.push_back(&e);
     for (const auto& run : e.runs) {
-      for (int seed = 1; seed <= p->second.seeds; ++seed) {
+      const auto own = run.profiles.find(options.profile);
+      const Profile& profile = own != run.profiles.end() ? own->second : p->second;
+      for (int seed = 1; seed <= profile.seeds; ++seed) {
         Job job;
         job.label = e.id + " " + run.name + " seed " + std::to_string(seed);
         job.dir = (root / e.id / run.name / ("seed_" + std::to_string(seed))).string();
-        if (!ParseRunConfig(RunConfigNode(e, run, seed, p->second.iterations), &job.config,
+        if (!ParseRunConfig(RunConfigNode(e, run, seed, profile.iterations), &job.config,
                             error) ||
             !ValidateRunConfig(job.config, error)) {
           *error = e.id + "/" + run.name + ": " + *error;

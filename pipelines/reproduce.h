@@ -12,15 +12,17 @@
 
 namespace cmerl {
 
+struct Profile {
+  int seeds = 1;
+  int iterations = 1;
+};
+
 struct ExperimentRun {
   std::string name;       // directory name and key, e.g. "ks"
   std::string label;      // legend text, e.g. "Kernel Smoothing"
   YAML::Node config;      // merged over the experiment's base: at least `algorithm`
-};
-
-struct Profile {
-  int seeds = 1;
-  int iterations = 1;
+  // Per-profile exceptions for this run (e.g. fewer seeds for a method whose cost is cubic).
+  std::map<std::string, Profile> profiles;
 };
 
 struct Experiment {

@@ -6,7 +6,9 @@ caption: >-
   Explorative pseudo-PI (Alg 8) on mountain car, 200 new transitions per iteration.
   Choices where the thesis is silent: each decision holds its action for 4 simulator steps
   (read literally, one step per decision cannot reach the thesis's line: its grid-DP optimum
-  is about 9.6); x and v are clipped to their ranges; the start is N((-0.5, 0), diag(0.01², 0.001²)).
+  is about 9.5) with the thesis's noise at every simulator step (the noise-free optimal policy
+  then earns about 37, a noisy grid DP estimates the optimum near 41); x and v are clipped to
+  their ranges; the start is N((-0.5, 0), diag(0.01², 0.001²)). The quick profile runs 2 seeds.
 reference_return: 40
 base:
   mdp: {name: mountain_car, noise: true, action_repeat: 4, start_sigma: [0.01, 0.001]}
@@ -24,5 +26,5 @@ runs:
   - {name: cme_schur_l1proj, label: "*CME-Schur-L1ProjSparse", config: {algorithm: cme_schur_l1proj}}
   - {name: cme_schur_clip, label: "CME-Schur-Clip (mass-preserving; not in the thesis)", config: {algorithm: cme_schur_clip}}
 profiles:
-  quick: {seeds: 3, iterations: 10}   # 2000 samples
+  quick: {seeds: 2, iterations: 10}   # 2000 samples
   full: {seeds: 20, iterations: 35}   # the thesis's scale
