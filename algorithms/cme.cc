@@ -3,28 +3,17 @@
 #include <lapacke.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "algorithms/kernel_smoothing.h"  // AssignFolds
 #include "backends/kernel.h"
 #include "backends/l1_projection.h"
+#include "backends/stopwatch.h"
 
 namespace cmerl {
 
 bool CmeOptions::IsValid(int state_dim, int action_dim, std::string* error) const {
-  if (state_action_scaling.size() != state_dim + action_dim) {
-    *error = "state_action_scaling must have " + std::to_string(state_dim + action_dim) +
-             " entries (state then action)";
-    return false;
-  }
-  if (state_scaling.size() != state_dim) {
-    *error = "state_scaling must have " + std::to_string(state_dim) + " entries";
-    return false;
-  }
-  if (!GaussianKernel{state_scaling, state_bandwidth}.IsValid(error) ||
-      !GaussianKernel{state_action_scaling, 1.0}.IsValid(error))
-    return false;
+  if (!kernel.IsValid(state_dim, action_dim, error)) return false;
   if ((bandwidth > 0.0) != (regulariser > 0.0)) {
     *error = "set both bandwidth and regulariser (> 0) to skip cross-validation, or neither";
     return false;
@@ -48,10 +37,6 @@ CmeModel::CmeModel(const Mdp& mdp, std::string name, const CmeOptions& options)
 
 namespace {
 
-double Seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-
 Eigen::MatrixXd Gram(const GaussianKernel& k, const RowMatrix& X, const RowMatrix& Y) {
   RowMatrix g;
   GramMatrix(k, X, Y, &g);
@@ -72,7 +57,7 @@ bool CmeModel::CrossValidate(const Dataset& data, const std::vector<int>& fold_o
   const int n = data.size();
   const RowMatrix X = data.StateActions(mdp_);
   const RowMatrix S1 = data.NextStates();
-  const GaussianKernel L{options_.state_scaling, options_.state_bandwidth};
+  const GaussianKernel L{options_.kernel.state_scaling, options_.kernel.state_bandwidth};
   grid->bandwidths =
       LogSpaced(options_.cv_bandwidth_min, options_.cv_bandwidth_max, options_.cv_bandwidth_count);
   grid->lambdas =
@@ -87,7 +72,7 @@ bool CmeModel::CrossValidate(const Dataset& data, const std::vector<int>& fold_o
     const Eigen::MatrixXd Lte = Gram(L, S1(tr, Eigen::all), S1(te, Eigen::all));  // tr × te
     const double ntr = static_cast<double>(tr.size());
     for (Eigen::Index g = 0; g < grid->bandwidths.size(); ++g) {
-      const GaussianKernel k{options_.state_action_scaling, grid->bandwidths[g]};
+      const GaussianKernel k{options_.kernel.state_action_scaling, grid->bandwidths[g]};
       Eigen::MatrixXd U = Gram(k, Xtr, Xtr);
       Eigen::VectorXd eig;
       if (!SymmetricEigen(&U, &eig)) {
@@ -131,7 +116,7 @@ bool CmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::stri
       bandwidth_ = options_.bandwidth;
       lambda_ = options_.regulariser;
     } else {
-      const auto start = std::chrono::steady_clock::now();
+      Stopwatch start;
       CmeCvGrid grid;
       if (!CrossValidate(data, AssignFolds(n, options_.cv_folds, rng), &grid, error)) return false;
       Eigen::Index g, l;
@@ -139,14 +124,14 @@ bool CmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::stri
       bandwidth_ = grid.bandwidths[g];
       lambda_ = grid.lambdas[l];
       summary->cross_validated = true;
-      summary->cv_seconds = Seconds(start);
+      summary->cv_seconds = start.Seconds();
     }
     ridge_ = n * lambda_;
-    Eigen::MatrixXd A = Gram({options_.state_action_scaling, bandwidth_}, X, X);
+    Eigen::MatrixXd A = Gram({options_.kernel.state_action_scaling, bandwidth_}, X, X);
     A.diagonal().array() += ridge_;
     if (!system_->Factor(A, error)) return false;
   } else {
-    const GaussianKernel k{options_.state_action_scaling, bandwidth_};
+    const GaussianKernel k{options_.kernel.state_action_scaling, bandwidth_};
     const RowMatrix Xnew = X.bottomRows(n - n_old);
     Eigen::MatrixXd D = Gram(k, Xnew, Xnew);
     D.diagonal().array() += ridge_;
@@ -159,17 +144,9 @@ bool CmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::stri
   return true;
 }
 
-RowMatrix CmeModel::QueryPoints(const RowMatrix& states, int a) const {
-  const Eigen::VectorXd av = mdp_.ActionValue(a);
-  RowMatrix Q(states.rows(), states.cols() + av.size());
-  Q.leftCols(states.cols()) = states;
-  Q.rightCols(av.size()) = av.transpose().replicate(states.rows(), 1);
-  return Q;
-}
-
 Eigen::MatrixXd CmeModel::RawWeights(const RowMatrix& states, int a) const {
   Eigen::MatrixXd alpha;
-  system_->Solve(Gram({options_.state_action_scaling, bandwidth_}, train_, QueryPoints(states, a)),
+  system_->Solve(Gram({options_.kernel.state_action_scaling, bandwidth_}, train_, StateActionRows(mdp_, states, a)),
                  &alpha);
   return alpha;
 }
@@ -184,9 +161,9 @@ std::vector<WeightMatrix> CmeModel::WeightsAllActions(const RowMatrix& states, i
   // All actions' kernel columns side by side: one solve reads the system once.
   const Eigen::Index q = states.rows();
   RowMatrix queries(q * num_actions, train_.cols());
-  for (int a = 0; a < num_actions; ++a) queries.middleRows(a * q, q) = QueryPoints(states, a);
+  for (int a = 0; a < num_actions; ++a) queries.middleRows(a * q, q) = StateActionRows(mdp_, states, a);
   Eigen::MatrixXd alpha;
-  system_->Solve(Gram({options_.state_action_scaling, bandwidth_}, train_, queries), &alpha);
+  system_->Solve(Gram({options_.kernel.state_action_scaling, bandwidth_}, train_, queries), &alpha);
   std::vector<WeightMatrix> out;
   for (int a = 0; a < num_actions; ++a) out.push_back(Contract(alpha.middleCols(a * q, q), raw));
   return out;
@@ -231,17 +208,10 @@ WeightMatrix CmeModel::Contract(Eigen::Ref<Eigen::MatrixXd> alpha, RowNorms* raw
 }
 
 bool MakeCmeOptions(const Mdp& mdp, const Params& p, CmeOptions* o, std::string* error) {
-  for (const char* key : {"state_action_scaling", "state_scaling"}) {
-    if (!p.Has(key)) {
-      *error = std::string("missing key kernel.") + key;
-      return false;
-    }
-  }
   Eigen::VectorXd relearn = Eigen::Map<const Eigen::VectorXi>(o->relearn_at.data(),
                                                                o->relearn_at.size()).cast<double>();
-  if (!p.Get("state_action_scaling", &o->state_action_scaling, error) ||
-      !p.Get("state_scaling", &o->state_scaling, error) ||
-      !p.Get("state_bandwidth", &o->state_bandwidth, error) ||
+  if (!ReadKernelConfig(p, mdp.StateDim(), static_cast<int>(mdp.ActionValue(0).size()),
+                        &o->kernel, error) ||
       !p.Get("bandwidth", &o->bandwidth, error) || !p.Get("regulariser", &o->regulariser, error) ||
       !p.Get("cv_folds", &o->cv_folds, error) ||
       !p.Get("cv_bandwidth_min", &o->cv_bandwidth_min, error) ||

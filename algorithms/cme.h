@@ -25,6 +25,7 @@
 // (backend `schur`) or an appended Cholesky factor (`eigen`, `lapack`).
 #include <memory>
 
+#include "algorithms/kernel_config.h"
 #include "algorithms/transition_model.h"
 #include "backends/kernel_system.h"
 #include "backends/params.h"
@@ -35,9 +36,7 @@ namespace cmerl {
 enum class Contraction { kNormalise, kL1Projection, kClip };
 
 struct CmeOptions {
-  Eigen::VectorXd state_action_scaling;  // diag(M_SA)
-  Eigen::VectorXd state_scaling;         // diag(M_S), for the CV loss
-  double state_bandwidth = 0.5;          // σ_S
+  KernelConfig kernel;       // M_SA, and (M_S, σ_S) for the CV loss
   double bandwidth = 0.0;    // σ_SA; > 0 together with regulariser > 0 fixes both (no CV)
   double regulariser = 0.0;  // λ
   int cv_folds = 5;
@@ -80,7 +79,6 @@ class CmeModel final : public TransitionModel {
                      std::string* error) const;
 
  private:
-  RowMatrix QueryPoints(const RowMatrix& states, int a) const;
   // Contracts raw α (one column per query) and stores it dense or CSR.
   WeightMatrix Contract(Eigen::Ref<Eigen::MatrixXd> alpha, RowNorms* raw) const;
 

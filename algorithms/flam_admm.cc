@@ -1,11 +1,11 @@
 #include "algorithms/flam_admm.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "algorithms/kernel_smoothing.h"  // AssignFolds
 #include "backends/kernel.h"
+#include "backends/stopwatch.h"
 #include "backends/l1_projection.h"
 
 namespace cmerl {
@@ -25,12 +25,9 @@ FlamAdmmModel::FlamAdmmModel(const Mdp& mdp, const FlamAdmmOptions& options)
 }
 
 Eigen::MatrixXd FlamAdmmModel::Features(const RowMatrix& states, int a) const {
-  const Eigen::VectorXd av = mdp_.ActionValue(a);
-  RowMatrix Q(states.rows(), states.cols() + av.size());
-  Q.leftCols(states.cols()) = states;
-  Q.rightCols(av.size()) = av.transpose().replicate(states.rows(), 1);
   RowMatrix g;
-  GramMatrix({options_.cme.state_action_scaling, bandwidth_}, train_, Q, &g);
+  GramMatrix({options_.cme.kernel.state_action_scaling, bandwidth_}, train_,
+             StateActionRows(mdp_, states, a), &g);
   return g;
 }
 
@@ -43,7 +40,7 @@ bool FlamAdmmModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std:
     bandwidth_ = options_.cme.bandwidth;
   } else if (bandwidth_ == 0.0 || std::find(relearn.begin(), relearn.end(), fits_) != relearn.end()) {
     // σ_SA from the CME's cross-validation on the same data (§3.1.3).
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch start;
     CmeModel cme(mdp_, "cme", options_.cme);
     CmeCvGrid grid;
     if (!cme.CrossValidate(data, AssignFolds(n, options_.cme.cv_folds, rng), &grid, error))
@@ -52,8 +49,7 @@ bool FlamAdmmModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std:
     summary->cv_loss = grid.losses.minCoeff(&g, &l);
     bandwidth_ = grid.bandwidths[g];
     summary->cross_validated = true;
-    summary->cv_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary->cv_seconds = start.Seconds();
   }
   train_ = data.StateActions(mdp_);
   support_ = data.NextStates();
@@ -63,7 +59,7 @@ bool FlamAdmmModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std:
   Eigen::MatrixXd phi(n, static_cast<Eigen::Index>(n) * A);
   for (int a = 0; a < A; ++a) phi.middleCols(static_cast<Eigen::Index>(a) * n, n) = Features(support_, a);
   RowMatrix k;
-  GramMatrix({options_.cme.state_action_scaling, bandwidth_}, train_, train_, &k);
+  GramMatrix({options_.cme.kernel.state_action_scaling, bandwidth_}, train_, train_, &k);
   // Design [Ψᵀ, √μ Φ_c] and targets [I, √μ (Z − U)] make step (ii) one ridge least squares.
   const double root_mu = std::sqrt(options_.mu);
   Eigen::MatrixXd design(n, n + phi.cols());

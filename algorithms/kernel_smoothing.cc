@@ -1,9 +1,10 @@
 #include "algorithms/kernel_smoothing.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numeric>
+
+#include "backends/stopwatch.h"
 
 namespace cmerl {
 
@@ -20,19 +21,7 @@ bool CrossValidationOptions::IsValid(std::string* error) const {
 }
 
 bool KernelSmoothingOptions::IsValid(int state_dim, int action_dim, std::string* error) const {
-  if (state_action_scaling.size() != state_dim + action_dim) {
-    *error = "state_action_scaling must have " + std::to_string(state_dim + action_dim) +
-             " entries (state then action)";
-    return false;
-  }
-  if (state_scaling.size() != state_dim) {
-    *error = "state_scaling must have " + std::to_string(state_dim) + " entries";
-    return false;
-  }
-  GaussianKernel k{state_action_scaling, bandwidth > 0.0 ? bandwidth : 1.0};
-  if (!k.IsValid(error)) return false;
-  GaussianKernel l{state_scaling, state_bandwidth};
-  if (!l.IsValid(error)) return false;
+  if (!kernel.IsValid(state_dim, action_dim, error)) return false;
   if (bandwidth < 0.0 || !std::isfinite(bandwidth)) {
     *error = "bandwidth must be > 0 (or absent to cross-validate)";
     return false;
@@ -76,7 +65,7 @@ void KernelSmoothingModel::NormaliseRows(double sigma, RowMatrix* D) {
 void KernelSmoothingModel::Distances(const RowMatrix& queries, const std::vector<int>& query_actions,
                                      const RowMatrix& train, const std::vector<int>& train_actions,
                                      RowMatrix* D) const {
-  Eigen::VectorXd m = options_.state_action_scaling;
+  Eigen::VectorXd m = options_.kernel.state_action_scaling;
   const int state_dim = mdp_.StateDim();
   if (options_.delta_action_kernel) m.tail(m.size() - state_dim).setZero();
   ScaledSquaredDistances(queries, train, m, D);
@@ -86,19 +75,13 @@ void KernelSmoothingModel::Distances(const RowMatrix& queries, const std::vector
       if (query_actions[i] != train_actions[j]) (*D)(i, j) = INFINITY;
 }
 
-namespace {
-double Seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-}  // namespace
-
 Eigen::VectorXd KernelSmoothingModel::CrossValidationLosses(const Dataset& data,
                                                             const Eigen::VectorXd& bandwidths,
                                                             const std::vector<int>& fold_of) const {
   const int n = data.size();
   const RowMatrix X = data.StateActions(mdp_);
   const RowMatrix S1 = data.NextStates();
-  const GaussianKernel L{options_.state_scaling, options_.state_bandwidth};
+  const GaussianKernel L{options_.kernel.state_scaling, options_.kernel.state_bandwidth};
   Eigen::VectorXd loss = Eigen::VectorXd::Zero(bandwidths.size());
   for (int f = 0; f < options_.cv.folds; ++f) {
     std::vector<int> tr, te;
@@ -138,7 +121,7 @@ bool KernelSmoothingModel::Fit(const Dataset& data, Rng& rng, FitSummary* summar
   if (options_.bandwidth > 0.0) {
     bandwidth_ = options_.bandwidth;
   } else {
-    const auto start = std::chrono::steady_clock::now();
+    Stopwatch start;
     const std::vector<int> fold_of = AssignFolds(data.size(), options_.cv.folds, rng);
     const Eigen::VectorXd grid = LogSpaced(options_.cv.bandwidth_min, options_.cv.bandwidth_max,
                                            options_.cv.bandwidth_count);
@@ -147,19 +130,15 @@ bool KernelSmoothingModel::Fit(const Dataset& data, Rng& rng, FitSummary* summar
     summary->cv_loss = losses.minCoeff(&best);  // the first minimum on ties
     bandwidth_ = grid[best];
     summary->cross_validated = true;
-    summary->cv_seconds = Seconds(start);
+    summary->cv_seconds = start.Seconds();
   }
   summary->bandwidth = bandwidth_;
   return true;
 }
 
 WeightMatrix KernelSmoothingModel::Weights(const RowMatrix& states, int a, RowNorms*) const {
-  const Eigen::VectorXd av = mdp_.ActionValue(a);
-  RowMatrix Q(states.rows(), train_.cols());
-  Q.leftCols(states.cols()) = states;
-  Q.rightCols(av.size()) = av.transpose().replicate(states.rows(), 1);
   RowMatrix W;
-  Distances(Q, std::vector<int>(states.rows(), a), train_, actions_, &W);
+  Distances(StateActionRows(mdp_, states, a), std::vector<int>(states.rows(), a), train_, actions_, &W);
   NormaliseRows(bandwidth_, &W);
   return WeightMatrix(std::move(W));
 }
@@ -167,15 +146,8 @@ WeightMatrix KernelSmoothingModel::Weights(const RowMatrix& states, int a, RowNo
 bool MakeKernelSmoothingOptions(const Mdp& mdp, bool delta, const Params& p,
                                 KernelSmoothingOptions* o, std::string* error) {
   o->delta_action_kernel = delta;
-  for (const char* key : {"state_action_scaling", "state_scaling"}) {
-    if (!p.Has(key)) {
-      *error = std::string("missing key kernel.") + key;
-      return false;
-    }
-  }
-  if (!p.Get("state_action_scaling", &o->state_action_scaling, error) ||
-      !p.Get("state_scaling", &o->state_scaling, error) ||
-      !p.Get("state_bandwidth", &o->state_bandwidth, error) ||
+  if (!ReadKernelConfig(p, mdp.StateDim(), static_cast<int>(mdp.ActionValue(0).size()),
+                        &o->kernel, error) ||
       !p.Get("bandwidth", &o->bandwidth, error) || !p.Get("cv_folds", &o->cv.folds, error) ||
       !p.Get("cv_bandwidth_min", &o->cv.bandwidth_min, error) ||
       !p.Get("cv_bandwidth_max", &o->cv.bandwidth_max, error) ||

@@ -13,6 +13,7 @@
 // σ_SA is chosen by the thesis's 5-fold cross-validation (§3.1.3) over a log-spaced grid,
 // scoring the embedding's RKHS loss on held-out successors under the state kernel L (M_S, σ_S):
 //   ‖φ(s'ᵢ) − Σⱼ αⱼ(sᵢ, aᵢ) φ(s'ⱼ)‖² = L(s'ᵢ, s'ᵢ) − 2 αᵀ L_{S's'ᵢ} + αᵀ L_{S'S'} α.
+#include "algorithms/kernel_config.h"
 #include "algorithms/transition_model.h"
 #include "backends/params.h"
 #include "data/mdps/mdp.h"
@@ -28,11 +29,9 @@ struct CrossValidationOptions {
 };
 
 struct KernelSmoothingOptions {
-  bool delta_action_kernel = false;    // true: KBRL
-  Eigen::VectorXd state_action_scaling;  // diag(M_SA), state dims then action dims
-  Eigen::VectorXd state_scaling;         // diag(M_S) for the CV loss
-  double state_bandwidth = 0.5;          // σ_S for the CV loss
-  double bandwidth = 0.0;                // σ_SA; > 0 fixes it and skips cross-validation
+  bool delta_action_kernel = false;  // true: KBRL
+  KernelConfig kernel;               // M_SA, and (M_S, σ_S) for the CV loss
+  double bandwidth = 0.0;            // σ_SA; > 0 fixes it and skips cross-validation
   CrossValidationOptions cv;
   bool IsValid(int state_dim, int action_dim, std::string* error) const;
 };

@@ -1,15 +1,10 @@
 #include "algorithms/pseudo_mdp.h"
 
-#include <chrono>
 #include <cmath>
 
-namespace cmerl {
+#include "backends/stopwatch.h"
 
-namespace {
-double Seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-}  // namespace
+namespace cmerl {
 
 FiniteMdp BuildPseudoMdp(const Mdp& mdp, const TransitionModel& model, double gamma,
                          RowNorms* raw) {
@@ -50,10 +45,10 @@ std::vector<int> PseudoMdpGreedyPolicy::ActMany(const RowMatrix& states) const {
 PlanResult PlanPseudoMdp(const Mdp& mdp, const TransitionModel& model, double gamma,
                          const PolicyIterationOptions& options) {
   PlanResult out;
-  auto start = std::chrono::steady_clock::now();
+  Stopwatch start;
   RowNorms raw;
   const FiniteMdp pseudo = BuildPseudoMdp(mdp, model, gamma, &raw);
-  out.summary.build_seconds = Seconds(start);
+  out.summary.build_seconds = start.Seconds();
 
   for (const auto& p : pseudo.transitions) out.summary.nonzeros += p.NonZeros();
   out.summary.weights = ComputeWeightStats(pseudo.transitions);
@@ -62,10 +57,10 @@ PlanResult PlanPseudoMdp(const Mdp& mdp, const TransitionModel& model, double ga
                                 ? out.summary.weights
                                 : ComputeWeightStats(std::move(raw.mass), std::move(raw.l1));
 
-  start = std::chrono::steady_clock::now();
+  start = Stopwatch();
   const FinitePolicy initial = GreedyPolicy(pseudo, Eigen::VectorXd::Zero(pseudo.num_states()));
   PolicyIterationResult pi = PolicyIteration(pseudo, options, initial);
-  out.summary.solve_seconds = Seconds(start);
+  out.summary.solve_seconds = start.Seconds();
   out.summary.improvements = pi.improvements;
   out.summary.stable = pi.stable;
   out.summary.total_sweeps = pi.total_sweeps;

@@ -35,6 +35,14 @@ Eigen::VectorXd StateAction(const Mdp& mdp, const State& s, int a) {
   return x;
 }
 
+RowMatrix StateActionRows(const Mdp& mdp, const RowMatrix& states, int a) {
+  const Eigen::VectorXd av = mdp.ActionValue(a);
+  RowMatrix q(states.rows(), states.cols() + av.size());
+  q.leftCols(states.cols()) = states;
+  q.rightCols(av.size()) = av.transpose().replicate(states.rows(), 1);
+  return q;
+}
+
 RowMatrix Dataset::StateActions(const Mdp& mdp) const {
   const int da = static_cast<int>(mdp.ActionValue(0).size());
   RowMatrix X(size(), state_dim_ + da);

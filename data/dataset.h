@@ -42,5 +42,7 @@ class Dataset {
 
 // [s, value(a)] as one row of the state-action kernel's input.
 Eigen::VectorXd StateAction(const Mdp& mdp, const State& s, int a);
+// The same for every row of `states`, all with action a.
+RowMatrix StateActionRows(const Mdp& mdp, const RowMatrix& states, int a);
 
 }  // namespace cmerl

@@ -1,18 +1,14 @@
 #include "pipelines/run_loop.h"
 
-#include <chrono>
 
 #include "algorithms/model_registry.h"
 #include "data/mdps/registry.h"
 #include "data/rollout.h"
+#include "backends/stopwatch.h"
 
 namespace cmerl {
 
 namespace {
-
-double Seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
 
 struct Parts {
   std::unique_ptr<Mdp> mdp;
@@ -63,40 +59,40 @@ bool RunExplorativePseudoPi(const RunConfig& config, const ProgressFn& progress,
   for (int k = 1; k <= loop.iterations; ++k) {
     IterationRecord rec;
     rec.iteration = k;
-    const auto iteration_start = std::chrono::steady_clock::now();
+    Stopwatch iteration_start;
 
     // Collect: one trajectory from π_k and one from its ε-greedy ν^{π_k} (Alg 8 line 5).
-    auto start = std::chrono::steady_clock::now();
+    Stopwatch start;
     const Policy& current = policy ? static_cast<const Policy&>(*policy) : initial_policy;
     RolloutEpisodes(mdp, current, {0.0, loop.epsilon}, loop.horizon, loop.gamma, rng, &data);
-    rec.collect_seconds = Seconds(start);
+    rec.collect_seconds = start.Seconds();
     rec.samples = data.size();
 
     // Model (line 6).
-    start = std::chrono::steady_clock::now();
+    start = Stopwatch();
     policy.reset();  // it reads the model about to be refitted
     if (!model.Fit(data, rng, &rec.fit, error)) {
       *error = "iteration " + std::to_string(k) + ": " + *error;
       return false;
     }
-    rec.model_seconds = Seconds(start);
+    rec.model_seconds = start.Seconds();
     rec.support_size = static_cast<int>(model.Support().rows());
 
     // Plan (lines 7–17).
-    start = std::chrono::steady_clock::now();
+    start = Stopwatch();
     PlanResult plan = PlanPseudoMdp(mdp, model, loop.gamma, config.planner);
-    rec.planning_seconds = Seconds(start);
+    rec.planning_seconds = start.Seconds();
     rec.plan = plan.summary;
     policy = std::move(plan.policy);
 
     // Evaluate π_{k+1}.
-    start = std::chrono::steady_clock::now();
+    start = Stopwatch();
     const EvaluationResult eval =
         EvaluatePolicy(mdp, *policy, loop.eval_episodes, loop.horizon, loop.gamma, rng);
-    rec.evaluate_seconds = Seconds(start);
+    rec.evaluate_seconds = start.Seconds();
     rec.mean_return = eval.mean_return;
     rec.return_std = eval.std_return;
-    rec.iteration_seconds = Seconds(iteration_start);
+    rec.iteration_seconds = iteration_start.Seconds();
     result->iterations.push_back(rec);
     if (progress) progress(rec);
   }

@@ -16,14 +16,14 @@ class CmeTest : public ::testing::TestWithParam<KernelSystemType> {
   CmeTest() : mdp_(CartPoleOptions{}), data_(2) {
     Rng rng(17);
     for (int e = 0; e < 3; ++e) Rollout(mdp_, ConstantPolicy(e), 0.5, 30, 0.99, rng, &data_);
-    options_.state_action_scaling = Eigen::Vector3d(1, 0.25, 1e-4);
-    options_.state_scaling = Eigen::Vector2d(1, 0.25);
+    options_.kernel.state_action_scaling = Eigen::Vector3d(1, 0.25, 1e-4);
+    options_.kernel.state_scaling = Eigen::Vector2d(1, 0.25);
     options_.system = GetParam();
   }
   // The scaled Gaussian by the formula, entry by entry (independent of the Gram builder).
   double K(const Eigen::VectorXd& x, const Eigen::VectorXd& y, double sigma) const {
     double d = 0.0;
-    for (int i = 0; i < 3; ++i) d += options_.state_action_scaling[i] * (x[i] - y[i]) * (x[i] - y[i]);
+    for (int i = 0; i < 3; ++i) d += options_.kernel.state_action_scaling[i] * (x[i] - y[i]) * (x[i] - y[i]);
     return std::exp(-d / (2 * sigma * sigma));
   }
   // (K + κI)⁻¹ k(q) by a full-pivoting LU of the explicitly assembled matrix.
@@ -103,7 +103,7 @@ TEST_P(CmeTest, FastCrossValidationEqualsTheNaiveOne) {
   CmeCvGrid grid;
   std::string error;
   ASSERT_TRUE(model.CrossValidate(data_, folds, &grid, &error)) << error;
-  const GaussianKernel L{o.state_scaling, o.state_bandwidth};
+  const GaussianKernel L{o.kernel.state_scaling, o.kernel.state_bandwidth};
   Eigen::MatrixXd naive = Eigen::MatrixXd::Zero(4, 6);
   for (int g = 0; g < 4; ++g) {
     for (int l = 0; l < 6; ++l) {

@@ -16,13 +16,13 @@ class KernelSmoothingTest : public ::testing::Test {
   KernelSmoothingTest() : mdp_(MountainCarOptions{}), data_(2) {
     Rng rng(5);
     for (int e = 0; e < 3; ++e) Rollout(mdp_, ConstantPolicy(e), 0.5, 40, 0.99, rng, &data_);
-    options_.state_action_scaling = Eigen::Vector3d(1, 100, 1.0 / 25);
-    options_.state_scaling = Eigen::Vector2d(1, 100);
-    options_.state_bandwidth = 0.5;
+    options_.kernel.state_action_scaling = Eigen::Vector3d(1, 100, 1.0 / 25);
+    options_.kernel.state_scaling = Eigen::Vector2d(1, 100);
+    options_.kernel.state_bandwidth = 0.5;
   }
   // αⱼ(s, a) by the formula, one loop per term (eq. 2.59), as an independent reference.
   std::vector<double> BruteForceWeights(const State& s, int a, double sigma, bool delta) const {
-    const Eigen::VectorXd& m = options_.state_action_scaling;
+    const Eigen::VectorXd& m = options_.kernel.state_action_scaling;
     std::vector<double> w(data_.size());
     double total = 0.0;
     for (int j = 0; j < data_.size(); ++j) {
@@ -95,7 +95,7 @@ TEST_F(KernelSmoothingTest, CrossValidationLossMatchesABruteForceLoop) {
     const std::vector<int> fold_of = AssignFolds(data_.size(), 5, rng);
     const Eigen::VectorXd grid = LogSpaced(0.01, 25, 10);
     const Eigen::VectorXd fast = model.CrossValidationLosses(data_, grid, fold_of);
-    const GaussianKernel L{o.state_scaling, o.state_bandwidth};
+    const GaussianKernel L{o.kernel.state_scaling, o.kernel.state_bandwidth};
     for (int g = 0; g < grid.size(); ++g) {
       double loss = 0.0;
       for (int i = 0; i < data_.size(); ++i) {
@@ -109,7 +109,7 @@ TEST_F(KernelSmoothingTest, CrossValidationLossMatchesABruteForceLoop) {
         for (size_t k = 0; k < tr.size(); ++k) {
           const Eigen::VectorXd x = StateAction(mdp_, data_.state(i), data_.actions()[i]);
           const Eigen::VectorXd y = StateAction(mdp_, data_.state(tr[k]), data_.actions()[tr[k]]);
-          Eigen::VectorXd m = o.state_action_scaling;
+          Eigen::VectorXd m = o.kernel.state_action_scaling;
           if (delta) m[2] = 0.0;
           d[k] = ((x - y).array().square() * m.array()).sum();
           if (delta && data_.actions()[tr[k]] != data_.actions()[i]) d[k] = INFINITY;

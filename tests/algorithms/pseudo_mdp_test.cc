@@ -15,8 +15,8 @@ class PseudoMdpTest : public ::testing::Test {
     Rng rng(21);
     for (int e = 0; e < 4; ++e) Rollout(mdp_, ConstantPolicy(e % 3), 0.6, 50, 0.99, rng, &data_);
     KernelSmoothingOptions o;
-    o.state_action_scaling = Eigen::Vector3d(1, 0.25, 1e-4);
-    o.state_scaling = Eigen::Vector2d(1, 0.25);
+    o.kernel.state_action_scaling = Eigen::Vector3d(1, 0.25, 1e-4);
+    o.kernel.state_scaling = Eigen::Vector2d(1, 0.25);
     o.bandwidth = 0.3;
     model_ = std::make_unique<KernelSmoothingModel>(mdp_, o);
     FitSummary s;
