@@ -22,6 +22,7 @@ reproduce: build
 	$(BUILD)/cmerl reproduce --profile quick --results results --reports reports
 
 bench: build
+	@mkdir -p reports
 	$(BUILD)/cmerl_bench --benchmark_out=reports/bench.json --benchmark_out_format=json
 
 clean:

@@ -90,7 +90,7 @@ bool WriteFigure(const nlohmann::json& exp, const std::vector<Curve>& curves,
       const std::string f = GnuplotQuote(curves[i].data_file);
       if (band)
         o << f << " using 1:4:5 with filledcurves lc " << i + 1
-          << " fs transparent solid 0.2 notitle, ";
+          << " fs transparent solid 0.12 noborder notitle, ";
       o << f << " using 1:" << column << " with linespoints lc " << i + 1 << " pt " << i + 5
         << " title " << GnuplotQuote(curves[i].label) << (i + 1 < curves.size() ? ", " : "");
     }
@@ -108,10 +108,16 @@ bool WriteFigure(const nlohmann::json& exp, const std::vector<Curve>& curves,
     gp << "set terminal " << term << "\nset output " << GnuplotQuote((reports / (id + ext)).string())
        << "\nset multiplot layout 2,2 title "
        << GnuplotQuote("Thesis fig. " + exp.value("thesis_figure", std::string("?")) + ": " + title)
-       << "\nset grid\nset key left top\nset xlabel 'Iteration'\n";
+       << "\nset grid\nset key left top font ',9'\nset xlabel 'Iteration'\n";
+    // With few seeds the t-interval is wide (t_{0.975,1} = 12.7): clip the axis to the
+    // returns that exist, 0 to the higher reference line plus room for the key.
+    const double top = 1.4 * std::max(std::isfinite(line) ? line : 0.0,
+                                      std::isfinite(optimum) ? optimum : 0.0);
     gp << "set title '(a) Empirical discounted return (mean, 95% t-interval over seeds)'\n"
-       << "set ylabel 'Return'\n" << plots("3", true) << "\n";
-    gp << "set key left top\nset title '(b) Iteration time'\nset ylabel 'Seconds'\n"
+       << "set ylabel 'Return'\nset key left top font ',9'\n";
+    if (top > 0) gp << "set yrange [0:" << top << "]\n";
+    gp << plots("3", true) << "\n";
+    gp << "set autoscale y\nset title '(b) Iteration time'\nset ylabel 'Seconds'\n"
        << plots("6", false) << "\n";
     gp << "set title '(c) Model construction time'\n" << plots("7", false) << "\n";
     gp << "set title '(d) Planning time'\n" << plots("8", false) << "\n";
