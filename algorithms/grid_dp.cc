@@ -6,8 +6,8 @@
 namespace cmerl {
 
 bool GridDpOptions::IsValid(std::string* error) const {
-  if (points < 2 || horizon < 1 || !(gamma >= 0.0 && gamma < 1.0)) {
-    *error = "grid DP: need points >= 2, horizon >= 1 and gamma in [0, 1)";
+  if (points < 2 || horizon < 1 || !(gamma >= 0.0 && gamma < 1.0) || noise_samples < 0) {
+    *error = "grid DP: need points >= 2, horizon >= 1, gamma in [0, 1), noise_samples >= 0";
     return false;
   }
   return true;
@@ -89,16 +89,19 @@ FiniteMdp BuildGridMdp(const Mdp& mdp, const GridDpOptions& options, RowMatrix* 
   FiniteMdp out;
   out.gamma = options.gamma;
   out.rewards.resize(total, mdp.NumActions());
-  Rng unused(0);  // noise is off: Step draws nothing
+  Rng rng(options.seed);  // noise-off steps draw nothing
+  const int samples = std::max(1, options.noise_samples);
   for (int a = 0; a < mdp.NumActions(); ++a) {
     std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(static_cast<size_t>(total) << d);
+    triplets.reserve((static_cast<size_t>(total) << d) * samples);
     std::vector<std::pair<int, double>> w;
     for (int s = 0; s < total; ++s) {
       const State x = grid.row(s).transpose();
       out.rewards(s, a) = mdp.Reward(x, a);
-      GridInterpolation(mdp, options, mdp.Step(x, a, unused), &w);
-      for (const auto& [j, v] : w) triplets.emplace_back(s, j, v);
+      for (int k = 0; k < samples; ++k) {
+        GridInterpolation(mdp, options, mdp.Step(x, a, rng), &w);
+        for (const auto& [j, v] : w) triplets.emplace_back(s, j, v / samples);  // summed
+      }
     }
     SparseRowMatrix p(total, total);
     p.setFromTriplets(triplets.begin(), triplets.end());
@@ -110,20 +113,41 @@ FiniteMdp BuildGridMdp(const Mdp& mdp, const GridDpOptions& options, RowMatrix* 
 
 bool GridOptimalReturn(const Mdp& mdp, const GridDpOptions& options, GridDpResult* result,
                        std::string* error) {
-  if (mdp.Noisy()) {
-    *error = "grid DP needs the MDP with its noise off";
+  if (mdp.Noisy() != (options.noise_samples > 0)) {
+    *error = options.noise_samples > 0 ? "noisy grid DP needs the MDP with its noise on"
+                                       : "grid DP needs the MDP with its noise off";
     return false;
   }
   if (!options.IsValid(error)) return false;
   const FiniteMdp grid = BuildGridMdp(mdp, options, nullptr);
-  const Eigen::VectorXd v = FiniteHorizonValues(grid, options.horizon);
-  Rng unused(0);
+  result->values = FiniteHorizonValues(grid, options.horizon);
+  Rng rng(options.seed + 1);
+  const int starts = mdp.Noisy() ? 1000 : 1;
   std::vector<std::pair<int, double>> w;
-  GridInterpolation(mdp, options, mdp.Reset(unused), &w);
   result->start_return = 0.0;
-  for (const auto& [j, x] : w) result->start_return += x * v[j];
+  for (int i = 0; i < starts; ++i) {
+    GridInterpolation(mdp, options, mdp.Reset(rng), &w);
+    for (const auto& [j, x] : w) result->start_return += x * result->values[j] / starts;
+  }
   result->num_states = grid.num_states();
   return true;
+}
+
+int GridGreedyPolicy::Act(const State& s) const {
+  Rng unused(0);
+  std::vector<std::pair<int, double>> w;
+  int best = 0;
+  double best_q = -INFINITY;
+  for (int a = 0; a < mdp_.NumActions(); ++a) {
+    GridInterpolation(mdp_, options_, mdp_.Step(s, a, unused), &w);
+    double q = mdp_.Reward(s, a);
+    for (const auto& [j, x] : w) q += options_.gamma * x * values_[j];
+    if (q > best_q) {
+      best_q = q;
+      best = a;
+    }
+  }
+  return best;
 }
 
 }  // namespace cmerl

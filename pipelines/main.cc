@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "algorithms/grid_dp.h"
 #include "algorithms/model_registry.h"
 #include "backends/kernel_system.h"
 #include "backends/least_squares.h"
@@ -91,6 +92,45 @@ int Simulate(const std::string& mdp_name, int steps, long long seed, const std::
   return 0;
 }
 
+// The best return the configured MDP allows from its start, by grid DP (algorithms/grid_dp.h):
+// noise off, that policy on the noisy MDP, and a DP over sampled noise.
+int Optimum(const std::string& mdp_name, const std::vector<std::string>& sets, int points,
+            int noisy_points, int noise_samples, int episodes, int horizon, double gamma) {
+  Params params;
+  std::string error;
+  for (const auto& s : sets) {
+    YAML::Node node(YAML::NodeType::Map);
+    if (!ApplyOverride(s, &node, &error) || !YamlToParams(node, "mdp", &params, &error))
+      return Fail(error);
+  }
+  auto clean = MakeMdp(mdp_name, false, params, &error);
+  auto noisy = clean ? MakeMdp(mdp_name, true, params, &error) : nullptr;
+  if (!noisy) return Fail(error);
+  GridDpOptions o;
+  o.points = points;
+  o.horizon = horizon;
+  o.gamma = gamma;
+  GridDpResult r;
+  if (!GridOptimalReturn(*clean, o, &r, &error)) return Fail(error);
+  std::printf("%s: noise-off grid-DP optimum from the start: %.3f (%d states, horizon %d)\n",
+              mdp_name.c_str(), r.start_return, r.num_states, horizon);
+  Rng rng(1);
+  const GridGreedyPolicy policy(*clean, o, r.values);
+  const EvaluationResult e = EvaluatePolicy(*noisy, policy, episodes, horizon, gamma, rng);
+  std::printf("  that policy on the noisy MDP: %.3f (sd %.3f over %d episodes)\n",
+              e.mean_return, e.std_return, episodes);
+  if (noise_samples > 0) {
+    GridDpOptions n = o;
+    n.points = noisy_points;
+    n.noise_samples = noise_samples;
+    GridDpResult rn;
+    if (!GridOptimalReturn(*noisy, n, &rn, &error)) return Fail(error);
+    std::printf("  grid DP over %d sampled noisy successors per state-action (%d states): %.3f\n",
+                noise_samples, rn.num_states, rn.start_return);
+  }
+  return 0;
+}
+
 int Run(const std::string& config_path, const std::vector<std::string>& sets,
         const std::string& out, bool quiet) {
   RunConfig config;
@@ -122,6 +162,7 @@ int main(int argc, char** argv) {
       "  cmerl list algorithms                      what can be run\n"
       "  cmerl simulate --mdp mountain_car --steps 5 --noise off\n"
       "  cmerl run --config pipelines/experiments/examples/ks_mountain_car.yaml --out out/ks\n"
+      "  cmerl optimum --mdp mountain_car           the best return the task allows\n"
       "  cmerl reproduce --profile quick            every figure's runs, then the report\n"};
   app.require_subcommand(0, 1);
   bool version = false;
@@ -144,6 +185,25 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   sim->add_option("--policy", policy, "random | an action index")->capture_default_str();
   sim->add_option("--set", sim_sets, "MDP parameter override, e.g. action_repeat=1");
+
+  auto* opt = app.add_subcommand(
+      "optimum", "the best return an MDP allows from its start state, by fine-grid DP");
+  std::string opt_mdp;
+  std::vector<std::string> opt_sets;
+  int points = 401, noisy_points = 201, noise_samples = 32, episodes = 200, horizon = 100;
+  double gamma = 0.99;
+  opt->add_option("--mdp", opt_mdp, "MDP name (cmerl list mdps)")->required();
+  opt->add_option("--set", opt_sets, "MDP parameter override, e.g. action_repeat=3");
+  opt->add_option("--points", points, "grid points per dimension (noise off)")
+      ->capture_default_str();
+  opt->add_option("--noisy-points", noisy_points, "grid points per dimension (noisy DP)")
+      ->capture_default_str();
+  opt->add_option("--noise-samples", noise_samples, "sampled successors per state-action; 0: skip")
+      ->capture_default_str();
+  opt->add_option("--episodes", episodes, "episodes to evaluate on the noisy MDP")
+      ->capture_default_str();
+  opt->add_option("--horizon", horizon, "decisions")->capture_default_str();
+  opt->add_option("--gamma", gamma, "discount")->capture_default_str();
 
   auto* run = app.add_subcommand(
       "run", "run one (MDP, algorithm, seed) for K policy iterations; writes DIR/results.csv, "
@@ -187,6 +247,9 @@ int main(int argc, char** argv) {
     if (*list) return List(what);
     if (*sim) return Simulate(mdp_name, steps, seed, noise, policy, sim_sets);
     if (*run) return Run(config_path, sets, out, quiet);
+    if (*opt)
+      return Optimum(opt_mdp, opt_sets, points, noisy_points, noise_samples, episodes, horizon,
+                     gamma);
     if (*rep) {
       std::stringstream ss(only);
       for (std::string id; std::getline(ss, id, ',');)

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "data/mdps/cart_pole.h"
 #include "data/mdps/mountain_car.h"
 
@@ -43,6 +45,29 @@ TEST(GridDp, PeriodicAngleWrapsAround) {
   for (const auto& [j, v] : w)
     if (j / g.points == 0) to_first_row += v;
   EXPECT_NEAR(to_first_row, 0.5, 1e-12);
+}
+
+// The noisy DP's optimum bounds what the noise-off policy earns on the noisy MDP (it is one
+// policy among all) and is itself bounded by the noise-off optimum (noise only hurts here).
+TEST(GridDp, NoisyEstimateSitsBetweenThePolicyItImprovesOnAndTheNoiseFreeOptimum) {
+  MountainCarOptions o;
+  o.noise = false;
+  MountainCar clean(o);
+  o.noise = true;
+  MountainCar noisy(o);
+  GridDpOptions g;
+  g.points = 201;
+  GridDpResult det, sto;
+  std::string error;
+  ASSERT_TRUE(GridOptimalReturn(clean, g, &det, &error)) << error;
+  Rng rng(3);
+  const EvaluationResult e =
+      EvaluatePolicy(noisy, GridGreedyPolicy(clean, g, det.values), 200, 100, 0.99, rng);
+  g.noise_samples = 16;
+  ASSERT_TRUE(GridOptimalReturn(noisy, g, &sto, &error)) << error;
+  EXPECT_LT(sto.start_return, det.start_return);
+  EXPECT_GT(sto.start_return, e.mean_return - 2.0 * e.std_return / std::sqrt(200.0));
+  EXPECT_FALSE(GridOptimalReturn(clean, g, &sto, &error));  // noise_samples needs noise on
 }
 
 TEST(GridDp, MdpRefusesNoise) {

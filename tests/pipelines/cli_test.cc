@@ -94,6 +94,9 @@ TEST_F(Cli, HelpAndVersionAndList) {
   const Output exps = Run("list experiments");
   EXPECT_NE(exps.out.find("fig3_1"), std::string::npos);
   EXPECT_NE(Run("list nonsense").exit_code, 0);
+  const Output opt = Run("optimum --mdp cart_pole --points 61 --noise-samples 0 --episodes 3");
+  EXPECT_EQ(opt.exit_code, 0) << opt.err;
+  EXPECT_NE(opt.out.find("noise-off grid-DP optimum"), std::string::npos);
 }
 
 TEST_F(Cli, SimulateWritesTheContractCsvAndIsDeterministicWithNoiseOff) {
