@@ -98,6 +98,12 @@ bool LoadExperiments(const std::string& dir, std::vector<Experiment>* out, std::
   return true;
 }
 
+const Profile& RunProfile(const Experiment& e, const ExperimentRun& run,
+                          const std::string& profile) {
+  const auto own = run.profiles.find(profile);
+  return own != run.profiles.end() ? own->second : e.profiles.at(profile);
+}
+
 YAML::Node RunConfigNode(const Experiment& e, const ExperimentRun& run, int seed, int iterations) {
   YAML::Node node = Merge(e.base, run.config);
   node["experiment"] = e.id;
@@ -157,7 +163,11 @@ bool WriteExperimentJson(const Experiment& e, const std::string& profile, const 
   j["optimal_return_method"] = "finite-horizon DP, noise off, " + std::to_string(grid.points) +
                                " points per dimension, horizon " + std::to_string(grid.horizon);
   j["runs"] = nlohmann::json::array();
-  for (const auto& r : e.runs) j["runs"].push_back({{"name", r.name}, {"label", r.label}});
+  for (const auto& r : e.runs) {
+    const Profile& p = RunProfile(e, r, profile);
+    j["runs"].push_back({{"name", r.name}, {"label", r.label}, {"seeds", p.seeds},
+                         {"iterations", p.iterations}});
+  }
   fs::create_directories(dir);
   std::printf("%s: grid-DP optimum of %s from the start state = %.2f (thesis line %.0f)\n",
               e.id.c_str(), probe.mdp.c_str(), optimum.start_return, e.reference_return);
@@ -194,8 +204,7 @@ bool Reproduce(const ReproduceOptions& options, std::string* error) {
     }
     selected.push_back(&e);
     for (const auto& run : e.runs) {
-      const auto own = run.profiles.find(options.profile);
-      const Profile& profile = own != run.profiles.end() ? own->second : p->second;
+      const Profile& profile = RunProfile(e, run, options.profile);
       for (int seed = 1; seed <= profile.seeds; ++seed) {
         Job job;
         job.label = e.id + " " + run.name + " seed " + std::to_string(seed);

@@ -37,6 +37,10 @@ struct Experiment {
 std::string ExperimentsDir();  // $CMERL_EXPERIMENTS or the source tree's pipelines/experiments
 bool LoadExperiments(const std::string& dir, std::vector<Experiment>* out, std::string* error);
 
+// A run's seeds and iterations in a profile: its own exception, or the experiment's.
+const Profile& RunProfile(const Experiment& e, const ExperimentRun& run,
+                          const std::string& profile);
+
 // The run config of one (run, seed) of a profile: base ⊕ run.config ⊕ {seed, iterations}.
 YAML::Node RunConfigNode(const Experiment& e, const ExperimentRun& run, int seed, int iterations);
 

@@ -16,15 +16,15 @@ namespace cmerl {
 
 namespace fs = std::filesystem;
 
-bool AggregateRun(const std::string& run_dir, std::vector<SeriesPoint>* series,
+bool AggregateRun(const std::string& run_dir, int seeds_wanted, std::vector<SeriesPoint>* series,
                   std::string* error) {
   std::map<int, std::vector<double>> returns;
   std::map<int, std::vector<double>> samples, it_s, model_s, plan_s;
   std::vector<fs::path> seeds;
-  for (const auto& entry : fs::directory_iterator(run_dir))
-    if (entry.is_directory() && fs::exists(entry.path() / "manifest.json"))
-      seeds.push_back(entry.path());
-  std::sort(seeds.begin(), seeds.end());
+  for (int s = 1; s <= seeds_wanted; ++s) {
+    const fs::path dir = fs::path(run_dir) / ("seed_" + std::to_string(s));
+    if (fs::exists(dir / "manifest.json")) seeds.push_back(dir);
+  }
   if (seeds.empty()) {
     *error = "no completed runs under " + run_dir;
     return false;
@@ -190,7 +190,8 @@ bool BuildReport(const std::string& results_dir, const std::string& reports_dir,
       c.label = run.at("label");
       const std::string name = run.at("name");
       if (!fs::is_directory(dir / name)) continue;
-      if (!AggregateRun((dir / name).string(), &c.series, error)) return false;
+      if (!AggregateRun((dir / name).string(), run.value("seeds", 20), &c.series, error))
+        return false;
       c.data_file = (reports / "data" / (id + "_" + name + ".dat")).string();
       std::ofstream dat(c.data_file);
       dat << "# iteration samples mean lower upper iteration_s model_s planning_s seeds\n";

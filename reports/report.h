@@ -4,6 +4,8 @@
 //
 // Input layout (written by `cmerl reproduce`):
 //   RESULTS/<experiment>/experiment.json          id, title, thesis figure, caption, lines, runs
+//                                                 (each with its name, label and seed count;
+//                                                 without a count, seeds 1–20 are looked for)
 //   RESULTS/<experiment>/<run>/seed_<s>/results.csv and timings.csv
 // Output: REPORTS/<experiment>.png|svg (thesis layout: (a) return with 95% t-interval over
 // seeds and the reference lines, (b) iteration, (c) model, (d) planning seconds against
@@ -22,8 +24,10 @@ struct SeriesPoint {
   double iteration_seconds = 0.0, model_seconds = 0.0, planning_seconds = 0.0;  // seed means
 };
 
-// Aggregates the seed_* directories under `run_dir`. Fails when none has a results.csv.
-bool AggregateRun(const std::string& run_dir, std::vector<SeriesPoint>* series,
+// Aggregates run_dir/seed_1 … seed_<seeds> (the profile's seeds; other seed directories, left
+// by another profile, are ignored), each complete when its manifest.json exists. Fails when
+// none is complete.
+bool AggregateRun(const std::string& run_dir, int seeds, std::vector<SeriesPoint>* series,
                   std::string* error);
 
 bool BuildReport(const std::string& results_dir, const std::string& reports_dir,

@@ -32,13 +32,14 @@ TEST(Report, AggregatesSeedsWithATIntervalAndDrawsFigures) {
   WriteSeed(exp / "ks" / "seed_2", {3, 20});
   WriteSeed(exp / "ks" / "seed_3", {5, 30});
   fs::create_directories(exp / "ks" / "seed_4");  // unfinished run: no manifest, ignored
+  WriteSeed(exp / "ks" / "seed_5", {100, 100});   // another profile's seed: not asked for
   std::ofstream(exp / "experiment.json")
       << R"({"id": "figX", "title": "Test", "thesis_figure": "9.9", "caption": "c",
              "reference_return": 25, "optimal_return": 31.5,
-             "runs": [{"name": "ks", "label": "Kernel Smoothing"}]})";
+             "runs": [{"name": "ks", "label": "Kernel Smoothing", "seeds": 4}]})";
   std::vector<SeriesPoint> series;
   std::string error;
-  ASSERT_TRUE(AggregateRun((exp / "ks").string(), &series, &error)) << error;
+  ASSERT_TRUE(AggregateRun((exp / "ks").string(), 4, &series, &error)) << error;
   ASSERT_EQ(series.size(), 2u);
   EXPECT_EQ(series[1].seeds, 3);
   EXPECT_DOUBLE_EQ(series[1].mean, 20.0);
