@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "algorithms/kernel_smoothing.h"  // AssignFolds
 #include "backends/kernel.h"
@@ -196,6 +197,9 @@ WeightMatrix CmeModel::Contract(Eigen::Ref<Eigen::MatrixXd> alpha, RowNorms* raw
         break;
       }
     }
+    // Subnormal weights slow the planner's dense LU and products by an order of magnitude.
+    for (Eigen::Index j = 0; j < col.size(); ++j)
+      if (std::abs(col[j]) < std::numeric_limits<double>::min()) col[j] = 0.0;
   }
   if (options_.contraction != Contraction::kL1Projection) return WeightMatrix(RowMatrix(alpha.transpose()));
   std::vector<Eigen::Triplet<double>> triplets;

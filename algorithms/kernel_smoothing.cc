@@ -52,11 +52,15 @@ void KernelSmoothingModel::NormaliseRows(double sigma, RowMatrix* D) {
       D->row(i).setZero();
       continue;
     }
+    // Relative to the nearest point every kernel value is in (0, 1]; values below 1e-16 of
+    // the row's largest cannot change αᵀv by more than n·1e-16 relative, so they are dropped.
+    // This makes the weights sparse (KS's CV picks small bandwidths: a few dozen points per
+    // row) and keeps subnormals, which slow dense LU ten-fold, out of the planner.
     double total = 0.0;
     for (Eigen::Index j = 0; j < cols; ++j) {
       const double w = KernelExp(-((*D)(i, j) - dmin) * c);  // exp(-inf) = 0 for masked pairs
-      (*D)(i, j) = w;
-      total += w;
+      (*D)(i, j) = w < kRelativeCutoff ? 0.0 : w;
+      total += (*D)(i, j);
     }
     D->row(i) /= total;
   }
@@ -140,7 +144,7 @@ WeightMatrix KernelSmoothingModel::Weights(const RowMatrix& states, int a, RowNo
   RowMatrix W;
   Distances(StateActionRows(mdp_, states, a), std::vector<int>(states.rows(), a), train_, actions_, &W);
   NormaliseRows(bandwidth_, &W);
-  return WeightMatrix(std::move(W));
+  return WeightMatrix(SparseRowMatrix(W.sparseView()));
 }
 
 bool MakeKernelSmoothingOptions(const Mdp& mdp, bool delta, const Params& p,

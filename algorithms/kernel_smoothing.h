@@ -7,7 +7,8 @@
 //       the state kernel being the state block of M_SA with the same σ_SA.
 // Either way α(s, a) is a probability distribution (mass 1, ‖α‖₁ = 1), so no contraction step.
 // The weights are computed relative to the nearest training point (a log-sum-exp shift), so a
-// state far from all data still gets a distribution instead of 0/0. A KBRL action with no
+// state far from all data still gets a distribution instead of 0/0; kernel values below 1e-16
+// of a row's largest are dropped and the weights stored sparse (CSR). A KBRL action with no
 // training pair gets an all-zero row (the planner then sees only the immediate reward).
 //
 // σ_SA is chosen by the thesis's 5-fold cross-validation (§3.1.3) over a log-spaced grid,
@@ -59,6 +60,7 @@ class KernelSmoothingModel final : public TransitionModel {
                  RowMatrix* D) const;
   // Turns squared distances into Nadaraya–Watson weights, row by row, in place.
   static void NormaliseRows(double sigma, RowMatrix* D);
+  static constexpr double kRelativeCutoff = 1e-16;
 
   const Mdp& mdp_;
   KernelSmoothingOptions options_;

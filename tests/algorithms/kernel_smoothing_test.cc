@@ -59,11 +59,14 @@ TEST_F(KernelSmoothingTest, WeightsMatchTheNadarayaWatsonFormula) {
     queries << -0.45, 0.01, -0.8, -0.03;
     for (int a = 0; a < 3; ++a) {
       const WeightMatrix w = model.Weights(queries, a);
+      ASSERT_TRUE(w.is_sparse());
       ASSERT_EQ(w.cols(), data_.size());
+      const RowMatrix dense(w.sparse());
       for (int q = 0; q < 2; ++q) {
         const auto ref = BruteForceWeights(queries.row(q).transpose(), a, 0.3, delta);
+        // Exact up to the dropped tail: weights below 1e-16 of the row's largest.
         for (int j = 0; j < data_.size(); ++j)
-          ASSERT_NEAR(w.dense()(q, j), ref[j], 1e-12) << "delta " << delta << " a " << a;
+          ASSERT_NEAR(dense(q, j), ref[j], 1e-12) << "delta " << delta << " a " << a;
         EXPECT_NEAR(w.RowSum(q), 1.0, 1e-12);
         EXPECT_NEAR(w.RowL1(q), 1.0, 1e-12);
       }
@@ -83,7 +86,7 @@ TEST_F(KernelSmoothingTest, FarAwayStatesStillGetADistribution) {
   far << 50.0, 3.0;
   const WeightMatrix w = model.Weights(far, 1);
   EXPECT_NEAR(w.RowSum(0), 1.0, 1e-12);
-  EXPECT_TRUE(w.dense().allFinite());
+  EXPECT_TRUE(RowMatrix(w.sparse()).allFinite());
 }
 
 TEST_F(KernelSmoothingTest, CrossValidationLossMatchesABruteForceLoop) {

@@ -36,7 +36,7 @@ TEST_F(PseudoMdpTest, IsBuiltFromTheModelsWeightsAndTheKnownReward) {
   EXPECT_TRUE(p.IsValid(&error)) << error;
   for (int a = 0; a < 3; ++a) {
     const WeightMatrix w = model_->Weights(model_->Support(), a);
-    EXPECT_EQ(p.transitions[a].dense(), w.dense());
+    EXPECT_TRUE(p.transitions[a].sparse().isApprox(w.sparse(), 0.0));
     for (int j = 0; j < data_.size(); ++j)
       EXPECT_EQ(p.rewards(j, a), mdp_.Reward(data_.next_state(j), a));
   }
@@ -58,7 +58,8 @@ TEST_F(PseudoMdpTest, GreedyPolicyAtContinuousStatesMatchesABruteForceArgmax) {
     for (int a = 0; a < 3; ++a) {
       const auto w = model_->Weights(RowMatrix(s.transpose()), a);
       double q = mdp_.Reward(s, a);
-      for (int j = 0; j < v.size(); ++j) q += 0.99 * w.dense()(0, j) * v[j];
+      const RowMatrix row(w.sparse());
+      for (int j = 0; j < v.size(); ++j) q += 0.99 * row(0, j) * v[j];
       if (q > best_q) {
         best_q = q;
         best = a;
