@@ -87,9 +87,13 @@ TEST_P(CmeTest, ContractionsKeepTheL1NormAtOne) {
     EXPECT_EQ(w.is_sparse(), c == Contraction::kL1Projection);
     for (Eigen::Index i = 0; i < w.rows(); ++i) {
       EXPECT_NEAR(w.RowL1(i), 1.0, 1e-10);
-      if (c == Contraction::kClip) EXPECT_NEAR(w.RowSum(i), 1.0, 1e-10);
+      if (c == Contraction::kClip) {
+        EXPECT_NEAR(w.RowSum(i), 1.0, 1e-10);
+      }
     }
-    if (c == Contraction::kL1Projection) EXPECT_LT(w.NonZeros(), w.rows() * w.cols() / 2);
+    if (c == Contraction::kL1Projection) {
+      EXPECT_LT(w.NonZeros(), w.rows() * w.cols() / 2);
+    }
   }
 }
 

@@ -35,7 +35,9 @@ void ExpectMatchesReference(const Eigen::VectorXd& y, double z) {
   const Eigen::VectorXd ref = SortReference(y, z);
   EXPECT_LT((x - ref).lpNorm<Eigen::Infinity>(), 1e-12 * std::max(1.0, y.lpNorm<Eigen::Infinity>()));
   EXPECT_LE(x.lpNorm<1>(), z * (1 + 1e-12));
-  if (y.lpNorm<1>() > z) EXPECT_NEAR(x.lpNorm<1>(), z, 1e-10 * z);
+  if (y.lpNorm<1>() > z) {
+    EXPECT_NEAR(x.lpNorm<1>(), z, 1e-10 * z);
+  }
 }
 
 TEST(L1Projection, MatchesTheSortReferenceOnRandomVectors) {
@@ -81,8 +83,11 @@ TEST(L1Projection, ProjectionIsOptimal) {
   Eigen::VectorXd x = y;
   ProjectOntoL1Ball(1.0, x);
   for (int i = 0; i < 50; ++i) {
-    if (x[i] != 0.0) EXPECT_NEAR(std::abs(y[i]) - std::abs(x[i]), tau, 1e-12);
-    else EXPECT_LE(std::abs(y[i]), tau + 1e-12);
+    if (x[i] != 0.0) {
+      EXPECT_NEAR(std::abs(y[i]) - std::abs(x[i]), tau, 1e-12);
+    } else {
+      EXPECT_LE(std::abs(y[i]), tau + 1e-12);
+    }
   }
 }
 
