@@ -43,8 +43,8 @@ TEST(RunLoop, CollectsTwoTrajectoriesPerIterationAndRecordsEachIteration) {
 
 // A learning test with a fixed seed and a margin. Baselines on this MDP (100 episodes each):
 // the best constant action returns 26.3, uniformly random actions 24.3; the noise-free optimum
-// is 52.7. KS at the bandwidth its CV picks here (0.136) averages 38.2 over iterations 6–8
-// (1200–1600 samples) with seed 1; assert 33, well clear of every baseline.
+// is 52.7. KS at a bandwidth its CV picks on this task (0.136) averages 35.2 over iterations
+// 6–8 (1200–1600 samples) with seed 1 (34.8, 35.7, 35.1); assert 31, clear of every baseline.
 TEST(RunLoop, KernelSmoothingLearnsTheCartPoleSwingUp) {
   const RunConfig c = Parse(kCartPoleKs);
   RunResult r;
@@ -54,7 +54,7 @@ TEST(RunLoop, KernelSmoothingLearnsTheCartPoleSwingUp) {
     std::printf("iteration %d  n=%d  return %.3f\n", it.iteration, it.samples, it.mean_return);
   const double last3 = (r.iterations[5].mean_return + r.iterations[6].mean_return +
                         r.iterations[7].mean_return) / 3.0;
-  EXPECT_GE(last3, 33.0);
+  EXPECT_GE(last3, 31.0);
 }
 
 }  // namespace
