@@ -5,8 +5,6 @@
 #include <set>
 #include <sstream>
 
-#include "backends/kernel.h"
-
 namespace cmerl {
 
 bool LoopOptions::IsValid(std::string* error) const {

@@ -46,19 +46,23 @@ int List(const std::string& what) {
   return 0;
 }
 
+// `--set k=v` MDP parameters (values parsed as YAML) into Params.
+bool MdpOverrides(const std::vector<std::string>& sets, Params* params, std::string* error) {
+  for (const auto& s : sets) {
+    YAML::Node node(YAML::NodeType::Map);
+    if (!ApplyOverride(s, &node, error) || !YamlToParams(node, "mdp", params, error)) return false;
+  }
+  return true;
+}
+
 int Simulate(const std::string& mdp_name, int steps, long long seed, const std::string& noise,
              const std::string& policy_name, const std::vector<std::string>& sets) {
   if (noise != "on" && noise != "off") return Fail("--noise must be on or off");
   if (steps < 0) return Fail("--steps must be >= 0");
   if (seed < 0) return Fail("--seed must be >= 0");
   Params params;
-  for (const auto& s : sets) {
-    YAML::Node node(YAML::NodeType::Map);
-    std::string error;
-    if (!ApplyOverride(s, &node, &error) || !YamlToParams(node, "mdp", &params, &error))
-      return Fail(error);
-  }
   std::string error;
+  if (!MdpOverrides(sets, &params, &error)) return Fail(error);
   auto mdp = MakeMdp(mdp_name, noise == "on", params, &error);
   if (!mdp) return Fail(error);
   int fixed = -1;
@@ -98,11 +102,7 @@ int Optimum(const std::string& mdp_name, const std::vector<std::string>& sets, i
             int noisy_points, int noise_samples, int episodes, int horizon, double gamma) {
   Params params;
   std::string error;
-  for (const auto& s : sets) {
-    YAML::Node node(YAML::NodeType::Map);
-    if (!ApplyOverride(s, &node, &error) || !YamlToParams(node, "mdp", &params, &error))
-      return Fail(error);
-  }
+  if (!MdpOverrides(sets, &params, &error)) return Fail(error);
   auto clean = MakeMdp(mdp_name, false, params, &error);
   auto noisy = clean ? MakeMdp(mdp_name, true, params, &error) : nullptr;
   if (!noisy) return Fail(error);

@@ -28,14 +28,18 @@ Dataset Data() {
   return d;
 }
 
-TEST(FlamAdmm, TheConstraintHoldsAtConvergence) {
+class FlamAdmmFit : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_TRUE(model.Fit(data, rng, &s, &error)) << error; }
   CartPole mdp{CartPoleOptions{}};
   const Dataset data = Data();
-  FlamAdmmModel model(mdp, Options(LeastSquaresType::kEigen));
-  Rng rng(1);
+  FlamAdmmModel model{mdp, Options(LeastSquaresType::kEigen)};
+  Rng rng{1};
   FitSummary s;
   std::string error;
-  ASSERT_TRUE(model.Fit(data, rng, &s, &error)) << error;
+};
+
+TEST_F(FlamAdmmFit, TheConstraintHoldsAtConvergence) {
   std::printf("ADMM: %d iterations, residual %.3g, max ||F psi||_1 = %.6f\n",
               s.solver_iterations, s.solver_residual, model.MaxConstraintNorm());
   EXPECT_LE(s.solver_residual, 1e-5);
@@ -65,14 +69,7 @@ TEST(FlamAdmm, EigenAndCeresFStepsAgree) {
   EXPECT_LT((e.F() - c.F()).norm() / e.F().norm(), 1e-6);
 }
 
-TEST(FlamAdmm, WeightsStayInTheL1Ball) {
-  CartPole mdp{CartPoleOptions{}};
-  const Dataset data = Data();
-  FlamAdmmModel model(mdp, Options(LeastSquaresType::kEigen));
-  Rng rng(1);
-  FitSummary s;
-  std::string error;
-  ASSERT_TRUE(model.Fit(data, rng, &s, &error));
+TEST_F(FlamAdmmFit, WeightsStayInTheL1Ball) {
   RowMatrix q(3, 2);
   q << 0.0, 0.0, 3.0, -2.0, -1.0, 6.0;
   for (int a = 0; a < 3; ++a) {
