@@ -119,6 +119,15 @@ bool GridOptimalReturn(const Mdp& mdp, const GridDpOptions& options, GridDpResul
     return false;
   }
   if (!options.IsValid(error)) return false;
+  // The grid has points^d states (2^d interpolation corners each): only low-dimensional MDPs.
+  const double states = std::pow(static_cast<double>(options.points), mdp.StateDim());
+  if (mdp.StateDim() > kGridDpMaxStateDim || states > kGridDpMaxStates) {
+    *error = "grid DP: " + mdp.Name() + " has " + std::to_string(mdp.StateDim()) +
+             " state dimensions (" + std::to_string(options.points) + "^" +
+             std::to_string(mdp.StateDim()) + " grid points); it handles at most " +
+             std::to_string(kGridDpMaxStateDim) + " dimensions and 1e8 points";
+    return false;
+  }
   const FiniteMdp grid = BuildGridMdp(mdp, options, nullptr);
   result->values = FiniteHorizonValues(grid, options.horizon);
   Rng rng(options.seed + 1);

@@ -12,6 +12,11 @@
 
 namespace cmerl {
 
+// Limits of the grid (GridOptimalReturn refuses larger MDPs with a message, e.g. the 13-d
+// quadrocopter tasks).
+constexpr int kGridDpMaxStateDim = 3;
+constexpr double kGridDpMaxStates = 1e8;
+
 struct GridDpOptions {
   int points = 401;     // grid points per dimension (periodic dimensions: over one period)
   int horizon = 100;    // decisions

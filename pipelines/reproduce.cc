@@ -150,7 +150,9 @@ bool WriteExperimentJson(const Experiment& e, const std::string& profile, const 
   grid.horizon = probe.loop.horizon;
   grid.gamma = probe.loop.gamma;
   GridDpResult optimum;
-  if (!GridOptimalReturn(*mdp, grid, &optimum, error)) return false;
+  // reference_grid_points: 0 says "no grid optimum" (grid DP is for low-dimensional MDPs only).
+  const bool has_optimum = e.reference_grid_points > 0;
+  if (has_optimum && !GridOptimalReturn(*mdp, grid, &optimum, error)) return false;
   nlohmann::ordered_json j;
   j["id"] = e.id;
   j["title"] = e.title;
@@ -159,9 +161,11 @@ bool WriteExperimentJson(const Experiment& e, const std::string& profile, const 
   j["profile"] = profile;
   j["mdp"] = probe.mdp;
   j["reference_return"] = e.reference_return;
-  j["optimal_return"] = optimum.start_return;
-  j["optimal_return_method"] = "finite-horizon DP, noise off, " + std::to_string(grid.points) +
-                               " points per dimension, horizon " + std::to_string(grid.horizon);
+  if (has_optimum) {
+    j["optimal_return"] = optimum.start_return;
+    j["optimal_return_method"] = "finite-horizon DP, noise off, " + std::to_string(grid.points) +
+                                 " points per dimension, horizon " + std::to_string(grid.horizon);
+  }
   j["runs"] = nlohmann::json::array();
   for (const auto& r : e.runs) {
     const Profile& p = RunProfile(e, r, profile);
@@ -169,8 +173,9 @@ bool WriteExperimentJson(const Experiment& e, const std::string& profile, const 
                          {"iterations", p.iterations}});
   }
   fs::create_directories(dir);
-  std::printf("%s: grid-DP optimum of %s from the start state = %.2f (thesis line %.0f)\n",
-              e.id.c_str(), probe.mdp.c_str(), optimum.start_return, e.reference_return);
+  if (has_optimum)
+    std::printf("%s: grid-DP optimum of %s from the start state = %.2f (thesis line %.0f)\n",
+                e.id.c_str(), probe.mdp.c_str(), optimum.start_return, e.reference_return);
   return WriteFileAtomically((dir / "experiment.json").string(), j.dump(2) + "\n", error);
 }
 

@@ -28,7 +28,7 @@ struct ExperimentRun {
 struct Experiment {
   std::string id, title, thesis_figure, caption;
   double reference_return = 0.0;  // the thesis's near-optimal line
-  int reference_grid_points = 401;
+  int reference_grid_points = 401;  // 0: no grid-DP optimum (MDPs beyond 3 state dimensions)
   YAML::Node base;
   std::vector<ExperimentRun> runs;
   std::map<std::string, Profile> profiles;

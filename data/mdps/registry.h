@@ -1,5 +1,6 @@
 #pragma once
-// MDPs by name: "mountain_car", "cart_pole". Parameters override the options' defaults;
+// MDPs by name: "mountain_car", "cart_pole", "quad_navigation", "quad_holding".
+// Parameters override the options' defaults;
 // an unknown name or parameter, or an out-of-range value, is an error with a message.
 #include <memory>
 #include <string>
