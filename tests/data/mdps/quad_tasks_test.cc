@@ -45,7 +45,7 @@ class HoldingOracle final : public Policy {
     const Eigen::Vector2d p = s.head<2>();
     const double rho = std::max(p.norm(), 1e-9);
     const Eigen::Vector2d radial = p / rho, tangent(-radial[1], radial[0]);
-    const Eigen::Vector2d want = o.target_speed * tangent + 0.8 * (o.radius - rho) * radial;
+    const Eigen::Vector2d want = o.target_speed * tangent + 1.5 * (o.radius - rho) * radial;
     int best = 0;
     for (int a = 1; a < mdp_.NumActions(); ++a)
       if ((mdp_.DesiredVelocity(a).head<2>() - want).norm() <
@@ -152,7 +152,7 @@ TEST(QuadNavigation, ScriptedOracleReachesTheNearOptimalLine) {
     o.quad.noise = noise;
     const QuadNavigation mdp(o);
     Rng rng(3);
-    const EvaluationResult e = EvaluatePolicy(mdp, NavigationOracle(mdp), noise ? 5 : 1, 100,
+    const EvaluationResult e = EvaluatePolicy(mdp, NavigationOracle(mdp), noise ? 10 : 1, 100,
                                               0.99, rng);
     std::printf("navigation oracle, noise %s: return %.2f (sd %.2f)\n", noise ? "on" : "off",
                 e.mean_return, e.std_return);
@@ -166,7 +166,7 @@ TEST(QuadHolding, ScriptedOracleReachesTheNearOptimalLine) {
     o.quad.noise = noise;
     const QuadHolding mdp(o);
     Rng rng(3);
-    const EvaluationResult e = EvaluatePolicy(mdp, HoldingOracle(mdp), noise ? 5 : 1, 100,
+    const EvaluationResult e = EvaluatePolicy(mdp, HoldingOracle(mdp), noise ? 10 : 1, 100,
                                               0.99, rng);
     std::printf("holding oracle, noise %s: return %.2f (sd %.2f; max Σγ^t = %.2f)\n",
                 noise ? "on" : "off", e.mean_return, e.std_return, (1 - std::pow(0.99, 100)) / 0.01);
