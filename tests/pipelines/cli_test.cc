@@ -83,7 +83,7 @@ TEST_F(Cli, HelpAndVersionAndList) {
   EXPECT_EQ(v.exit_code, 0);
   EXPECT_EQ(v.out.rfind("cmerl ", 0), 0u);
   const Output mdps = Run("list mdps");
-  EXPECT_EQ(mdps.out, "mountain_car\ncart_pole\n");
+  EXPECT_EQ(mdps.out, "mountain_car\ncart_pole\nquad_navigation\nquad_holding\n");
   const Output algs = Run("list algorithms");
   EXPECT_EQ(algs.out.rfind("ks\t", 0), 0u);
   EXPECT_NE(algs.out.find("\nkbrl\t"), std::string::npos);
@@ -97,6 +97,49 @@ TEST_F(Cli, HelpAndVersionAndList) {
   const Output opt = Run("optimum --mdp cart_pole --points 61 --noise-samples 0 --episodes 3");
   EXPECT_EQ(opt.exit_code, 0) << opt.err;
   EXPECT_NE(opt.out.find("noise-off grid-DP optimum"), std::string::npos);
+}
+
+// The quadrocopter tasks simulate; the grid-DP optimum refuses their 13-d state in one line, and
+// an experiment with `reference_grid_points: 0` reproduces without one.
+TEST_F(Cli, QuadrocopterSimulatesAndHasNoGridOptimum) {
+  for (const std::string mdp : {"quad_navigation", "quad_holding"}) {
+    const Output a = Run("simulate --mdp " + mdp + " --steps 3 --noise off --policy 1");
+    ASSERT_EQ(a.exit_code, 0) << a.err;
+    EXPECT_EQ(a.out, Run("simulate --mdp " + mdp + " --steps 3 --noise off --policy 1 --seed 9").out);
+    EXPECT_EQ(std::count(a.out.begin(), a.out.end(), '\n'), 4);
+    const Output opt = Run("optimum --mdp " + mdp);
+    EXPECT_NE(opt.exit_code, 0);
+    EXPECT_NE(opt.err.find("grid DP: " + mdp + " has 13 state dimensions"), std::string::npos)
+        << opt.err;
+    EXPECT_EQ(std::count(opt.err.begin(), opt.err.end(), '\n'), 1) << opt.err;
+  }
+  const fs::path exps = dir_ / "experiments";
+  fs::create_directories(exps);
+  std::ofstream(exps / "quad_tiny.yaml")
+      << "id: quad_tiny\ntitle: t\nthesis_figure: '7.3'\nreference_return: 45\n"
+         "reference_grid_points: 0\n"
+         "base:\n  mdp: {name: quad_navigation, noise: true}\n"
+         "  kernel: {state_scaling: [0.2, 0.2, 0.2, 0.01, 0.01, 0.01, 1, 1, 1, 0.01, 0.01, 0.01, 0],"
+         " state_action_scaling: [0.2, 0.2, 0.2, 0.01, 0.01, 0.01, 1, 1, 1, 0.01, 0.01, 0.01, 0,"
+         " 0.01, 0.01, 0.01], state_bandwidth: 1.0}\n"
+         "  model: {bandwidth: 0.3}\n"
+         "  loop: {horizon: 20, gamma: 0.99, epsilon: 0.3, eval_episodes: 2}\n"
+         "  planner: {evaluation: direct}\n"
+         "runs:\n  - {name: ks, config: {algorithm: ks}}\n"
+         "profiles:\n  quick: {seeds: 1, iterations: 1}\n";
+  const Output r = Run("reproduce --only quad_tiny --results " + (dir_ / "res").string() +
+                           " --reports " + (dir_ / "rep").string(),
+                       "CMERL_EXPERIMENTS=" + exps.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  bool found = false;
+  for (const auto& f : fs::recursive_directory_iterator(dir_ / "res")) {
+    if (f.path().filename() != "experiment.json") continue;
+    found = true;
+    const std::string json = Slurp(f.path());
+    EXPECT_EQ(json.find("optimal_return"), std::string::npos) << json;
+    EXPECT_NE(json.find("\"reference_return\": 45"), std::string::npos) << json;
+  }
+  EXPECT_TRUE(found);
 }
 
 TEST_F(Cli, SimulateWritesTheContractCsvAndIsDeterministicWithNoiseOff) {
