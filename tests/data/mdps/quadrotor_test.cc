@@ -85,13 +85,15 @@ TEST(QuadRotor, HoverWithNoiseOffHoldsPositionWithin1cmFor10s) {
   EXPECT_LT(x.head<3>().norm(), 0.01);
 }
 
-// Step response of the velocity loop from hover to 2 m/s north (noise and wind off), one PID
-// run without resets, sampled every 0.02 s. Bounds: the P-dominated loop (kvp = 0.25 rad per m/s,
-// tilt clamp 0.34 rad, drag 0.5/s) rises like a first-order lag of ~1 s with a small overshoot
-// from the attitude loop's lag; we require overshoot ≤ 15% and settling into ±10% of the
-// set-point (the integral term is weak: kvi = 0.003 per step) within 5 s, and no set-point error
-// over 20% after 10 s. The vertical loop (throttle, drag 1.35/s) must settle a 1 m/s climb
-// within 3 s.
+// Step response of the velocity loop from hover (noise and wind off), one PID run without
+// resets, sampled every 0.02 s: 2 m/s north, and a 1 m/s climb. Why these bounds: north, the
+// loop is P-dominated — tilt 0.745·kvp = 0.19 rad per m/s of error gives 1.83 m/s² per m/s, plus
+// drag 0.5/s: a first-order lag of τ ≈ 0.43 s (10% settling ≈ 2.3τ ≈ 1 s), slowed at first by the
+// 0.34 rad tilt clamp and given a little overshoot by the attitude loop's lag; we allow twice
+// that, settling into ±10% within 2.5 s, and overshoot ≤ 15%. Vertically the throttle gain is
+// ~10 N per m/s (6/s with drag 1.35/s, τ ≈ 0.14 s) behind the 46.8 N/s thrust-rate limit:
+// settling within 1.5 s. Both must end within 5% of the set-point after 10 s (the weak integral
+// term, kvi = 0.003 per step, removes the P loop's residue).
 TEST(QuadRotor, VelocityLoopReachesTheSetPointWithBoundedOvershootAndSettling) {
   const QuadNavigation mdp(CalmNavigation());
   Rng rng(1);
@@ -115,8 +117,8 @@ TEST(QuadRotor, VelocityLoopReachesTheSetPointWithBoundedOvershootAndSettling) {
     std::printf("axis %d: overshoot %.1f%%, settled (±10%%) after %.2f s, v(10 s)/v_des %.3f\n",
                 axis, 100 * (peak - 1.0), last_outside, final_v);
     EXPECT_LT(peak, 1.15);
-    EXPECT_LT(last_outside, axis == 0 ? 5.0 : 3.0);
-    EXPECT_NEAR(final_v, 1.0, 0.2);
+    EXPECT_LT(last_outside, axis == 0 ? 2.5 : 1.5);
+    EXPECT_NEAR(final_v, 1.0, 0.05);
   }
 }
 
