@@ -70,7 +70,7 @@ target_link_libraries(algorithms PUBLIC data)
 # --- reports: results files -> statistics, figures, tables -----------------------------------
 file(GLOB REPORT_SOURCES CONFIGURE_DEPENDS reports/*.cc)
 add_library(reports ${REPORT_SOURCES})
-target_link_libraries(reports PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(reports PUBLIC data nlohmann_json::nlohmann_json)
 
 # --- pipelines: the loop, configs, experiments, the command line -----------------------------
 file(GLOB PIPELINE_SOURCES CONFIGURE_DEPENDS pipelines/*.cc)

@@ -3,18 +3,17 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
 #include <nlohmann/json.hpp>
-#include <thread>
+#include <sstream>
 
 #include "algorithms/grid_dp.h"
 #include "data/mdps/registry.h"
 #include "pipelines/config.h"
+#include "pipelines/dag.h"
+#include "pipelines/progress.h"
 #include "pipelines/run_loop.h"
 #include "pipelines/run_output.h"
 #include "reports/report.h"
@@ -45,7 +44,11 @@ YAML::Node Merge(const YAML::Node& a, const YAML::Node& b) {
 bool ParseExperiment(const fs::path& path, Experiment* e, std::string* error) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path.string());
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    e->source = text.str();
+    root = YAML::Load(e->source);
     e->id = root["id"].as<std::string>();
     e->title = root["title"].as<std::string>();
     e->thesis_figure = root["thesis_figure"].as<std::string>();
@@ -114,32 +117,8 @@ YAML::Node RunConfigNode(const Experiment& e, const ExperimentRun& run, int seed
 
 namespace {
 
-struct Job {
-  std::string label;
-  std::string dir;
-  RunConfig config;
-};
-
-bool UpToDate(const Job& job) {
-  std::ifstream in(fs::path(job.dir) / "manifest.json");
-  if (!in) return false;
-  try {
-    const auto m = nlohmann::json::parse(in);
-    return m.at("config_hash") == job.config.hash && m.at("code_version") == CodeVersion();
-  } catch (...) {
-    return false;
-  }
-}
-
-std::string Duration(double s) {
-  char buf[32];
-  if (s < 120) std::snprintf(buf, sizeof buf, "%.0fs", s);
-  else std::snprintf(buf, sizeof buf, "%.1fmin", s / 60);
-  return buf;
-}
-
 bool WriteExperimentJson(const Experiment& e, const std::string& profile, const fs::path& dir,
-                         std::string* error) {
+                         std::string* summary, std::string* error) {
   // The configured MDP's own optimum (noise off), drawn beside the thesis's line.
   RunConfig probe;
   if (!ParseRunConfig(RunConfigNode(e, e.runs.front(), 1, 1), &probe, error)) return false;
@@ -169,12 +148,14 @@ bool WriteExperimentJson(const Experiment& e, const std::string& profile, const 
                          {"iterations", p.iterations}});
   }
   fs::create_directories(dir);
-  std::printf("%s: grid-DP optimum of %s from the start state = %.2f (thesis line %.0f)\n",
-              e.id.c_str(), probe.mdp.c_str(), optimum.start_return, e.reference_return);
+  *summary = "grid-DP optimum of " + probe.mdp + " from the start state " +
+             FormatNumber(optimum.start_return) + " (thesis line " +
+             FormatNumber(e.reference_return) + ")";
   return WriteFileAtomically((dir / "experiment.json").string(), j.dump(2) + "\n", error);
 }
 
 }  // namespace
+
 
 bool Reproduce(const ReproduceOptions& options, std::string* error) {
   if (options.jobs < 1) {
@@ -191,85 +172,137 @@ bool Reproduce(const ReproduceOptions& options, std::string* error) {
     }
   }
   const fs::path root = fs::path(options.results_dir) / options.profile;
-  std::vector<Job> jobs;
-  std::vector<const Experiment*> selected;
+  const fs::path reports(options.reports_dir), stamps = reports / "data";
+  const std::string version = "code " + CodeVersion();
+  ProgressDisplay* progress_ptr = nullptr;  // set below, once the runs to build are counted
+
+  // The DAG: per experiment its optimum (experiment.json) and runs, per run an aggregate, per
+  // experiment a figure; one index over all.
+  std::vector<DagNode> dag;
+  std::vector<int> index_inputs;
+  auto add = [&](DagNode node) {
+    dag.push_back(std::move(node));
+    return static_cast<int>(dag.size() - 1);
+  };
   for (const auto& e : experiments) {
     if (!options.only.empty() &&
         std::find(options.only.begin(), options.only.end(), e.id) == options.only.end())
       continue;
-    auto p = e.profiles.find(options.profile);
-    if (p == e.profiles.end()) {
+    if (!e.profiles.count(options.profile)) {
       *error = e.id + ": no profile '" + options.profile + "'";
       return false;
     }
-    selected.push_back(&e);
+    const fs::path exp_dir = root / e.id;
+    const Experiment* ep = &e;
+    DagNode optimum;
+    optimum.name = e.id + " optimum";
+    optimum.key_material = version + "\nprofile " + options.profile + "\n" + e.source;
+    optimum.stamp = (exp_dir / "experiment.key").string();
+    optimum.outputs = {(exp_dir / "experiment.json").string()};
+    const std::string profile = options.profile;
+    optimum.build = [ep, profile, exp_dir](std::string* summary, std::string* err) {
+      return WriteExperimentJson(*ep, profile, exp_dir, summary, err);
+    };
+    const int optimum_node = add(std::move(optimum));
+    std::vector<int> figure_inputs = {optimum_node};
     for (const auto& run : e.runs) {
-      const Profile& profile = RunProfile(e, run, options.profile);
-      for (int seed = 1; seed <= profile.seeds; ++seed) {
-        Job job;
-        job.label = e.id + " " + run.name + " seed " + std::to_string(seed);
-        job.dir = (root / e.id / run.name / ("seed_" + std::to_string(seed))).string();
-        if (!ParseRunConfig(RunConfigNode(e, run, seed, profile.iterations), &job.config,
-                            error) ||
-            !ValidateRunConfig(job.config, error)) {
+      const Profile& p = RunProfile(e, run, options.profile);
+      std::vector<int> seed_nodes;
+      for (int seed = 1; seed <= p.seeds; ++seed) {
+        auto config = std::make_shared<RunConfig>();
+        if (!ParseRunConfig(RunConfigNode(e, run, seed, p.iterations), config.get(), error) ||
+            !ValidateRunConfig(*config, error)) {
           *error = e.id + "/" + run.name + ": " + *error;
           return false;
         }
-        jobs.push_back(std::move(job));
+        const fs::path dir = exp_dir / run.name / ("seed_" + std::to_string(seed));
+        DagNode node;
+        node.name = e.id + " " + run.name + " seed " + std::to_string(seed);
+        node.is_run = true;
+        node.key_material = version + "\nconfig " + config->hash;
+        node.stamp = (dir / "node.key").string();
+        node.outputs = {(dir / "manifest.json").string()};
+        const std::string name = node.name;
+        node.build = [config, dir, name, &progress_ptr](std::string* summary, std::string* err) {
+          const auto progress = [&](const IterationRecord& it) {
+            if (progress_ptr)
+              progress_ptr->Update(name, "iteration " + std::to_string(it.iteration) + "/" +
+                                             std::to_string(config->loop.iterations) + " return " +
+                                             FormatNumber(it.mean_return));
+          };
+          RunResult result;
+          if (!RunExplorativePseudoPi(*config, progress, &result, err) ||
+              !WriteRunOutputs(dir.string(), *config, result, err))
+            return false;
+          double seconds = 0.0;
+          for (const auto& it : result.iterations) seconds += it.iteration_seconds;
+          const auto& last = result.iterations.back();
+          *summary = "final return " + FormatNumber(last.mean_return) + " at " +
+                     std::to_string(last.samples) + " samples in " + FormatDuration(seconds);
+          return true;
+        };
+        seed_nodes.push_back(add(std::move(node)));
       }
+      DagNode aggregate;
+      aggregate.name = e.id + " " + run.name + " aggregate";
+      aggregate.key_material = version + "\nseeds " + std::to_string(p.seeds);
+      aggregate.inputs = seed_nodes;
+      const std::string csv = AggregatePath(options.reports_dir, e.id, run.name);
+      aggregate.stamp = csv + ".key";
+      aggregate.outputs = {csv};
+      const fs::path run_dir = exp_dir / run.name;
+      const int seeds = p.seeds;
+      aggregate.build = [run_dir, seeds, csv](std::string*, std::string* err) {
+        return WriteRunAggregate(run_dir.string(), seeds, csv, err);
+      };
+      figure_inputs.push_back(add(std::move(aggregate)));
+      index_inputs.push_back(figure_inputs.back());
     }
+    DagNode figure;
+    figure.name = e.id + " figure";
+    figure.key_material = version;
+    figure.inputs = figure_inputs;
+    figure.stamp = (stamps / (e.id + ".key")).string();
+    figure.outputs = {(reports / (e.id + ".png")).string(), (reports / (e.id + ".svg")).string()};
+    const std::string reports_dir = options.reports_dir;
+    figure.build = [exp_dir, reports_dir](std::string*, std::string* err) {
+      return WriteFigure(exp_dir.string(), reports_dir, err);
+    };
+    index_inputs.push_back(add(std::move(figure)));
   }
-  for (const Experiment* e : selected)
-    if (!WriteExperimentJson(*e, options.profile, root / e->id, error)) return false;
-
-  std::vector<const Job*> todo;
-  for (const auto& j : jobs)
-    if (!UpToDate(j)) todo.push_back(&j);
-  std::printf("reproduce --profile %s: %zu runs, %zu up to date, %zu to run on %d worker(s)\n",
-              options.profile.c_str(), jobs.size(), jobs.size() - todo.size(), todo.size(),
-              options.jobs);
-  std::fflush(stdout);
-
-  const auto start = std::chrono::steady_clock::now();
-  std::atomic<size_t> next{0};
-  std::atomic<size_t> done{0};
-  std::mutex mu;
-  std::string first_error;
-  const int threads_per_job = std::max(1, omp_get_max_threads() / options.jobs);
-  auto worker = [&] {
-    omp_set_num_threads(threads_per_job);
-    for (size_t i; (i = next++) < todo.size();) {
-      const Job& job = *todo[i];
-      RunResult result;
-      std::string err;
-      const bool ok = RunExplorativePseudoPi(job.config, nullptr, &result, &err) &&
-                      WriteRunOutputs(job.dir, job.config, result, &err);
-      std::lock_guard<std::mutex> lock(mu);
-      const size_t n = ++done;
-      const double elapsed =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (!ok) {
-        if (first_error.empty()) first_error = job.label + ": " + err;
-        std::printf("[%zu/%zu] %s FAILED: %s\n", n, todo.size(), job.label.c_str(), err.c_str());
-      } else {
-        std::printf("[%zu/%zu] %s: final return %.2f at %d samples; elapsed %s, ETA %s\n", n,
-                    todo.size(), job.label.c_str(), result.iterations.back().mean_return,
-                    result.iterations.back().samples, Duration(elapsed).c_str(),
-                    Duration(elapsed / n * (todo.size() - n)).c_str());
-      }
-      std::fflush(stdout);
-    }
+  DagNode index;
+  index.name = "report index";
+  index.key_material = version + "\nresults " + root.string();
+  index.inputs = index_inputs;
+  index.stamp = (stamps / "index.key").string();
+  index.outputs = {(reports / "index.html").string()};
+  const std::string results_root = root.string(), reports_dir = options.reports_dir;
+  index.build = [results_root, reports_dir](std::string* summary, std::string* err) {
+    *summary = reports_dir + "/index.html";
+    return WriteIndex(results_root, reports_dir, err);
   };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < options.jobs; ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  if (!first_error.empty()) {
-    *error = first_error;
-    return false;
+  add(std::move(index));
+
+  // Count what is to run, for the progress line.
+  if (!ComputeDagKeys(&dag, error)) return false;
+  int runs = 0, runs_to_build = 0;
+  for (const auto& n : dag) {
+    runs += n.is_run;
+    runs_to_build += n.is_run && !IsCached(n);
   }
-  if (!BuildReport(root.string(), options.reports_dir, error)) return false;
-  std::printf("report: %s/index.html\n", options.reports_dir.c_str());
-  return true;
+  std::printf("reproduce --profile %s: %d runs, %d cached, %d to run on %d worker(s)\n",
+              options.profile.c_str(), runs, runs - runs_to_build, runs_to_build, options.jobs);
+  std::fflush(stdout);
+  ProgressDisplay progress(runs_to_build, ProgressDisplay::StdoutIsTerminal());
+  progress_ptr = &progress;
+  DagOptions dag_options;
+  dag_options.jobs = options.jobs;
+  DagStats stats;
+  const bool ok = RunDag(&dag, dag_options, &progress, &stats, error);
+  std::printf("reproduce: %d nodes built, %d cached, %d failed, %d skipped\n", stats.built,
+              stats.cached, stats.failed, stats.skipped);
+  if (ok) std::printf("report: %s/index.html\n", options.reports_dir.c_str());
+  return ok;
 }
 
 }  // namespace cmerl

@@ -2,8 +2,9 @@
 // Experiments (one YAML file per thesis figure in pipelines/experiments/) and `cmerl reproduce`:
 // every (experiment, run, seed) of a profile, each written to
 //   RESULTS/<profile>/<experiment>/<run>/seed_<s>/
-// and skipped when a manifest with the same config hash and code version is already there;
-// then the grid-DP optimum of each experiment's MDP and the report.
+// then per run its aggregate over seeds, per experiment its figure, and the report's index:
+// a DAG (pipelines/dag.h) whose nodes are cached under keys hashed from their config and the
+// code version, so a rerun builds only what changed and a killed one resumes where it stopped.
 #include <yaml-cpp/yaml.h>
 
 #include <map>
@@ -29,6 +30,7 @@ struct Experiment {
   std::string id, title, thesis_figure, caption;
   double reference_return = 0.0;  // the thesis's near-optimal line
   int reference_grid_points = 401;
+  std::string source;  // the file's text: part of the cache key of everything it defines
   YAML::Node base;
   std::vector<ExperimentRun> runs;
   std::map<std::string, Profile> profiles;

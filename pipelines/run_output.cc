@@ -11,6 +11,7 @@
 #include <sstream>
 #include <thread>
 
+#include "data/atomic_file.h"
 #include "version.h"
 
 namespace cmerl {
@@ -18,26 +19,6 @@ namespace cmerl {
 namespace fs = std::filesystem;
 
 std::string CodeVersion() { return std::string(CMERL_VERSION) + "+" + CMERL_GIT_VERSION; }
-
-bool WriteFileAtomically(const std::string& path, const std::string& text, std::string* error) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.flush();
-    if (!out) {
-      *error = "cannot write " + tmp;
-      return false;
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    *error = "cannot rename " + tmp + ": " + ec.message();
-    return false;
-  }
-  return true;
-}
 
 namespace {
 

@@ -9,6 +9,7 @@
 // Each file is written to a temporary name and renamed, so a killed run leaves no partial file.
 #include <string>
 
+#include "data/atomic_file.h"
 #include "pipelines/config.h"
 #include "pipelines/run_loop.h"
 
@@ -16,9 +17,6 @@ namespace cmerl {
 
 bool WriteRunOutputs(const std::string& dir, const RunConfig& config, const RunResult& result,
                      std::string* error);
-
-// Writes `text` to path via path.tmp and a rename.
-bool WriteFileAtomically(const std::string& path, const std::string& text, std::string* error);
 
 // The manifest's description of this build and machine.
 std::string CodeVersion();

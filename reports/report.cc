@@ -1,5 +1,6 @@
 #include "reports/report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -8,26 +9,90 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "data/atomic_file.h"
 #include "reports/csv_table.h"
+#include "reports/robust_statistics.h"
 #include "reports/statistics.h"
 
 namespace cmerl {
 
 namespace fs = std::filesystem;
 
-bool AggregateRun(const std::string& run_dir, int seeds_wanted, std::vector<SeriesPoint>* series,
-                  std::string* error) {
-  std::map<int, std::vector<double>> returns;
-  std::map<int, std::vector<double>> samples, it_s, model_s, plan_s;
+namespace {
+
+bool ReadJson(const fs::path& path, nlohmann::json* out, std::string* error) {
+  try {
+    std::ifstream in(path);
+    if (!in) {
+      *error = "cannot read " + path.string();
+      return false;
+    }
+    *out = nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    *error = path.string() + ": " + e.what();
+    return false;
+  }
+  return true;
+}
+
+std::vector<fs::path> CompletedSeeds(const fs::path& run_dir, int seeds_wanted) {
   std::vector<fs::path> seeds;
   for (int s = 1; s <= seeds_wanted; ++s) {
-    const fs::path dir = fs::path(run_dir) / ("seed_" + std::to_string(s));
+    const fs::path dir = run_dir / ("seed_" + std::to_string(s));
     if (fs::exists(dir / "manifest.json")) seeds.push_back(dir);
   }
+  return seeds;
+}
+
+double Mean(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return v.empty() ? 0.0 : s / v.size();
+}
+
+std::string Fixed(double x, int digits = 2) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+  return buf;
+}
+
+std::string G(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", x);
+  return buf;
+}
+
+std::string Html(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
+    else if (c == '\'') out += "&#39;";
+    else out += c;
+  }
+  return out;
+}
+
+std::string GnuplotQuote(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+bool AggregateRun(const std::string& run_dir, int seeds_wanted, std::vector<SeriesPoint>* series,
+                  std::string* error) {
+  const std::vector<fs::path> seeds = CompletedSeeds(run_dir, seeds_wanted);
   if (seeds.empty()) {
     *error = "no completed runs under " + run_dir;
     return false;
   }
+  std::map<int, std::vector<double>> returns, samples, it_s, model_s, plan_s;
   for (const auto& dir : seeds) {
     CsvTable results, timings;
     if (!CsvTable::Read((dir / "results.csv").string(), &results, error) ||
@@ -45,63 +110,98 @@ bool AggregateRun(const std::string& run_dir, int seeds_wanted, std::vector<Seri
       plan_s[k].push_back(timings.Number("planning_seconds", r));
     }
   }
-  auto mean = [](const std::vector<double>& v) {
-    double s = 0.0;
-    for (double x : v) s += x;
-    return v.empty() ? 0.0 : s / v.size();
-  };
   series->clear();
+  double cumulative = 0.0;
   for (const auto& [k, values] : returns) {
+    SeriesPoint p;
+    p.iteration = k;
+    p.samples = Mean(samples[k]);
     const MeanInterval m = MeanWithTInterval(values);
-    series->push_back({k, mean(samples[k]), m.mean, m.lower, m.upper, m.n, mean(it_s[k]),
-                       mean(model_s[k]), mean(plan_s[k])});
+    p.seeds = m.n;
+    p.mean = m.mean, p.lower = m.lower, p.upper = m.upper;
+    Rng rng(k);  // fixed per iteration: the same results give the same bytes
+    const IqmInterval q = IqmWithStratifiedBootstrap({values}, rng);
+    p.iqm = q.iqm, p.iqm_lower = q.lower, p.iqm_upper = q.upper;
+    p.iteration_seconds = Mean(it_s[k]);
+    p.model_seconds = Mean(model_s[k]);
+    p.planning_seconds = Mean(plan_s[k]);
+    cumulative += p.iteration_seconds;
+    p.cumulative_seconds = cumulative;
+    series->push_back(p);
   }
   return true;
 }
 
-namespace {
-
-std::string GnuplotQuote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
+std::string AggregatePath(const std::string& reports_dir, const std::string& experiment,
+                          const std::string& run) {
+  return (fs::path(reports_dir) / "data" / (experiment + "_" + run + ".csv")).string();
 }
 
-struct Curve {
-  std::string label, data_file;
-  std::vector<SeriesPoint> series;
-};
+// Column numbers (1-based) that the figure script reads.
+constexpr int kColIteration = 1, kColMean = 4, kColLower = 5, kColUpper = 6,
+              kColIterationSeconds = 10, kColModelSeconds = 11, kColPlanningSeconds = 12;
 
-bool WriteFigure(const nlohmann::json& exp, const std::vector<Curve>& curves,
-                 const fs::path& reports, std::string* error) {
+bool WriteRunAggregate(const std::string& run_dir, int seeds, const std::string& csv_path,
+                       std::string* error) {
+  std::vector<SeriesPoint> series;
+  if (!AggregateRun(run_dir, seeds, &series, error)) return false;
+  std::ostringstream o;
+  o << "iteration,samples,seeds,mean,t_lower,t_upper,iqm,iqm_lower,iqm_upper,"
+       "iteration_seconds,model_seconds,planning_seconds,cumulative_seconds\n";
+  for (const auto& p : series)
+    o << p.iteration << ',' << G(p.samples) << ',' << p.seeds << ',' << G(p.mean) << ','
+      << G(p.lower) << ',' << G(p.upper) << ',' << G(p.iqm) << ',' << G(p.iqm_lower) << ','
+      << G(p.iqm_upper) << ',' << G(p.iteration_seconds) << ',' << G(p.model_seconds) << ','
+      << G(p.planning_seconds) << ',' << G(p.cumulative_seconds) << '\n';
+  std::error_code ec;
+  fs::create_directories(fs::path(csv_path).parent_path(), ec);
+  return WriteFileAtomically(csv_path, o.str(), error);
+}
+
+bool WriteFigure(const std::string& experiment_dir, const std::string& reports_dir,
+                 std::string* error) {
+  nlohmann::json exp;
+  if (!ReadJson(fs::path(experiment_dir) / "experiment.json", &exp, error)) return false;
   const std::string id = exp.at("id");
-  const fs::path script = reports / "data" / (id + ".gp");
-  std::ofstream gp(script);
+  struct Curve {
+    std::string label, csv;
+  };
+  std::vector<Curve> curves;
+  for (const auto& run : exp.at("runs")) {
+    const std::string csv = AggregatePath(reports_dir, id, run.at("name"));
+    if (fs::exists(csv)) curves.push_back({run.at("label"), csv});
+  }
+  if (curves.empty()) {
+    *error = "no aggregated runs for " + id;
+    return false;
+  }
+  const fs::path reports(reports_dir);
   const double line = exp.value("reference_return", NAN);
   const double optimum = exp.value("optimal_return", NAN);
-  auto plots = [&](const std::string& column, bool band) {
+  auto plots = [&](int column, bool band) {
     std::ostringstream o;
     o << "plot ";
     for (size_t i = 0; i < curves.size(); ++i) {
-      const std::string f = GnuplotQuote(curves[i].data_file);
+      const std::string f = GnuplotQuote(curves[i].csv) + " skip 1";
       if (band)
-        o << f << " using 1:4:5 with filledcurves lc " << i + 1
-          << " fs transparent solid 0.12 noborder notitle, ";
-      o << f << " using 1:" << column << " with linespoints lc " << i + 1 << " pt " << i + 5
-        << " title " << GnuplotQuote(curves[i].label) << (i + 1 < curves.size() ? ", " : "");
+        o << f << " using " << kColIteration << ':' << kColLower << ':' << kColUpper
+          << " with filledcurves lc " << i + 1 << " fs transparent solid 0.12 noborder notitle, ";
+      o << f << " using " << kColIteration << ':' << column << " with linespoints lc " << i + 1
+        << " pt " << i + 5 << " title " << GnuplotQuote(curves[i].label)
+        << (i + 1 < curves.size() ? ", " : "");
     }
     if (band && std::isfinite(line))
       o << ", " << line << " with lines dt 2 lc rgb 'black' title 'thesis near-optimal line ("
         << line << ")'";
     if (band && std::isfinite(optimum))
       o << ", " << optimum << " with lines dt 3 lc rgb 'gray40' title 'grid-DP optimum ("
-        << std::round(optimum * 10) / 10 << ")'";
+        << Fixed(optimum, 1) << ")'";
     return o.str();
   };
   const std::string title = exp.value("title", id);
+  const fs::path script = reports / "data" / (id + ".gp");
+  std::ostringstream gp;
+  gp << "set datafile separator ','\n";
   for (const std::string term : {"pngcairo size 1400,1000 font 'Sans,11'", "svg size 1400,1000"}) {
     const std::string ext = term.rfind("png", 0) == 0 ? ".png" : ".svg";
     gp << "set terminal " << term << "\nset output " << GnuplotQuote((reports / (id + ext)).string())
@@ -113,16 +213,16 @@ bool WriteFigure(const nlohmann::json& exp, const std::vector<Curve>& curves,
     const double top = 1.4 * std::max(std::isfinite(line) ? line : 0.0,
                                       std::isfinite(optimum) ? optimum : 0.0);
     gp << "set title '(a) Empirical discounted return (mean, 95% t-interval over seeds)'\n"
-       << "set ylabel 'Return'\nset key left top font ',9'\n";
+       << "set ylabel 'Return'\n";
     if (top > 0) gp << "set yrange [0:" << top << "]\n";
-    gp << plots("3", true) << "\n";
+    gp << plots(kColMean, true) << "\n";
     gp << "set autoscale y\nset title '(b) Iteration time'\nset ylabel 'Seconds'\n"
-       << plots("6", false) << "\n";
-    gp << "set title '(c) Model construction time'\n" << plots("7", false) << "\n";
-    gp << "set title '(d) Planning time'\n" << plots("8", false) << "\n";
+       << plots(kColIterationSeconds, false) << "\n";
+    gp << "set title '(c) Model construction time'\n" << plots(kColModelSeconds, false) << "\n";
+    gp << "set title '(d) Planning time'\n" << plots(kColPlanningSeconds, false) << "\n";
     gp << "unset multiplot\n";
   }
-  gp.close();
+  if (!WriteFileAtomically(script.string(), gp.str(), error)) return false;
   const std::string cmd = "gnuplot " + GnuplotQuote(script.string()) + " 2>&1";
   std::FILE* p = popen(cmd.c_str(), "r");
   if (!p) {
@@ -132,94 +232,190 @@ bool WriteFigure(const nlohmann::json& exp, const std::vector<Curve>& curves,
   std::string output;
   char buf[512];
   while (std::fgets(buf, sizeof buf, p)) output += buf;
-  const int status = pclose(p);
-  if (status != 0) {
+  if (pclose(p) != 0) {
     *error = "gnuplot failed on " + script.string() + ": " + output.substr(0, 300);
     return false;
   }
   return true;
 }
 
-std::string Fixed(double x, int digits = 2) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
-  return buf;
+bool ListExperiments(const std::string& results_dir, std::vector<std::string>* dirs,
+                     std::string* error) {
+  if (!fs::is_directory(results_dir)) {
+    *error = "no results directory " + results_dir;
+    return false;
+  }
+  dirs->clear();
+  for (const auto& e : fs::directory_iterator(results_dir))
+    if (fs::exists(e.path() / "experiment.json")) dirs->push_back(e.path().string());
+  std::sort(dirs->begin(), dirs->end());
+  if (dirs->empty()) {
+    *error = "no experiments (experiment.json) under " + results_dir;
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
+// The last row of an aggregate CSV.
+bool FinalRow(const std::string& csv, CsvTable* table, int* row, std::string* error) {
+  if (!CsvTable::Read(csv, table, error)) return false;
+  if (table->rows() == 0) {
+    *error = csv + ": no rows";
+    return false;
+  }
+  *row = table->rows() - 1;
+  return true;
+}
+
+// Final returns per seed, read from the seeds' results.csv.
+std::vector<double> FinalReturns(const fs::path& run_dir, int seeds) {
+  std::vector<double> out;
+  std::string error;
+  for (const auto& dir : CompletedSeeds(run_dir, seeds)) {
+    CsvTable t;
+    if (CsvTable::Read((dir / "results.csv").string(), &t, &error) && t.rows() > 0)
+      out.push_back(t.Number("return", t.rows() - 1));
+  }
+  return out;
 }
 
 }  // namespace
 
-bool BuildReport(const std::string& results_dir, const std::string& reports_dir,
-                 std::string* error) {
-  const fs::path results(results_dir), reports(reports_dir);
-  if (!fs::is_directory(results)) {
-    *error = "no results directory " + results_dir;
-    return false;
+bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
+                std::string* error) {
+  std::vector<std::string> experiments;
+  if (!ListExperiments(results_dir, &experiments, error)) return false;
+  std::ostringstream returns, timings, manifests, figures;
+  returns << "<h2>Final returns against the thesis's lines</h2><p>Mean over seeds with its 95% "
+             "t-interval (as the thesis), and the interquartile mean with its 95% stratified-"
+             "bootstrap interval (as rliable).</p><table><tr><th>experiment</th><th>run</th>"
+             "<th>seeds</th><th>samples</th><th>final return, mean (95% t-CI)</th><th>IQM "
+             "(95% bootstrap CI)</th><th>thesis line</th><th>grid-DP optimum</th><th>verdict"
+             "</th></tr>\n";
+  timings << "<h2>Seconds per iteration (last iteration, seed mean)</h2><table><tr><th>"
+             "experiment</th><th>run</th><th>samples</th><th>model</th><th>planning</th><th>"
+             "iteration</th><th>whole run</th></tr>\n";
+  manifests << "<h2>Runs: manifests</h2><table><tr><th>experiment</th><th>run</th><th>seeds"
+               "</th><th>algorithm</th><th>backend</th><th>config hash (seed 1)</th><th>code "
+               "version</th><th>compiler</th><th>machine</th><th>OpenMP threads</th></tr>\n";
+  // Across tasks: final return ÷ thesis line, per run name found in several experiments.
+  std::map<std::string, std::vector<std::vector<double>>> normalised;
+  std::map<std::string, std::vector<std::string>> normalised_tasks;
+  for (const auto& dir : experiments) {
+    nlohmann::json exp;
+    if (!ReadJson(fs::path(dir) / "experiment.json", &exp, error)) return false;
+    const std::string id = exp.at("id");
+    const double line = exp.value("reference_return", NAN);
+    bool any = false;
+    for (const auto& run : exp.at("runs")) {
+      const std::string name = run.at("name"), label = run.at("label");
+      const std::string csv = AggregatePath(reports_dir, id, name);
+      if (!fs::exists(csv)) continue;
+      any = true;
+      CsvTable t;
+      int r;
+      if (!FinalRow(csv, &t, &r, error)) return false;
+      const double mean = t.Number("mean", r);
+      const bool met = mean >= line;
+      returns << "<tr><td>" << id << "</td><td>" << Html(label) << "</td><td>"
+              << t.Text("seeds", r) << "</td><td>" << t.Text("samples", r) << "</td><td>"
+              << Fixed(mean) << " [" << Fixed(t.Number("t_lower", r)) << ", "
+              << Fixed(t.Number("t_upper", r)) << "]</td><td>" << Fixed(t.Number("iqm", r))
+              << " [" << Fixed(t.Number("iqm_lower", r)) << ", "
+              << Fixed(t.Number("iqm_upper", r)) << "]</td><td>" << line << "</td><td>"
+              << Fixed(exp.value("optimal_return", NAN)) << "</td><td class='"
+              << (met ? "met'>met" : "notmet'>not met, short by " + Fixed(line - mean))
+              << "</td></tr>\n";
+      timings << "<tr><td>" << id << "</td><td>" << Html(label) << "</td><td>"
+              << t.Text("samples", r) << "</td><td>" << Fixed(t.Number("model_seconds", r))
+              << "</td><td>" << Fixed(t.Number("planning_seconds", r)) << "</td><td>"
+              << Fixed(t.Number("iteration_seconds", r)) << "</td><td>"
+              << Fixed(t.Number("cumulative_seconds", r), 1) << "</td></tr>\n";
+      const int seeds = run.value("seeds", 20);
+      const fs::path run_dir = fs::path(dir) / name;
+      if (std::isfinite(line) && line > 0) {
+        std::vector<double> scores = FinalReturns(run_dir, seeds);
+        for (double& s : scores) s /= line;
+        normalised[name].push_back(scores);
+        normalised_tasks[name].push_back(id);
+      }
+      const auto done = CompletedSeeds(run_dir, seeds);
+      nlohmann::json m;
+      if (!ReadJson(done.front() / "manifest.json", &m, error)) return false;
+      auto field = [&](const nlohmann::json& j, const char* key) {
+        return j.contains(key) ? Html(j[key].is_string() ? j[key].get<std::string>()
+                                                         : j[key].dump())
+                               : std::string("?");
+      };
+      manifests << "<tr><td>" << id << "</td><td>" << Html(label) << "</td><td>"
+                << done.size() << "</td><td>" << field(m, "algorithm") << "</td><td>"
+                << field(m, "backend") << "</td><td><code>" << field(m, "config_hash")
+                << "</code></td><td>" << field(m, "code_version") << "</td><td>"
+                << field(m.value("build", nlohmann::json::object()), "compiler") << "</td><td>"
+                << field(m.value("machine", nlohmann::json::object()), "hostname") << "</td><td>"
+                << field(m.value("build", nlohmann::json::object()), "openmp_threads")
+                << "</td></tr>\n";
+    }
+    if (!any) continue;
+    figures << "<h2>Thesis figure " << Html(exp.value("thesis_figure", std::string("?"))) << ": "
+            << Html(exp.value("title", id)) << "</h2><p>" << Html(exp.value("caption", std::string()))
+            << "</p><p>Profile <b>" << Html(exp.value("profile", std::string("?")))
+            << "</b>; dashed: the thesis's near-optimal line (" << line
+            << "); dotted: this MDP's grid-DP optimum (" << Fixed(exp.value("optimal_return", NAN))
+            << ", " << Html(exp.value("optimal_return_method", std::string())) << ").</p><p><a href='"
+            << id << ".svg'>SVG</a> · <a href='" << id << ".png'>PNG</a></p><img src='" << id
+            << ".png' alt='" << id << "'>\n";
   }
-  fs::create_directories(reports / "data");
-  std::vector<fs::path> experiments;
-  for (const auto& e : fs::directory_iterator(results))
-    if (fs::exists(e.path() / "experiment.json")) experiments.push_back(e.path());
-  std::sort(experiments.begin(), experiments.end());
-  if (experiments.empty()) {
-    *error = "no experiments (experiment.json) under " + results_dir;
-    return false;
+  std::ostringstream across;
+  across << "<h2>Across tasks: IQM of final return ÷ thesis line</h2><p>Runs of the same name in "
+            "several experiments, seeds pooled, bootstrap stratified by experiment (rliable). 1 "
+            "means the thesis's line.</p><table><tr><th>run</th><th>tasks</th><th>runs</th><th>"
+            "IQM (95% CI)</th></tr>\n";
+  for (const auto& [name, tasks] : normalised) {
+    if (tasks.size() < 2) continue;
+    size_t runs = 0;
+    for (const auto& t : tasks) runs += t.size();
+    Rng rng(1);
+    const IqmInterval q = IqmWithStratifiedBootstrap(tasks, rng);
+    std::string ids;
+    for (const auto& id : normalised_tasks[name]) ids += (ids.empty() ? "" : ", ") + id;
+    across << "<tr><td>" << Html(name) << "</td><td>" << ids << "</td><td>" << runs
+           << "</td><td>" << Fixed(q.iqm, 3) << " [" << Fixed(q.lower, 3) << ", "
+           << Fixed(q.upper, 3) << "]</td></tr>\n";
   }
-  std::ostringstream html, table;
+  std::ostringstream html;
   html << "<!doctype html><html><head><meta charset='utf-8'><title>cmerl report</title>"
           "<style>body{font-family:sans-serif;max-width:1200px;margin:auto}table{border-collapse:"
           "collapse}td,th{border:1px solid #ccc;padding:4px 8px}.met{color:green}.notmet{color:"
-          "#b00}img{max-width:100%}</style></head><body><h1>cmerl: reproduced figures</h1>\n";
-  table << "<h2>Final returns against the thesis's lines</h2><table><tr><th>experiment</th>"
-           "<th>run</th><th>seeds</th><th>samples</th><th>final return (95% CI)</th><th>thesis "
-           "line</th><th>grid-DP optimum</th><th>verdict</th></tr>\n";
-  std::ostringstream figures;
+          "#b00}img{max-width:100%}</style></head><body><h1>cmerl: reproduced figures</h1>\n"
+       << "<p>Built from <code>" << Html(results_dir) << "</code>. Each figure's data are in "
+          "<code>data/</code> (one CSV per run, the gnuplot script beside it).</p>\n"
+       << returns.str() << "</table>\n" << across.str() << "</table>\n" << figures.str()
+       << timings.str() << "</table>\n" << manifests.str() << "</table>\n</body></html>\n";
+  return WriteFileAtomically((fs::path(reports_dir) / "index.html").string(), html.str(), error);
+}
+
+bool BuildReport(const std::string& results_dir, const std::string& reports_dir,
+                 std::string* error) {
+  std::vector<std::string> experiments;
+  if (!ListExperiments(results_dir, &experiments, error)) return false;
   for (const auto& dir : experiments) {
     nlohmann::json exp;
-    try {
-      std::ifstream in(dir / "experiment.json");
-      exp = nlohmann::json::parse(in);
-    } catch (const std::exception& e) {
-      *error = (dir / "experiment.json").string() + ": " + e.what();
-      return false;
-    }
-    const std::string id = exp.at("id");
-    std::vector<Curve> curves;
+    if (!ReadJson(fs::path(dir) / "experiment.json", &exp, error)) return false;
+    bool any = false;
     for (const auto& run : exp.at("runs")) {
-      Curve c;
-      c.label = run.at("label");
-      const std::string name = run.at("name");
-      if (!fs::is_directory(dir / name)) continue;
-      if (!AggregateRun((dir / name).string(), run.value("seeds", 20), &c.series, error))
+      const fs::path run_dir = fs::path(dir) / run.at("name").get<std::string>();
+      if (!fs::is_directory(run_dir)) continue;
+      if (!WriteRunAggregate(run_dir.string(), run.value("seeds", 20),
+                             AggregatePath(reports_dir, exp.at("id"), run.at("name")), error))
         return false;
-      c.data_file = (reports / "data" / (id + "_" + name + ".dat")).string();
-      std::ofstream dat(c.data_file);
-      dat << "# iteration samples mean lower upper iteration_s model_s planning_s seeds\n";
-      for (const auto& p : c.series)
-        dat << p.iteration << ' ' << p.samples << ' ' << p.mean << ' ' << p.lower << ' '
-            << p.upper << ' ' << p.iteration_seconds << ' ' << p.model_seconds << ' '
-            << p.planning_seconds << ' ' << p.seeds << '\n';
-      const SeriesPoint& last = c.series.back();
-      const double line = exp.value("reference_return", NAN);
-      const bool met = last.mean >= line;
-      table << "<tr><td>" << id << "</td><td>" << c.label << "</td><td>" << last.seeds
-            << "</td><td>" << last.samples << "</td><td>" << Fixed(last.mean) << " ["
-            << Fixed(last.lower) << ", " << Fixed(last.upper) << "]</td><td>" << line
-            << "</td><td>" << Fixed(exp.value("optimal_return", NAN)) << "</td><td class='"
-            << (met ? "met'>met" : "notmet'>not met, short by " + Fixed(line - last.mean))
-            << "</td></tr>\n";
-      curves.push_back(std::move(c));
+      any = true;
     }
-    if (curves.empty()) continue;
-    if (!WriteFigure(exp, curves, reports, error)) return false;
-    figures << "<h2>Thesis figure " << exp.value("thesis_figure", std::string("?")) << ": "
-            << exp.value("title", id) << "</h2><p>" << exp.value("caption", std::string())
-            << "</p><p><a href='" << id << ".svg'>SVG</a> · <a href='" << id
-            << ".png'>PNG</a></p><img src='" << id << ".png' alt='" << id << "'>\n";
+    if (any && !WriteFigure(dir, reports_dir, error)) return false;
   }
-  table << "</table>\n";
-  html << table.str() << figures.str() << "</body></html>\n";
-  std::ofstream(reports / "index.html") << html.str();
-  return true;
+  return WriteIndex(results_dir, reports_dir, error);
 }
 
 }  // namespace cmerl

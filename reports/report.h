@@ -1,15 +1,19 @@
 #pragma once
-// The report: figures (gnuplot → PNG and SVG), a table of final returns against the thesis's
-// lines, and index.html, built only from saved results files.
-//
+// The report, built only from saved results files, in three steps that `cmerl reproduce`
+// caches as DAG nodes (pipelines/dag.h) and `cmerl report` runs in sequence:
+//   WriteRunAggregate  one run's seeds → REPORTS/data/<experiment>_<run>.csv, a row per
+//                      iteration: mean return with its 95% t-interval (the thesis), the IQM
+//                      with its stratified-bootstrap 95% interval (rliable), seed-mean seconds;
+//   WriteFigure        an experiment's aggregates → REPORTS/<experiment>.png|svg in the thesis's
+//                      layout: (a) return with the interval band, the thesis's line and the
+//                      grid-DP optimum, (b) iteration, (c) model, (d) planning seconds;
+//   WriteIndex         REPORTS/index.html: every figure with its thesis number and caption,
+//                      final returns against the thesis's lines (met / not met, by how much),
+//                      the IQM across tasks, timing tables, and the runs' manifests.
 // Input layout (written by `cmerl reproduce`):
-//   RESULTS/<experiment>/experiment.json          id, title, thesis figure, caption, lines, runs
-//                                                 (each with its name, label and seed count;
-//                                                 without a count, seeds 1–20 are looked for)
-//   RESULTS/<experiment>/<run>/seed_<s>/results.csv and timings.csv
-// Output: REPORTS/<experiment>.png|svg (thesis layout: (a) return with 95% t-interval over
-// seeds and the reference lines, (b) iteration, (c) model, (d) planning seconds against
-// iteration), REPORTS/data/ (the aggregated series and gnuplot scripts), REPORTS/index.html.
+//   RESULTS/<experiment>/experiment.json   id, title, thesis figure, caption, lines, runs
+//                                          (name, label, seeds)
+//   RESULTS/<experiment>/<run>/seed_<s>/results.csv, timings.csv, manifest.json
 #include <string>
 #include <vector>
 
@@ -19,9 +23,11 @@ namespace cmerl {
 struct SeriesPoint {
   int iteration = 0;
   double samples = 0.0;
-  double mean = 0.0, lower = 0.0, upper = 0.0;  // return
   int seeds = 0;
+  double mean = 0.0, lower = 0.0, upper = 0.0;          // return, 95% t-interval
+  double iqm = 0.0, iqm_lower = 0.0, iqm_upper = 0.0;   // return, stratified bootstrap
   double iteration_seconds = 0.0, model_seconds = 0.0, planning_seconds = 0.0;  // seed means
+  double cumulative_seconds = 0.0;  // seed mean of the run's seconds up to this iteration
 };
 
 // Aggregates run_dir/seed_1 … seed_<seeds> (the profile's seeds; other seed directories, left
@@ -30,6 +36,23 @@ struct SeriesPoint {
 bool AggregateRun(const std::string& run_dir, int seeds, std::vector<SeriesPoint>* series,
                   std::string* error);
 
+std::string AggregatePath(const std::string& reports_dir, const std::string& experiment,
+                          const std::string& run);
+bool WriteRunAggregate(const std::string& run_dir, int seeds, const std::string& csv_path,
+                       std::string* error);
+
+// Draws RESULTS/<experiment>/experiment.json's runs whose aggregates exist.
+bool WriteFigure(const std::string& experiment_dir, const std::string& reports_dir,
+                 std::string* error);
+
+bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
+                std::string* error);
+
+// The experiment directories (holding experiment.json) under results_dir, sorted.
+bool ListExperiments(const std::string& results_dir, std::vector<std::string>* dirs,
+                     std::string* error);
+
+// Every aggregate, every figure, then the index, without a cache.
 bool BuildReport(const std::string& results_dir, const std::string& reports_dir,
                  std::string* error);
 

@@ -1,0 +1,129 @@
+// `cmerl reproduce` end to end on a tiny experiment: the cache makes a rerun build nothing, and
+// a run killed with SIGKILL part-way, then restarted, ends with the same results files as an
+// uninterrupted one.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class Reproduce : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / "cmerl_reproduce_test";
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "experiments");
+    // Two runs × two seeds of two iterations: a few seconds in all.
+    std::ofstream(dir_ / "experiments" / "tiny.yaml") << R"(id: tiny
+title: "Tiny"
+thesis_figure: "0"
+caption: "a test experiment"
+reference_return: 40
+reference_grid_points: 51
+base:
+  mdp: {name: mountain_car, noise: true}
+  kernel: {state_scaling: [1, 100], state_action_scaling: [1, 100, 0.04], state_bandwidth: 0.5}
+  loop: {horizon: 100, gamma: 0.99, epsilon: 0.3, eval_episodes: 3}
+  planner: {evaluation: direct}
+runs:
+  - {name: ks, label: "KS", config: {algorithm: ks}}
+  - {name: kbrl, label: "KBRL", config: {algorithm: kbrl}}
+profiles:
+  quick: {seeds: 2, iterations: 2}
+)";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Starts `cmerl reproduce` into dir_/name, logging to dir_/<log>.log; returns its pid.
+  pid_t Start(const std::string& name, std::string log_name = "") {
+    if (log_name.empty()) log_name = name;
+    const pid_t pid = fork();
+    if (pid == 0) {
+      setenv("CMERL_EXPERIMENTS", (dir_ / "experiments").c_str(), 1);
+      setenv("OMP_NUM_THREADS", "1", 1);
+      const std::string log = (dir_ / (log_name + ".log")).string();
+      freopen(log.c_str(), "a", stdout);
+      freopen(log.c_str(), "a", stderr);
+      const std::string results = (dir_ / name / "results").string();
+      const std::string reports = (dir_ / name / "reports").string();
+      execl(CMERL_BINARY, CMERL_BINARY, "reproduce", "--results", results.c_str(), "--reports",
+            reports.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    return pid;
+  }
+  int Wait(pid_t pid) {
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  int CompletedRuns(const std::string& name) {
+    int n = 0;
+    std::error_code ec;
+    for (const auto& e : fs::recursive_directory_iterator(dir_ / name / "results", ec))
+      n += e.path().filename() == "node.key";
+    return n;
+  }
+  // Kills a fresh start once `runs_done` runs are complete and `ms` more milliseconds passed.
+  void KillAfter(const std::string& name, int runs_done, int ms) {
+    const pid_t pid = Start(name);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (CompletedRuns(name) < runs_done && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+    kill(pid, SIGKILL);
+    waitpid(pid, nullptr, 0);
+  }
+  std::string Log(const std::string& name) { return Slurp(dir_ / (name + ".log")); }
+
+  fs::path dir_;
+};
+
+TEST_F(Reproduce, KilledAndRestartedEqualsUninterruptedAndARerunIsCached) {
+  ASSERT_EQ(Wait(Start("whole")), 0) << Log("whole");
+  ASSERT_TRUE(fs::exists(dir_ / "whole" / "reports" / "index.html"));
+  ASSERT_TRUE(fs::exists(dir_ / "whole" / "reports" / "tiny.png"));
+
+  // Killed while the first run is computing, then after the first run finished (mid-second).
+  KillAfter("killed", 0, 150);
+  const int after_first_kill = CompletedRuns("killed");
+  KillAfter("killed", after_first_kill + 1, 100);
+  EXPECT_LT(CompletedRuns("killed"), 4) << "the kill came too late to test anything";
+  ASSERT_EQ(Wait(Start("killed")), 0) << Log("killed");
+
+  for (const std::string run : {"ks", "kbrl"})
+    for (const std::string seed : {"seed_1", "seed_2"}) {
+      const fs::path a = dir_ / "whole" / "results" / "quick" / "tiny" / run / seed;
+      const fs::path b = dir_ / "killed" / "results" / "quick" / "tiny" / run / seed;
+      for (const std::string file : {"results.csv", "dataset.csv", "node.key"}) {
+        ASSERT_TRUE(fs::exists(b / file)) << b / file;
+        EXPECT_EQ(Slurp(a / file), Slurp(b / file)) << run << " " << seed << " " << file;
+      }
+      for (const auto& e : fs::directory_iterator(b))
+        EXPECT_NE(e.path().extension(), ".tmp") << "a temporary file survived: " << e.path();
+    }
+  EXPECT_TRUE(fs::exists(dir_ / "killed" / "reports" / "index.html"));
+
+  // Everything is cached now: nothing is built again.
+  ASSERT_EQ(Wait(Start("whole", "rerun")), 0);
+  EXPECT_NE(Log("rerun").find("reproduce: 0 nodes built, 9 cached"), std::string::npos)
+      << Log("rerun");
+}
+
+}  // namespace
