@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: deps build test reproduce bench clean
+.PHONY: deps build test reproduce golden bench clean
 
 deps:
 	@scripts/install_deps.sh
@@ -20,6 +20,11 @@ test: build
 
 reproduce: build
 	$(BUILD)/cmerl reproduce --profile quick --results results --reports reports
+
+# Regenerates data/reference/golden/*.csv from the current code (single-threaded: the command
+# re-executes itself so). Only after a deliberate change of returns; README says when.
+golden: build
+	$(BUILD)/cmerl golden --write
 
 bench: build
 	@mkdir -p reports

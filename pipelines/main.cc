@@ -1,7 +1,10 @@
 // cmerl: the command line (DESIGN.md, "The command line"). Exceptions stop here: a user gets
 // one line naming the problem and a non-zero exit, never a partial results file.
 #include <CLI/CLI.hpp>
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "algorithms/grid_dp.h"
@@ -11,6 +14,7 @@
 #include "data/mdps/registry.h"
 #include "data/rollout.h"
 #include "pipelines/config.h"
+#include "pipelines/golden.h"
 #include "pipelines/reproduce.h"
 #include "pipelines/run_loop.h"
 #include "pipelines/run_output.h"
@@ -153,6 +157,49 @@ int Run(const std::string& config_path, const std::vector<std::string>& sets,
   return 0;
 }
 
+// The golden runs are compared bit for bit, which holds with one thread only (OpenBLAS's LAPACK
+// takes other paths per thread count) and OpenBLAS reads its thread count when it loads: so
+// the command re-executes itself with both set to 1 when they are not.
+void ReexecSingleThreaded(char** argv) {
+  const char* omp = std::getenv("OMP_NUM_THREADS");
+  const char* blas = std::getenv("OPENBLAS_NUM_THREADS");
+  if (omp && blas && std::string(omp) == "1" && std::string(blas) == "1") return;
+  setenv("OMP_NUM_THREADS", "1", 1);
+  setenv("OPENBLAS_NUM_THREADS", "1", 1);
+  execv("/proc/self/exe", argv);
+  std::fprintf(stderr, "cmerl: warning: could not re-execute single-threaded\n");
+}
+
+int Golden(const std::string& dir, const std::string& only, bool write) {
+  std::vector<GoldenRun> runs;
+  std::string error;
+  if (!LoadGoldenRuns(dir, &runs, &error)) return Fail(error);
+  if (!only.empty()) {
+    std::erase_if(runs, [&](const GoldenRun& r) { return r.name != only; });
+    if (runs.empty()) return Fail("no golden run '" + only + "' in " + dir + "/runs.yaml");
+  }
+  int different = 0, other_machine = 0;
+  for (const auto& run : runs) {
+    if (write) {
+      if (!WriteGolden(dir, run, &error)) return Fail(error);
+      std::printf("wrote %s/%s.csv\n", dir.c_str(), run.name.c_str());
+      continue;
+    }
+    std::string report;
+    const GoldenCheck check = CheckGolden(dir, run, &report);
+    different += check == GoldenCheck::kDifferent;
+    other_machine += check == GoldenCheck::kOtherMachine;
+    std::fprintf(check == GoldenCheck::kSame ? stdout : stderr, "%s%s\n",
+                 check == GoldenCheck::kSame ? "" : check == GoldenCheck::kDifferent
+                                                        ? "DIFFERENT: "
+                                                        : "NOT COMPARED: ",
+                 report.c_str());
+    if (other_machine) break;
+  }
+  if (different) return 1;
+  return other_machine ? 3 : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -226,6 +273,15 @@ int main(int argc, char** argv) {
   rep->add_option("--results", ro.results_dir, "where runs are written")->capture_default_str();
   rep->add_option("--reports", ro.reports_dir, "where figures are written")->capture_default_str();
 
+  auto* golden = app.add_subcommand(
+      "golden", "rerun the fixed-seed regression runs and compare their returns with the goldens "
+                "(exit 1: a return changed; 3: goldens from another instruction set)");
+  std::string golden_dir = GoldenDir(), golden_only;
+  bool golden_write = false;
+  golden->add_option("--dir", golden_dir, "goldens (runs.yaml, <name>.csv)")->capture_default_str();
+  golden->add_option("--only", golden_only, "one run, e.g. mountain_car_ks_seed1");
+  golden->add_flag("--write", golden_write, "regenerate the goldens instead (make golden)");
+
   auto* report = app.add_subcommand("report", "figures and tables from saved results");
   std::string results_dir = "results/quick", reports_dir = "reports";
   report->add_option("--results", results_dir, "results directory")->capture_default_str();
@@ -257,6 +313,10 @@ int main(int argc, char** argv) {
       std::string error;
       if (!Reproduce(ro, &error)) return Fail(error);
       return 0;
+    }
+    if (*golden) {
+      ReexecSingleThreaded(argv);
+      return Golden(golden_dir, golden_only, golden_write);
     }
     if (*report) {
       std::string error;

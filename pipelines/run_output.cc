@@ -29,6 +29,8 @@ std::string Format(const char* fmt, double x) {
 }
 std::string G(double x) { return Format("%.12g", x); }
 
+}  // namespace
+
 std::string ResultsCsv(const RunConfig& c, const RunResult& r) {
   std::ostringstream o;
   o << "experiment,algorithm,mdp,seed,iteration,samples,return,return_std,support_size,"
@@ -51,6 +53,8 @@ std::string ResultsCsv(const RunConfig& c, const RunResult& r) {
   }
   return o.str();
 }
+
+namespace {
 
 std::string TimingsCsv(const RunConfig& c, const RunResult& r) {
   std::ostringstream o;

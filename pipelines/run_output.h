@@ -18,6 +18,9 @@ namespace cmerl {
 bool WriteRunOutputs(const std::string& dir, const RunConfig& config, const RunResult& result,
                      std::string* error);
 
+// results.csv's text: the deterministic columns, a row per iteration.
+std::string ResultsCsv(const RunConfig& config, const RunResult& result);
+
 // The manifest's description of this build and machine.
 std::string CodeVersion();
 

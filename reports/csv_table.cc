@@ -18,9 +18,21 @@ std::vector<std::string> Split(const std::string& line) {
 
 bool CsvTable::Read(const std::string& path, CsvTable* out, std::string* error) {
   std::ifstream in(path);
-  std::string line;
-  if (!in || !std::getline(in, line)) {
+  std::stringstream text;
+  if (in) text << in.rdbuf();
+  if (!in || text.str().empty()) {
     *error = "cannot read " + path;
+    return false;
+  }
+  return Parse(text.str(), path, out, error);
+}
+
+bool CsvTable::Parse(const std::string& text, const std::string& path, CsvTable* out,
+                     std::string* error) {
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line)) {
+    *error = path + ": empty";
     return false;
   }
   const std::vector<std::string> header = Split(line);

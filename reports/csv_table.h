@@ -10,6 +10,9 @@ namespace cmerl {
 class CsvTable {
  public:
   static bool Read(const std::string& path, CsvTable* out, std::string* error);
+  // `text` is the file's contents; `path` names it in messages.
+  static bool Parse(const std::string& text, const std::string& path, CsvTable* out,
+                    std::string* error);
   int rows() const { return rows_; }
   bool Has(const std::string& column) const { return columns_.count(column) > 0; }
   const std::string& Text(const std::string& column, int row) const;

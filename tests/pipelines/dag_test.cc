@@ -16,7 +16,9 @@ namespace fs = std::filesystem;
 class DagTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "cmerl_dag_test";
+    // One directory per test: ctest runs the tests of this file in parallel processes.
+    dir_ = fs::temp_directory_path() /
+           ("cmerl_dag_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
