@@ -1,7 +1,5 @@
 #include "pipelines/reproduce.h"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -155,7 +153,6 @@ bool WriteExperimentJson(const Experiment& e, const std::string& profile, const 
 }
 
 }  // namespace
-
 
 bool Reproduce(const ReproduceOptions& options, std::string* error) {
   if (options.jobs < 1) {
