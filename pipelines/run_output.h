@@ -9,6 +9,7 @@
 // Each file is written to a temporary name and renamed, so a killed run leaves no partial file.
 #include <string>
 
+#include "data/atomic_file.h"
 #include "pipelines/config.h"
 #include "pipelines/run_loop.h"
 
@@ -17,8 +18,8 @@ namespace cmerl {
 bool WriteRunOutputs(const std::string& dir, const RunConfig& config, const RunResult& result,
                      std::string* error);
 
-// Writes `text` to path via path.tmp and a rename.
-bool WriteFileAtomically(const std::string& path, const std::string& text, std::string* error);
+// results.csv's text: the deterministic columns, a row per iteration.
+std::string ResultsCsv(const RunConfig& config, const RunResult& result);
 
 // The manifest's description of this build and machine.
 std::string CodeVersion();
