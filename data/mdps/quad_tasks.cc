@@ -94,7 +94,8 @@ QuadX QuadrotorMdp::Fly(const QuadX& x0, const Eigen::Vector3d& v_des, int steps
 State QuadrotorMdp::Step(const State& s, int a, Rng& rng) const {
   if (IsCrashed(s)) return s;  // absorbing
   bool failed = false;
-  const QuadX x = Fly(ToSimulatorState(s), DesiredVelocity(a), options_.action_repeat, rng, &failed);
+  const QuadX x =
+      Fly(ToSimulatorState(s), DesiredVelocity(a), options_.action_repeat, rng, &failed);
   if (!failed) return FromSimulatorState(x);
   State crashed = State::Zero(13);
   Eigen::Vector3d p = x.head<3>();
@@ -143,8 +144,8 @@ QuadNavigation::QuadNavigation(const QuadNavigationOptions& options)
   for (int i = 0; i < n; ++i) {
     const double z = 1.0 - (2.0 * i + 1.0) / n;
     const double rho = std::sqrt(std::max(0.0, 1.0 - z * z));
-    velocities_.push_back(options.speed *
-                          Eigen::Vector3d(rho * std::cos(golden * i), rho * std::sin(golden * i), z));
+    velocities_.push_back(
+        options.speed * Eigen::Vector3d(rho * std::cos(golden * i), rho * std::sin(golden * i), z));
   }
 }
 
@@ -165,10 +166,11 @@ QuadHoldingOptions::QuadHoldingOptions() {
 
 bool QuadHoldingOptions::IsValid(std::string* error) const {
   if (!quad.IsValid(error)) return false;
-  if (!(radius > 0.0) || !(target_speed >= 0.0) || !(sigma_radius > 0.0) ||
-      !(sigma_speed > 0.0) || !(grid_max > 0.0) || grid_points < 2) {
-    *error = "quad_holding: need radius, sigma_radius, sigma_speed, grid_max > 0, "
-             "target_speed >= 0, grid_points >= 2";
+  if (!(radius > 0.0) || !(target_speed >= 0.0) || !(sigma_radius > 0.0) || !(sigma_speed > 0.0) ||
+      !(grid_max > 0.0) || grid_points < 2) {
+    *error =
+        "quad_holding: need radius, sigma_radius, sigma_speed, grid_max > 0, "
+        "target_speed >= 0, grid_points >= 2";
     return false;
   }
   return true;

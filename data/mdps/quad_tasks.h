@@ -22,8 +22,8 @@
 namespace cmerl {
 
 struct QuadrotorMdpOptions {
-  bool noise = true;        // off: no process noise, no turbulence, the start is its mean
-  int action_repeat = 10;   // simulator steps per decision
+  bool noise = true;       // off: no process noise, no turbulence, the start is its mean
+  int action_repeat = 10;  // simulator steps per decision
   QuadrotorParams body;
   VelocityPidParams pid;
   WindOptions wind;
@@ -60,8 +60,7 @@ class QuadrotorMdp : public Mdp {
   virtual Eigen::Vector3d DesiredVelocity(int a) const = 0;
   // Flies `steps` simulator steps from X toward v_des with a freshly reset PID; sets *failed
   // (and stops) when a limit is broken or the area is left.
-  QuadX Fly(const QuadX& x, const Eigen::Vector3d& v_des, int steps, Rng& rng,
-            bool* failed) const;
+  QuadX Fly(const QuadX& x, const Eigen::Vector3d& v_des, int steps, Rng& rng, bool* failed) const;
   double Height(const QuadX& x) const { return options_.launch_height - x[2]; }
   const QuadrotorMdpOptions& options() const { return options_; }
 
@@ -78,8 +77,9 @@ struct QuadNavigationOptions {
   bool IsValid(std::string* error) const;
 };
 
-// Navigation (thesis §3.1.4): action 0 hovers (v_des = 0); actions 1..80 fly at `speed` along 80
-// directions spread uniformly over the sphere (a Fibonacci lattice). r(s) = exp(−‖p − p_targ‖²/σ_r).
+// Navigation (thesis §3.1.4): action 0 hovers (v_des = 0); actions 1..80 fly at `speed` along
+// 80 directions spread uniformly over the sphere (a Fibonacci lattice);
+// r(s) = exp(−‖p − p_targ‖²/σ_r).
 class QuadNavigation final : public QuadrotorMdp {
  public:
   explicit QuadNavigation(const QuadNavigationOptions& options);
@@ -97,13 +97,13 @@ class QuadNavigation final : public QuadrotorMdp {
 
 struct QuadHoldingOptions {
   QuadrotorMdpOptions quad;
-  double radius = 5.0;          // ρ_targ, m (orbit about the launch point's vertical)
-  double target_speed = 1.5;    // c_targ, m/s
-  double sigma_radius = 2.0;    // σ_ρ, m
-  double sigma_speed = 1.0;     // σ_c, m/s
-  double grid_max = 3.0;        // the planar set-points span [−grid_max, grid_max]²
-  int grid_points = 13;         // per axis: 13 × 13 = 169 actions (thesis: |A| = 169)
-  QuadHoldingOptions();         // the start: on the orbit at (ρ_targ, 0, 0), flying east at c_targ
+  double radius = 5.0;        // ρ_targ, m (orbit about the launch point's vertical)
+  double target_speed = 1.5;  // c_targ, m/s
+  double sigma_radius = 2.0;  // σ_ρ, m
+  double sigma_speed = 1.0;   // σ_c, m/s
+  double grid_max = 3.0;      // the planar set-points span [−grid_max, grid_max]²
+  int grid_points = 13;       // per axis: 13 × 13 = 169 actions (thesis: |A| = 169)
+  QuadHoldingOptions();       // the start: on the orbit at (ρ_targ, 0, 0), flying east at c_targ
   bool IsValid(std::string* error) const;
 };
 

@@ -37,7 +37,7 @@ Eigen::Matrix3d NedToBody(double phi, double theta, double psi) {
   const double sph = std::sin(phi), cph = std::cos(phi), sth = std::sin(theta),
                cth = std::cos(theta), sps = std::sin(psi), cps = std::cos(psi);
   Eigen::Matrix3d d;
-  d << cth * cps, cth * sps, -sth,                                        //
+  d << cth * cps, cth * sps, -sth,                                           //
       -cph * sps + sph * sth * cps, cph * cps + sph * sth * sps, sph * cth,  //
       sph * sps + cph * sth * cps, -sph * cps + cph * sth * sps, cph * cth;
   return d;

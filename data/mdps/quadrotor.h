@@ -19,9 +19,9 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 constexpr double DegToRad(double deg) { return deg * M_PI / 180.0; }
 
 struct QuadrotorParams {
-  double dt = 0.02;      // simulator step (s)
-  double mass = 1.68;    // kg
-  double gravity = 9.81; // m/s²
+  double dt = 0.02;       // simulator step (s)
+  double mass = 1.68;     // kg
+  double gravity = 9.81;  // m/s²
   // Attitude: ṗ = K1 (K0 roll_s − φ) + K2 p, q̇ likewise with pitch_s and θ; ṙ = r0 yaw_s + r1 r.
   double k0 = -3.25060e-4, k1 = 179.797, k2 = -24.3536;
   double r0 = -4.81783e-3, r1 = -5.08944;
@@ -74,8 +74,8 @@ struct VelocityPidParams {
   double kwp = -0.2, kwi = -0.002;             // vertical loop (throttle per m/s)
   double max_tilt = 0.34;                      // rad
   double hover_throttle = 0.59;
-  double kya = 6.0, max_yaw_rate = 4.4;        // yaw rate = clamp(kya Δψ)
-  double max_velocity = 3.0;                   // body-frame set-point clamp, m/s
+  double kya = 6.0, max_yaw_rate = 4.4;  // yaw rate = clamp(kya Δψ)
+  double max_velocity = 3.0;             // body-frame set-point clamp, m/s
   double battery = 12.0;
   bool IsValid(std::string* error) const;
 };

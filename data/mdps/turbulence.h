@@ -20,7 +20,7 @@ constexpr double kFeetPerMetre = 1.0 / 0.3048;
 struct WindOptions {
   // Mean wind speed at 20 ft (≈ 6 m), m/s; 0 switches the mean wind off. "Light": 0.5 m/s.
   double mean_w20 = 0.5;
-  double direction = 0.0;        // where the mean wind comes from, rad clockwise from north
+  double direction = 0.0;  // where the mean wind comes from, rad clockwise from north
   // W20 of the turbulence's intensity, m/s; 0 switches the turbulence off (it is also off
   // whenever the MDP's noise is off).
   double turbulence_w20 = 0.5;

@@ -29,5 +29,5 @@ runs:
   - {name: ks, label: "Kernel Smoothing", config: {algorithm: ks}}
   - {name: cme_schur_l1proj, label: "*CME-Schur-L1ProjSparse", config: {algorithm: cme_schur_l1proj}}
 profiles:
-  quick: {seeds: 1, iterations: 8}    # 1600 samples (about 6 min here on one core)
+  quick: {seeds: 1, iterations: 8}    # 1600 samples (3–4 min here on one core)
   full: {seeds: 20, iterations: 35}

@@ -101,10 +101,10 @@ TEST(QuadHolding, GridOf169PlanarSetPointsAndTheOrbitReward) {
   EXPECT_EQ(mdp.ActionValue(5).size(), 2);
   State s = State::Zero(13);
   s[12] = 16.0;
-  s.head<3>() = Eigen::Vector3d(3, 4, -2);  // ρ = 5
+  s.head<3>() = Eigen::Vector3d(3, 4, -2);           // ρ = 5
   s.segment<3>(3) = Eigen::Vector3d(0.9, 1.2, 0.7);  // c = 1.5 (vertical speed ignored)
   EXPECT_NEAR(mdp.Reward(s, 0), 1.0, 1e-15);
-  s.head<2>() = Eigen::Vector2d(7, 0);      // ρ − 5 = 2 = σ_ρ
+  s.head<2>() = Eigen::Vector2d(7, 0);        // ρ − 5 = 2 = σ_ρ
   s.segment<2>(3) = Eigen::Vector2d(0, 0.5);  // c − 1.5 = −1 = σ_c
   EXPECT_NEAR(mdp.Reward(s, 0), std::exp(-0.5) * std::exp(-0.5), 1e-15);
 }
@@ -152,8 +152,8 @@ TEST(QuadNavigation, ScriptedOracleReachesTheNearOptimalLine) {
     o.quad.noise = noise;
     const QuadNavigation mdp(o);
     Rng rng(3);
-    const EvaluationResult e = EvaluatePolicy(mdp, NavigationOracle(mdp), noise ? 10 : 1, 100,
-                                              0.99, rng);
+    const EvaluationResult e =
+        EvaluatePolicy(mdp, NavigationOracle(mdp), noise ? 10 : 1, 100, 0.99, rng);
     std::printf("navigation oracle, noise %s: return %.2f (sd %.2f)\n", noise ? "on" : "off",
                 e.mean_return, e.std_return);
     EXPECT_GE(e.mean_return, 45.0);
@@ -166,10 +166,11 @@ TEST(QuadHolding, ScriptedOracleReachesTheNearOptimalLine) {
     o.quad.noise = noise;
     const QuadHolding mdp(o);
     Rng rng(3);
-    const EvaluationResult e = EvaluatePolicy(mdp, HoldingOracle(mdp), noise ? 10 : 1, 100,
-                                              0.99, rng);
+    const EvaluationResult e =
+        EvaluatePolicy(mdp, HoldingOracle(mdp), noise ? 10 : 1, 100, 0.99, rng);
     std::printf("holding oracle, noise %s: return %.2f (sd %.2f; max Σγ^t = %.2f)\n",
-                noise ? "on" : "off", e.mean_return, e.std_return, (1 - std::pow(0.99, 100)) / 0.01);
+                noise ? "on" : "off", e.mean_return, e.std_return,
+                (1 - std::pow(0.99, 100)) / 0.01);
     EXPECT_GE(e.mean_return, 60.0);
   }
 }
