@@ -76,12 +76,14 @@ TEST(QuadRotor, HoverWithNoiseOffHoldsPositionWithin1cmFor10s) {
     s = mdp.Step(s, 0, rng);
     worst = std::max(worst, (s.head<3>() - s0.head<3>()).norm());
   }
+  std::printf("hover drift over 10 s: %.2e m (PID reset per decision)\n", worst);
   EXPECT_LT(worst, 0.01);
   EXPECT_FALSE(IsCrashed(s));
   // The same with the PID never reset (one 500-step flight).
   bool failed = true;
   const QuadX x = mdp.Fly(ToSimulatorState(s0), Eigen::Vector3d::Zero(), 500, rng, &failed);
   EXPECT_FALSE(failed);
+  std::printf("hover drift after 10 s: %.2e m (one PID run)\n", x.head<3>().norm());
   EXPECT_LT(x.head<3>().norm(), 0.01);
 }
 
