@@ -325,7 +325,9 @@ bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
               << Fixed(t.Number("t_upper", r)) << "]</td><td>" << Fixed(t.Number("iqm", r))
               << " [" << Fixed(t.Number("iqm_lower", r)) << ", "
               << Fixed(t.Number("iqm_upper", r)) << "]</td><td>" << line << "</td><td>"
-              << Fixed(exp.value("optimal_return", NAN)) << "</td><td class='"
+              << (exp.contains("optimal_return") ? Fixed(exp["optimal_return"].get<double>())
+                                                 : std::string("none (no grid DP)"))
+              << "</td><td class='"
               << (met ? "met'>met" : "notmet'>not met, short by " + Fixed(line - mean))
               << "</td></tr>\n";
       timings << "<tr><td>" << id << "</td><td>" << Html(label) << "</td><td>"
@@ -362,9 +364,13 @@ bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
     figures << "<h2>Thesis figure " << Html(exp.value("thesis_figure", std::string("?"))) << ": "
             << Html(exp.value("title", id)) << "</h2><p>" << Html(exp.value("caption", std::string()))
             << "</p><p>Profile <b>" << Html(exp.value("profile", std::string("?")))
-            << "</b>; dashed: the thesis's near-optimal line (" << line
-            << "); dotted: this MDP's grid-DP optimum (" << Fixed(exp.value("optimal_return", NAN))
-            << ", " << Html(exp.value("optimal_return_method", std::string())) << ").</p><p><a href='"
+            << "</b>; dashed: the thesis's near-optimal line (" << line << ")"
+            << (exp.contains("optimal_return")
+                    ? "; dotted: this MDP's grid-DP optimum (" +
+                          Fixed(exp["optimal_return"].get<double>()) + ", " +
+                          Html(exp.value("optimal_return_method", std::string())) + ")"
+                    : std::string("; no grid-DP optimum (the state space is too large for one)"))
+            << ".</p><p><a href='"
             << id << ".svg'>SVG</a> · <a href='" << id << ".png'>PNG</a></p><img src='" << id
             << ".png' alt='" << id << "'>\n";
   }
