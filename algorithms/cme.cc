@@ -128,15 +128,10 @@ bool CmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::stri
       summary->cv_seconds = start.Seconds();
     }
     ridge_ = n * lambda_;
-    Eigen::MatrixXd A = Gram({options_.kernel.state_action_scaling, bandwidth_}, X, X);
-    A.diagonal().array() += ridge_;
-    if (!system_->Factor(A, error)) return false;
+    if (!system_->FactorKernel({options_.kernel.state_action_scaling, bandwidth_}, X, ridge_, error))
+      return false;
   } else {
-    const GaussianKernel k{options_.kernel.state_action_scaling, bandwidth_};
-    const RowMatrix Xnew = X.bottomRows(n - n_old);
-    Eigen::MatrixXd D = Gram(k, Xnew, Xnew);
-    D.diagonal().array() += ridge_;
-    if (!system_->Append(Gram(k, X.topRows(n_old), Xnew), D, error)) return false;
+    if (!system_->AppendKernel(X.bottomRows(n - n_old), error)) return false;
   }
   train_ = X;
   support_ = data.NextStates();
@@ -147,8 +142,7 @@ bool CmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::stri
 
 Eigen::MatrixXd CmeModel::RawWeights(const RowMatrix& states, int a) const {
   Eigen::MatrixXd alpha;
-  system_->Solve(Gram({options_.kernel.state_action_scaling, bandwidth_}, train_, StateActionRows(mdp_, states, a)),
-                 &alpha);
+  system_->SolveKernel(StateActionRows(mdp_, states, a), &alpha);
   return alpha;
 }
 
@@ -164,7 +158,7 @@ std::vector<WeightMatrix> CmeModel::WeightsAllActions(const RowMatrix& states, i
   RowMatrix queries(q * num_actions, train_.cols());
   for (int a = 0; a < num_actions; ++a) queries.middleRows(a * q, q) = StateActionRows(mdp_, states, a);
   Eigen::MatrixXd alpha;
-  system_->Solve(Gram({options_.kernel.state_action_scaling, bandwidth_}, train_, queries), &alpha);
+  system_->SolveKernel(queries, &alpha);
   std::vector<WeightMatrix> out;
   for (int a = 0; a < num_actions; ++a) out.push_back(Contract(alpha.middleCols(a * q, q), raw));
   return out;

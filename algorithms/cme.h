@@ -22,7 +22,9 @@
 // 5) and otherwise extends the previous system by the new rows, keeping σ_SA and κ from the last
 // relearn (the block formula needs the same ridge on the old and new blocks, so κ stays fixed
 // between relearns rather than following n). The extension is the thesis's Schur-grown inverse
-// (backend `schur`) or an appended Cholesky factor (`eigen`, `lapack`).
+// (backend `schur`) or an appended Cholesky factor (`eigen`, `lapack`). The approximate backends
+// (`cholmod`: tapered kernel; `incomplete_cholesky`: low rank) change the model the CV chose
+// σ_SA and λ for: the CV itself is always the exact Gaussian one.
 #include <memory>
 
 #include "algorithms/kernel_config.h"
@@ -47,7 +49,7 @@ struct CmeOptions {
   Contraction contraction = Contraction::kNormalise;
   bool incremental = false;            // CME-Schur
   std::vector<int> relearn_at = {1, 2, 5};
-  KernelSystemType system = KernelSystemType::kLapack;
+  KernelSystemOptions system;  // backend by name and its options (`cmerl list backends`)
   bool IsValid(int state_dim, int action_dim, std::string* error) const;
 };
 
@@ -68,7 +70,7 @@ class CmeModel final : public TransitionModel {
   WeightMatrix Weights(const RowMatrix& states, int a, RowNorms* raw) const override;
   std::vector<WeightMatrix> WeightsAllActions(const RowMatrix& states, int num_actions,
                                               RowNorms* raw) const override;
-  std::string Backend() const override { return ToString(options_.system); }
+  std::string Backend() const override { return ToString(options_.system.type); }
 
   double bandwidth() const { return bandwidth_; }
   double ridge() const { return ridge_; }

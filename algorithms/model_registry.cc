@@ -32,13 +32,18 @@ std::unique_ptr<TransitionModel> MakeCme(const std::string& name, const Mdp& mdp
   CmeOptions o;
   o.incremental = kIncremental;
   o.contraction = kContraction;
-  o.system = kDefaultSystem;
-  if (!backend.empty() && !FromString(backend, &o.system)) {
+  o.system.type = kDefaultSystem;
+  if (!backend.empty() && !FromString(backend, &o.system.type)) {
     std::string known;
     for (const auto& n : KernelSystemNames()) known += (known.empty() ? "" : ", ") + n;
     *error = "unknown backend '" + backend + "' for " + name + " (compiled in: " + known + ")";
     return nullptr;
   }
+  if (!IsCompiledIn(o.system.type)) {
+    *error = "backend '" + backend + "' is not compiled in (configure with -DWITH_CHOLMOD=ON)";
+    return nullptr;
+  }
+  if (!ReadKernelSystemOptions(p, &o.system, error)) return nullptr;
   if (!MakeCmeOptions(mdp, p, &o, error) || !CheckAllUsed(p, name, error)) return nullptr;
   return std::make_unique<CmeModel>(mdp, name, o);
 }

@@ -4,27 +4,116 @@
 
 #include <cmath>
 
+#include "backends/cholmod_system.h"
+#include "backends/incomplete_cholesky.h"
+
 namespace cmerl {
+
+namespace {
+constexpr KernelSystemType kAll[] = {KernelSystemType::kEigen, KernelSystemType::kLapack,
+                                     KernelSystemType::kSchur, KernelSystemType::kCholmod,
+                                     KernelSystemType::kIncompleteCholesky};
+}  // namespace
 
 std::string ToString(KernelSystemType type) {
   switch (type) {
     case KernelSystemType::kEigen: return "eigen";
     case KernelSystemType::kLapack: return "lapack";
     case KernelSystemType::kSchur: return "schur";
+    case KernelSystemType::kCholmod: return "cholmod";
+    case KernelSystemType::kIncompleteCholesky: return "incomplete_cholesky";
   }
   return "?";
 }
 
-std::vector<std::string> KernelSystemNames() { return {"eigen", "lapack", "schur"}; }
+bool IsCompiledIn(KernelSystemType type) {
+  return type != KernelSystemType::kCholmod || kCholmodCompiledIn;
+}
+
+bool IsExact(KernelSystemType type) {
+  return type != KernelSystemType::kCholmod && type != KernelSystemType::kIncompleteCholesky;
+}
+
+std::vector<std::string> KernelSystemNames() {
+  std::vector<std::string> names;
+  for (auto t : kAll)
+    if (IsCompiledIn(t)) names.push_back(ToString(t));
+  return names;
+}
 
 bool FromString(const std::string& name, KernelSystemType* type) {
-  for (auto t : {KernelSystemType::kEigen, KernelSystemType::kLapack, KernelSystemType::kSchur}) {
+  for (auto t : kAll) {
     if (name == ToString(t)) {
       *type = t;
       return true;
     }
   }
   return false;
+}
+
+bool KernelSystemOptions::IsValid(std::string* error) const {
+  if (!(taper_radius > 0.0) || !std::isfinite(taper_radius)) {
+    *error = "backend option taper_radius must be a finite number > 0, got " +
+             FormatNumber(taper_radius);
+    return false;
+  }
+  if (rank_cap < 1) {
+    *error = "backend option rank_cap must be >= 1, got " + std::to_string(rank_cap);
+    return false;
+  }
+  if (!(tolerance >= 0.0 && tolerance < 1.0)) {
+    *error = "backend option tolerance must be in [0, 1), got " + FormatNumber(tolerance);
+    return false;
+  }
+  return true;
+}
+
+bool ReadKernelSystemOptions(const Params& p, KernelSystemOptions* o, std::string* error) {
+  struct Key {
+    const char* name;
+    KernelSystemType owner;
+  };
+  for (const Key& k : {Key{"taper_radius", KernelSystemType::kCholmod},
+                       Key{"rank_cap", KernelSystemType::kIncompleteCholesky},
+                       Key{"tolerance", KernelSystemType::kIncompleteCholesky}}) {
+    if (p.Has(k.name) && o->type != k.owner) {
+      *error = std::string("backend option ") + k.name + " applies to backend " +
+               ToString(k.owner) + ", not " + ToString(o->type);
+      return false;
+    }
+  }
+  return p.Get("taper_radius", &o->taper_radius, error) &&
+         p.Get("rank_cap", &o->rank_cap, error) && p.Get("tolerance", &o->tolerance, error) &&
+         o->IsValid(error);
+}
+
+// --- the points path's defaults: dense blocks through the matrix path ---
+
+bool KernelSystem::FactorKernel(const GaussianKernel& kernel, const RowMatrix& X, double ridge,
+                                std::string* error) {
+  kernel_ = kernel;
+  points_ = X;
+  RowMatrix g;
+  GramMatrix(kernel, X, X, &g);  // symmetric: row- and column-major read alike
+  return Factor(Eigen::Map<const Eigen::MatrixXd>(g.data(), g.rows(), g.cols()), ridge, error);
+}
+
+bool KernelSystem::AppendKernel(const RowMatrix& X_new, std::string* error) {
+  RowMatrix b, d;
+  GramMatrix(kernel_, points_, X_new, &b);
+  GramMatrix(kernel_, X_new, X_new, &d);
+  if (!Append(b, Eigen::Map<const Eigen::MatrixXd>(d.data(), d.rows(), d.cols()), error))
+    return false;
+  RowMatrix grown(points_.rows() + X_new.rows(), points_.cols());
+  grown << points_, X_new;
+  points_ = std::move(grown);
+  return true;
+}
+
+void KernelSystem::SolveKernel(const RowMatrix& Q, Eigen::MatrixXd* alpha) const {
+  RowMatrix g;
+  GramMatrix(kernel_, points_, Q, &g);
+  Solve(g, alpha);
 }
 
 namespace {
@@ -52,8 +141,10 @@ class CholeskySystem final : public KernelSystem {
   }
   int size() const override { return static_cast<int>(factor_.rows()); }
 
-  bool Factor(const Eigen::MatrixXd& A, std::string* error) override {
-    factor_ = A;
+  bool Factor(const Eigen::MatrixXd& K, double ridge, std::string* error) override {
+    ridge_ = ridge;
+    factor_ = K;
+    factor_.diagonal().array() += ridge;
     if (!CholeskyInPlace(lapack_, factor_)) {
       factor_.resize(0, 0);
       *error = kNotPd;
@@ -67,11 +158,12 @@ class CholeskySystem final : public KernelSystem {
     const Eigen::Index n = factor_.rows(), k = D.rows();
     Eigen::MatrixXd grown = Eigen::MatrixXd::Zero(n + k, n + k);
     grown.topLeftCorner(n, n) = factor_;
-    // L21ᵀ = L11⁻¹ B, then the Schur complement's factor L22 = chol(D − L21 L21ᵀ).
+    // L21ᵀ = L11⁻¹ B, then the Schur complement's factor L22 = chol(D + κI − L21 L21ᵀ).
     Eigen::MatrixXd l21t = B;
     factor_.triangularView<Eigen::Lower>().solveInPlace(l21t);
     grown.bottomLeftCorner(k, n) = l21t.transpose();
     Eigen::MatrixXd s = D;
+    s.diagonal().array() += ridge_;
     s.selfadjointView<Eigen::Lower>().rankUpdate(l21t.transpose(), -1.0);
     if (!CholeskyInPlace(lapack_, s)) {
       *error = kNotPd;
@@ -104,13 +196,15 @@ class SchurInverseSystem final : public KernelSystem {
   KernelSystemType type() const override { return KernelSystemType::kSchur; }
   int size() const override { return static_cast<int>(inverse_.rows()); }
 
-  bool Factor(const Eigen::MatrixXd& A, std::string* error) override {
-    Eigen::MatrixXd l = A;
+  bool Factor(const Eigen::MatrixXd& K, double ridge, std::string* error) override {
+    ridge_ = ridge;
+    Eigen::MatrixXd l = K;
+    l.diagonal().array() += ridge;
     if (!CholeskyInPlace(true, l)) {
       *error = kNotPd;
       return false;
     }
-    inverse_ = Eigen::MatrixXd::Identity(A.rows(), A.cols());
+    inverse_ = Eigen::MatrixXd::Identity(K.rows(), K.cols());
     LAPACKE_dpotrs(LAPACK_COL_MAJOR, 'L', size(), size(), l.data(), size(), inverse_.data(),
                    size());
     return true;
@@ -120,6 +214,7 @@ class SchurInverseSystem final : public KernelSystem {
     const Eigen::Index n = inverse_.rows(), k = D.rows();
     const Eigen::MatrixXd E = inverse_ * B;  // A⁻¹ B, n × k
     Eigen::MatrixXd S = D - B.transpose() * E;
+    S.diagonal().array() += ridge_;
     Eigen::MatrixXd s_inv = Eigen::MatrixXd::Identity(k, k);
     Eigen::MatrixXd l = S;
     if (!CholeskyInPlace(true, l)) {
@@ -149,11 +244,14 @@ class SchurInverseSystem final : public KernelSystem {
 
 }  // namespace
 
-std::unique_ptr<KernelSystem> CreateKernelSystem(KernelSystemType type) {
-  switch (type) {
+std::unique_ptr<KernelSystem> CreateKernelSystem(const KernelSystemOptions& options) {
+  switch (options.type) {
     case KernelSystemType::kEigen: return std::make_unique<CholeskySystem>(false);
     case KernelSystemType::kLapack: return std::make_unique<CholeskySystem>(true);
     case KernelSystemType::kSchur: return std::make_unique<SchurInverseSystem>();
+    case KernelSystemType::kCholmod: return CreateCholmodSystem(options);
+    case KernelSystemType::kIncompleteCholesky:
+      return std::make_unique<IncompleteCholeskySystem>(options);
   }
   return nullptr;
 }

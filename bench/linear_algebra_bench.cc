@@ -56,7 +56,7 @@ void BM_Factor(benchmark::State& state) {
   auto system = CreateKernelSystem(type);
   std::string error;
   for (auto _ : state) {
-    if (!system->Factor(a, &error)) state.SkipWithError(error.c_str());
+    if (!system->Factor(a, 0.0, &error)) state.SkipWithError(error.c_str());
   }
   state.SetLabel(ToString(type));
 }

@@ -248,7 +248,18 @@ bool ParseRunConfig(const YAML::Node& root, RunConfig* out, std::string* error) 
       !plan.Get("warm_start", &c.planner.warm_start, error) || !c.planner.IsValid(error))
     return false;
 
-  if (root["backend"]) c.backend = root["backend"].as<std::string>();  // checked by the model
+  // `backend: NAME` or `backend: {name: NAME, option: value...}`; checked by the model.
+  if (root["backend"] && root["backend"].IsMap()) {
+    if (!RequireString(root["backend"], "name", &c.backend, error)) {
+      *error = "missing key 'backend.name'";
+      return false;
+    }
+    YAML::Node options = YAML::Clone(root["backend"]);
+    options.remove("name");
+    if (!YamlToParams(options, "backend", &c.model_params, error)) return false;
+  } else if (root["backend"]) {
+    c.backend = root["backend"].as<std::string>();
+  }
   if (!CheckKeys(root["data"], "data", {"initial"}, error)) return false;
   if (root["data"] && root["data"]["initial"]) c.initial_data = root["data"]["initial"].as<std::string>();
 

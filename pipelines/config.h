@@ -12,6 +12,7 @@
 //   loop:   {horizon: 100, gamma: 0.99, epsilon: 0.3, eval_episodes: 20}
 //   planner: {evaluation: tolerance, improvements: 10, tolerance: 1.0e-6}
 //   backend: lapack             # optional: `cmerl list backends`; default: the model's own
+//                               # or {name: cholmod, taper_radius: 3} with backend options
 //   data:   {initial: file.csv}  # optional transitions to start from (Dataset CSV)
 #include <yaml-cpp/yaml.h>
 

@@ -38,7 +38,11 @@ int List(const std::string& what) {
     for (const auto& e : experiments) names.push_back(e.id + "\t" + e.title);
   } else if (what == "backends") {
     // By capability: the CME family's kernel systems and FLAM-ADMM's least-squares step.
-    for (const auto& n : KernelSystemNames()) names.push_back(n + "\tkernel system (cme*)");
+    for (const auto& n : KernelSystemNames()) {
+      KernelSystemType t;
+      FromString(n, &t);
+      names.push_back(n + "\tkernel system (cme*)" + (IsExact(t) ? "" : ", approximate"));
+    }
     for (const auto& n : LeastSquaresNames()) names.push_back(n + "\tleast squares (flam_admm)");
   }
   else return Fail("list: expected mdps, algorithms, experiments or backends, got '" + what + "'");

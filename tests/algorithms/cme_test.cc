@@ -18,7 +18,7 @@ class CmeTest : public ::testing::TestWithParam<KernelSystemType> {
     for (int e = 0; e < 3; ++e) Rollout(mdp_, ConstantPolicy(e), 0.5, 30, 0.99, rng, &data_);
     options_.kernel.state_action_scaling = Eigen::Vector3d(1, 0.25, 1e-4);
     options_.kernel.state_scaling = Eigen::Vector2d(1, 0.25);
-    options_.system = GetParam();
+    options_.system.type = GetParam();
   }
   // The scaled Gaussian by the formula, entry by entry (independent of the Gram builder).
   double K(const Eigen::VectorXd& x, const Eigen::VectorXd& y, double sigma) const {

@@ -90,7 +90,8 @@ TEST_F(Cli, HelpAndVersionAndList) {
   EXPECT_NE(algs.out.find("\ncme_schur_l1proj\t"), std::string::npos);
   EXPECT_EQ(Run("list backends").out,
             "eigen\tkernel system (cme*)\nlapack\tkernel system (cme*)\nschur\tkernel system "
-            "(cme*)\neigen\tleast squares (flam_admm)\nceres\tleast squares (flam_admm)\n");
+            "(cme*)\ncholmod\tkernel system (cme*), approximate\nincomplete_cholesky\tkernel "
+            "system (cme*), approximate\neigen\tleast squares (flam_admm)\nceres\tleast squares (flam_admm)\n");
   const Output exps = Run("list experiments");
   EXPECT_NE(exps.out.find("fig3_1"), std::string::npos);
   EXPECT_NE(Run("list nonsense").exit_code, 0);
