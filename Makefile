@@ -21,9 +21,12 @@ test: build
 reproduce: build
 	$(BUILD)/cmerl reproduce --profile quick --results results --reports reports
 
+# The JSON and the page (reports/bench/index.html): each time beside its floor from this run's
+# GEMM peak and stream bandwidth. OpenBLAS's own core detection, as the tests use it.
 bench: build
-	@mkdir -p reports
-	$(BUILD)/cmerl_bench --benchmark_out=reports/bench.json --benchmark_out_format=json
+	@mkdir -p reports/bench
+	$(BUILD)/cmerl_bench --benchmark_out=reports/bench/bench.json --benchmark_out_format=json
+	$(BUILD)/cmerl_bench_report reports/bench/bench.json reports/bench
 
 clean:
 	rm -rf $(BUILD) $(BUILD).configure.log

@@ -82,6 +82,10 @@ class CholmodSystem final : public KernelSystem {
     cholmod_free_dense(&x, &common_);
   }
 
+  // CHOLMOD counts the flops of its last factorisation; a solve reads L twice.
+  double FactorFlops() const override { return common_.fl; }
+  double SolveFlops(int rhs) const override { return 4.0 * common_.lnz * rhs; }
+
   bool FactorKernel(const GaussianKernel& kernel, const RowMatrix& X, double ridge,
                     std::string* error) override {
     kernel_ = kernel;

@@ -114,6 +114,11 @@ bool IncompleteCholeskySystem::AppendKernel(const RowMatrix& X_new, std::string*
                 [&](int p, Eigen::VectorXd* c) { KernelColumn(kernel_, points_, p, c); }, error);
 }
 
+double IncompleteCholeskySystem::FactorFlops() const {
+  const double n = size(), r = static_cast<double>(pivots_.size());
+  return 2.0 * n * r * r + r * r * r / 3.0;
+}
+
 void IncompleteCholeskySystem::Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X) const {
   const Eigen::MatrixXd t = core_.solve(g_.transpose() * B);  // r × q
   *X = B;

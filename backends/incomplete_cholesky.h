@@ -29,6 +29,8 @@ class IncompleteCholeskySystem final : public KernelSystem {
   bool FactorKernel(const GaussianKernel& kernel, const RowMatrix& X, double ridge,
                     std::string* error) override;
   bool AppendKernel(const RowMatrix& X_new, std::string* error) override;
+  double FactorFlops() const override;  // pivoting n r² + GᵀG n r² + core r³/3
+  double SolveFlops(int rhs) const override { return 4.0 * size() * pivots_.size() * rhs; }
 
   // G (n × r, rows in the points' order) and the pivots, for tests and summaries.
   const Eigen::MatrixXd& factor() const { return g_; }

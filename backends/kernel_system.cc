@@ -116,6 +116,16 @@ void KernelSystem::SolveKernel(const RowMatrix& Q, Eigen::MatrixXd* alpha) const
   Solve(g, alpha);
 }
 
+double KernelSystem::FactorFlops() const {
+  const double n = size();
+  return n * n * n / 3.0;
+}
+
+double KernelSystem::SolveFlops(int rhs) const {
+  const double n = size();
+  return 2.0 * n * n * rhs;
+}
+
 namespace {
 
 const char* kNotPd = "kernel matrix is not positive definite (increase the regulariser)";
@@ -236,6 +246,10 @@ class SchurInverseSystem final : public KernelSystem {
 
   void Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X) const override {
     X->noalias() = inverse_ * B;
+  }
+  double FactorFlops() const override {  // potrf, then potrs on the identity
+    const double n = size();
+    return n * n * n / 3.0 + 2.0 * n * n * n;
   }
 
  private:
