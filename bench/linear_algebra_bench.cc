@@ -23,9 +23,10 @@ Eigen::MatrixXd RandomMatrix(int r, int c, std::uint64_t seed = 1) {
   return m;
 }
 
+// Zero counters are left out: their aggregates would be 0/0.
 void Work(benchmark::State& state, double flops, double bytes) {
-  state.counters["flops"] = flops;
-  state.counters["bytes"] = bytes;
+  if (flops > 0) state.counters["flops"] = flops;
+  if (bytes > 0) state.counters["bytes"] = bytes;
 }
 
 // One iteration for the large sizes: at n = 8000 a factorisation is seconds, and `make bench`

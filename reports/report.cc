@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "reports/backend_timings.h"
 #include "reports/csv_table.h"
 #include "reports/statistics.h"
 
@@ -215,6 +216,7 @@ bool BuildReport(const std::string& results_dir, const std::string& reports_dir,
             << exp.value("title", id) << "</h2><p>" << exp.value("caption", std::string())
             << "</p><p><a href='" << id << ".svg'>SVG</a> · <a href='" << id
             << ".png'>PNG</a></p><img src='" << id << ".png' alt='" << id << "'>\n";
+    figures << BackendTimingTable(dir.string(), exp);  // "" unless the runs differ by backend
   }
   table << "</table>\n";
   html << table.str() << figures.str() << "</body></html>\n";

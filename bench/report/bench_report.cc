@@ -2,7 +2,9 @@
 // floor, max(flops ÷ peak, bytes ÷ bandwidth), with the peak (best BM_Gemm GFLOP/s) and the
 // bandwidth (best BM_Stream GB/s) measured in the same run: OUT_DIR/index.html (a table and
 // figures of time against n per backend) and OUT_DIR/*.png by gnuplot.
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -45,7 +47,22 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "cmerl_bench_report: error: cannot read %s\n", argv[1]);
     return 2;
   }
-  const nlohmann::json j = nlohmann::json::parse(in);
+  // Google Benchmark writes the coefficient of variation of an all-zero counter as a bare
+  // `-nan`, which is not JSON: read it as null.
+  std::stringstream raw;
+  raw << in.rdbuf();
+  std::string text = raw.str();
+  for (const std::string bad : {"-nan", "nan", "NaN", "-NaN", "-inf", "inf"}) {
+    for (size_t at = text.find(": " + bad); at != std::string::npos; at = text.find(": " + bad, at))
+      text.replace(at, bad.size() + 2, ": null");
+  }
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cmerl_bench_report: error: %s: %s\n", argv[1], e.what());
+    return 2;
+  }
   const std::filesystem::path out = argv[2];
   std::filesystem::create_directories(out);
 
@@ -58,10 +75,11 @@ int main(int argc, char** argv) {
     r.family = r.name.substr(0, r.name.find('/'));
     r.label = b.value("label", "");
     const auto slash = r.name.find('/');
-    if (slash != std::string::npos) r.n = std::stoi(r.name.substr(slash + 1));
+    if (slash != std::string::npos && std::isdigit(static_cast<unsigned char>(r.name[slash + 1])))
+      r.n = std::stoi(r.name.substr(slash + 1));
     r.seconds = Seconds(b);
-    r.flops = b.value("flops", 0.0);
-    r.bytes = b.value("bytes", 0.0);
+    r.flops = b.contains("flops") && b["flops"].is_number() ? b["flops"].get<double>() : 0.0;
+    r.bytes = b.contains("bytes") && b["bytes"].is_number() ? b["bytes"].get<double>() : 0.0;
     if (r.family == "BM_Gemm") peak = std::max(peak, r.flops / r.seconds);
     if (r.family == "BM_Stream") bandwidth = std::max(bandwidth, r.bytes / r.seconds);
     rows.push_back(r);
@@ -82,7 +100,8 @@ int main(int argc, char** argv) {
        << " GB/s (best STREAM triad). floor = max(flops / peak, bytes / bandwidth); ratio = "
           "time / floor. The machine is shared: times are noisy.</p>";
   html << "<table><tr><th>benchmark</th><th>label</th><th>n</th><th>seconds</th>"
-          "<th>floor s</th><th>ratio</th><th>bound by</th><th>GFLOP/s</th></tr>";
+          "<th>floor s</th><th>ratio</th><th>bound by</th><th>GFLOP/s</th><th>ratio to nominal "
+          "floor (230 GFLOP/s, 85 GB/s)</th></tr>";
   // Series for the figures: family → label → (n, seconds, floor).
   std::map<std::string, std::map<std::string, std::vector<std::array<double, 3>>>> series;
   for (const auto& r : rows) {
@@ -91,7 +110,9 @@ int main(int argc, char** argv) {
          << Fmt("%.4g", r.seconds) << "</td><td>" << (floor > 0 ? Fmt("%.3g", floor) : "")
          << "</td><td>" << (floor > 0 ? Fmt("%.1f", r.seconds / floor) : "") << "</td><td>"
          << (floor > 0 ? (fc >= fm ? "flops" : "bytes") : "") << "</td><td>"
-         << (r.flops > 0 ? Fmt("%.1f", r.flops / r.seconds / 1e9) : "") << "</td></tr>\n";
+         << (r.flops > 0 ? Fmt("%.1f", r.flops / r.seconds / 1e9) : "") << "</td><td>"
+         << (floor > 0 ? Fmt("%.1f", r.seconds / std::max(r.flops / 230e9, r.bytes / 85e9)) : "")
+         << "</td></tr>\n";
     if (r.family != "BM_Gemm" && r.family != "BM_Stream" && r.n > 0)
       series[r.family][r.label].push_back({double(r.n), r.seconds, floor});
   }

@@ -181,6 +181,23 @@ TEST_F(Cli, RunBadInputIsOneLineAndNoResults) {
   ExpectBadInput("run --config " + WriteConfig("nan.yaml", ok) + " --set model.bandwidth=.nan",
                  "expected a number");
   ExpectBadInput("run --config /nonexistent.yaml", "cannot read config");
+  // Backends and their options by name (a CME config: KS solves no system).
+  const std::string cme = "algorithm: cme_schur_l1proj\nseed: 1\niterations: 1\n"
+                          "mdp: {name: cart_pole}\n";
+  ExpectBadInput("run --config " + WriteConfig("be.yaml", cme + "backend: cholmod9\n"),
+                 "unknown backend 'cholmod9' for cme_schur_l1proj");
+  ExpectBadInput("run --config " +
+                     WriteConfig("be2.yaml", cme + "backend: {name: cholmod, rank_cap: 5}\n"),
+                 "backend option rank_cap applies to backend incomplete_cholesky, not cholmod");
+  ExpectBadInput("run --config " +
+                     WriteConfig("be3.yaml", cme + "backend: {name: cholmod, taper_radius: 0}\n"),
+                 "backend option taper_radius must be a finite number > 0, got 0");
+  ExpectBadInput("run --config " + WriteConfig("be4.yaml", cme +
+                                                   "backend: {name: incomplete_cholesky, "
+                                                   "rank_cap: 0}\n"),
+                 "backend option rank_cap must be >= 1, got 0");
+  ExpectBadInput("run --config " + WriteConfig("be5.yaml", cme + "backend: {taper_radius: 2}\n"),
+                 "missing key 'backend.name'");
   ExpectBadInput("run --config " + WriteConfig("flag.yaml", ok) + " --frobnicate", "frobnicate");
   // A NaN in a loaded dataset.
   const fs::path data = dir_ / "nan.csv";
