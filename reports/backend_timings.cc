@@ -51,8 +51,11 @@ bool ReadRun(const fs::path& run_dir, int seeds, RunRow* row) {
       continue;
     }
     ++row->seeds;
-    for (const char* stage : kStages)
-      for (int r = 0; r < timings.rows(); ++r) row->seconds[stage] += timings.Number(stage, r);
+    for (const char* stage : kStages) {
+      double& sum = row->seconds[stage];
+      if (timings.Has(stage))  // older timings.csv files have only the three main stages
+        for (int r = 0; r < timings.rows(); ++r) sum += timings.Number(stage, r);
+    }
     double total = 0.0;
     for (int r = 0; r < results.rows(); ++r) total += results.Number("return", r);
     row->mean_returns.push_back(total / results.rows());
