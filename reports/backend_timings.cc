@@ -86,24 +86,37 @@ std::string BackendTimingTable(const std::string& experiment_dir, const nlohmann
     rows.push_back(std::move(row));
   }
   if (backends.size() < 2) return "";
-  double eigen_total = 0.0;
+  // The seconds a backend can change: factor/append (model − cv) and the kernel solves of
+  // building the pseudo-MDP (weights). The other stages run the same code for every backend, so
+  // their differences between runs measure the machine's load.
+  auto linear_algebra = [](const RunRow& r) {
+    return r.seconds.at("model_seconds") - r.seconds.at("cv_seconds") + r.seconds.at("weights_seconds");
+  };
+  double eigen_total = 0.0, eigen_la = 0.0;
   for (const auto& r : rows)
-    if (r.backend == "eigen") eigen_total = r.seconds.at("iteration_seconds");
+    if (r.backend == "eigen") {
+      eigen_total = r.seconds.at("iteration_seconds");
+      eigen_la = linear_algebra(r);
+    }
   std::ostringstream o;
   o << "<h3>Seconds per stage by backend (summed over iterations, mean over seeds)</h3>"
        "<table><tr><th>run</th><th>backend</th><th>seeds</th><th>samples</th><th>final return "
        "(95% CI)</th><th>mean return over iterations</th>";
   for (const char* stage : kStages) o << "<th>" << std::string(stage).substr(0, std::string(stage).size() - 8) << "</th>";
-  o << "<th>speed-up over eigen (iteration total)</th></tr>\n";
+  o << "<th>speed-up over eigen (iteration total)</th><th>kernel system (model − cv + weights)"
+       "</th><th>its speed-up over eigen</th></tr>\n";
   for (const auto& r : rows) {
     o << "<tr><td>" << r.label << "</td><td>" << r.backend << "</td><td>" << r.seeds << "</td><td>"
       << r.samples << "</td><td>" << WithInterval(r.final_returns) << "</td><td>"
       << WithInterval(r.mean_returns) << "</td>";
     for (const char* stage : kStages) o << "<td>" << F("%.1f", r.seconds.at(stage)) << "</td>";
     o << "<td>" << (eigen_total > 0 ? F("%.2f×", eigen_total / r.seconds.at("iteration_seconds")) : "")
-      << "</td></tr>\n";
+      << "</td><td>" << F("%.1f", linear_algebra(r)) << "</td><td>"
+      << (eigen_la > 0 ? F("%.2f×", eigen_la / linear_algebra(r)) : "") << "</td></tr>\n";
   }
-  o << "</table><p>model includes cv; planning = weights (building the pseudo-MDP, where the CME "
+  o << "</table><p>model includes cv; the runs ran one after another on a shared machine, so "
+       "compare stages that do not depend on the backend (cv, collect, evaluate) to see how much "
+       "the load moved; planning = weights (building the pseudo-MDP, where the CME "
        "solves its kernel system for every support state and action) + solve (policy "
        "iteration). Exact backends (eigen, lapack, schur) solve the same system; cholmod "
        "(tapered kernel) and incomplete_cholesky (low rank) are approximations, so their returns "
