@@ -4,6 +4,8 @@
 
 #include <cholmod.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 #include "backends/tapered_kernel.h"
@@ -77,7 +79,11 @@ class CholmodSystem final : public KernelSystem {
 
   void Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X) const override {
     cholmod_dense b = View(B);
-    cholmod_dense* x = cholmod_solve(CHOLMOD_A, factor_, &b, &common_);
+    cholmod_dense* x = factor_ ? cholmod_solve(CHOLMOD_A, factor_, &b, &common_) : nullptr;
+    if (!x) {  // a solve without a factor, or out of memory: a broken invariant
+      std::fprintf(stderr, "cholmod: solve failed (status %d)\n", common_.status);
+      std::abort();
+    }
     *X = Eigen::Map<const Eigen::MatrixXd>(static_cast<double*>(x->x), B.rows(), B.cols());
     cholmod_free_dense(&x, &common_);
   }
