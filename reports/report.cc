@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "data/atomic_file.h"
+#include "reports/backend_timings.h"
 #include "reports/csv_table.h"
 #include "reports/robust_statistics.h"
 #include "reports/statistics.h"
@@ -373,6 +374,7 @@ bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
             << ".</p><p><a href='"
             << id << ".svg'>SVG</a> · <a href='" << id << ".png'>PNG</a></p><img src='" << id
             << ".png' alt='" << id << "'>\n";
+    figures << BackendTimingTable(dir, exp);  // "" unless the runs differ by backend
   }
   std::ostringstream across;
   across << "<h2>Across tasks: IQM of final return ÷ thesis line</h2><p>Runs of the same name in "
