@@ -16,8 +16,8 @@ class CmeTest : public ::testing::TestWithParam<KernelSystemType> {
   CmeTest() : mdp_(CartPoleOptions{}), data_(2) {
     Rng rng(17);
     for (int e = 0; e < 3; ++e) Rollout(mdp_, ConstantPolicy(e), 0.5, 30, 0.99, rng, &data_);
-    options_.kernel.state_action_scaling = Eigen::Vector3d(1, 0.25, 1e-4);
-    options_.kernel.state_scaling = Eigen::Vector2d(1, 0.25);
+    options_.kernel.state_action_scaling = Eigen::VectorXd{{1, 0.25, 1e-4}};
+    options_.kernel.state_scaling = Eigen::VectorXd{{1, 0.25}};
     options_.system.type = GetParam();
   }
   // The scaled Gaussian by the formula, entry by entry (independent of the Gram builder).

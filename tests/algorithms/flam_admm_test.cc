@@ -10,8 +10,8 @@ namespace {
 
 FlamAdmmOptions Options(LeastSquaresType ls) {
   FlamAdmmOptions o;
-  o.cme.kernel.state_action_scaling = Eigen::Vector3d(1, 0.25, 1e-4);
-  o.cme.kernel.state_scaling = Eigen::Vector2d(1, 0.25);
+  o.cme.kernel.state_action_scaling = Eigen::VectorXd{{1, 0.25, 1e-4}};
+  o.cme.kernel.state_scaling = Eigen::VectorXd{{1, 0.25}};
   o.cme.bandwidth = 0.5;
   o.cme.regulariser = 1.0;  // unused by FLAM; the CME options need both
   o.least_squares = ls;
