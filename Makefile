@@ -18,8 +18,11 @@ test: build
 	@# oversubscribing two cores made the suite 3x slower.
 	cd $(BUILD) && OMP_NUM_THREADS=1 ctest --output-on-failure -j $(JOBS)
 
+# PROFILE=full for the thesis's scale; REPRODUCE_JOBS=2 runs two runs at once (one thread each).
+PROFILE ?= quick
+REPRODUCE_JOBS ?= 1
 reproduce: build
-	$(BUILD)/cmerl reproduce --profile quick --results results --reports reports
+	$(BUILD)/cmerl reproduce --profile $(PROFILE) --jobs $(REPRODUCE_JOBS) --results results --reports reports
 
 # Regenerates data/reference/golden/*.csv from the current code (single-threaded: the command
 # re-executes itself so). Only after a deliberate change of returns; README says when.
