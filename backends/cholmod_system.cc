@@ -170,6 +170,8 @@ class CholmodSystem final : public KernelSystem {
     }
     if (common_.status < CHOLMOD_OK) {
       *error = "cholmod: factorisation failed (status " + std::to_string(common_.status) + ")";
+      cholmod_free_factor(&factor_, &common_);  // factor and lower triangle stay consistent
+      lower_.resize(0, 0);
       return false;
     }
     lower_ = std::move(lower);

@@ -107,10 +107,14 @@ TEST_P(KernelSystemTest, AppendingRowsEqualsRefactorising) {
   grown->Solve(B, &x1);
   scratch->Solve(B, &x2);
   const Eigen::MatrixXd ref = Shifted(K, kRidge).fullPivLu().solve(B);
-  if (!LowRank()) EXPECT_LT((x1 - x2).norm() / x2.norm(), 1e-8) << ToString(GetParam());
-  // The low-rank factor's pivots may differ after appending: both must meet their bound.
-  EXPECT_LT((x1 - ref).norm(), 1e2 * Allowed(*grown, K, x1, ref));
-  EXPECT_LT((x2 - ref).norm(), 1e2 * Allowed(*scratch, K, x2, ref));
+  if (!LowRank()) {
+    EXPECT_LT((x1 - x2).norm() / x2.norm(), 1e-8) << ToString(GetParam());
+  }
+  // The low-rank factor's pivots may differ after appending: both must meet their bound, which
+  // is rigorous, so without slack; the exact ones within 1e-8 relative after two appends.
+  const double slack = LowRank() ? 1.0 : 1e2;
+  EXPECT_LT((x1 - ref).norm(), slack * Allowed(*grown, K, x1, ref));
+  EXPECT_LT((x2 - ref).norm(), slack * Allowed(*scratch, K, x2, ref));
 }
 
 TEST_P(KernelSystemTest, NotPositiveDefiniteIsAnError) {
@@ -196,7 +200,9 @@ TEST_P(KernelPathTest, AppendingRowsEqualsRefactorising) {
   Eigen::MatrixXd a1, a2;
   grown->SolveKernel(Q, &a1);
   scratch->SolveKernel(Q, &a2);
-  if (!LowRank()) EXPECT_LT((a1 - a2).norm() / a2.norm(), 1e-8) << ToString(GetParam());
+  if (!LowRank()) {
+    EXPECT_LT((a1 - a2).norm() / a2.norm(), 1e-8) << ToString(GetParam());
+  }
   Check(*grown, X, Q, a1);
 }
 

@@ -124,6 +124,21 @@ TEST(QuadRotor, VelocityLoopReachesTheSetPointWithBoundedOvershootAndSettling) {
   }
 }
 
+// The MIL-F-8785C scales worked by hand (SPEC §5, h in ft): h = 5 m = 16.4042 ft, W20 = 3 m/s,
+// 0.177 + 0.000823 h = 0.190501; σ_uv = 0.1·3/0.190501^0.4 = 0.582321 m/s, σ_w = 0.3 m/s,
+// L_uv = 16.4042/0.190501^1.2 ft = 36.5674 m, L_w = h = 5 m.
+TEST(QuadTurbulence, ScalesWorkedByHand) {
+  WindOptions w;
+  w.turbulence_w20 = 3.0;
+  const TurbulenceScales sc = MilF8785Scales(w, 5.0);
+  EXPECT_NEAR(sc.sigma[0], 0.582321, 1e-5);
+  EXPECT_NEAR(sc.sigma[1], 0.582321, 1e-5);
+  EXPECT_NEAR(sc.sigma[2], 0.3, 1e-12);
+  EXPECT_NEAR(sc.length[0], 36.5674, 1e-3);
+  EXPECT_NEAR(sc.length[1], 36.5674, 1e-3);
+  EXPECT_NEAR(sc.length[2], 5.0, 1e-12);
+}
+
 TEST(QuadTurbulence, StdAndCorrelationTimeMatchTheFormulas) {
   WindOptions w;
   w.turbulence_w20 = 3.0;
