@@ -153,14 +153,22 @@ WeightMatrix CmeModel::Weights(const RowMatrix& states, int a, RowNorms* raw) co
 
 std::vector<WeightMatrix> CmeModel::WeightsAllActions(const RowMatrix& states, int num_actions,
                                                       RowNorms* raw) const {
-  // All actions' kernel columns side by side: one solve reads the system once.
-  const Eigen::Index q = states.rows();
-  RowMatrix queries(q * num_actions, train_.cols());
-  for (int a = 0; a < num_actions; ++a) queries.middleRows(a * q, q) = StateActionRows(mdp_, states, a);
-  Eigen::MatrixXd alpha;
-  system_->SolveKernel(queries, &alpha);
+  // Several actions' kernel columns side by side: one solve reads the system once per chunk of
+  // actions, whose right-hand side (n × q per action) stays under options_.max_rhs_doubles.
+  const Eigen::Index q = states.rows(), n = std::max<Eigen::Index>(1, train_.rows());
+  const Eigen::Index max_rhs = options_.max_rhs_doubles;
+  const int per_chunk = static_cast<int>(std::clamp<Eigen::Index>(
+      max_rhs / std::max<Eigen::Index>(1, n * q), 1, num_actions));
   std::vector<WeightMatrix> out;
-  for (int a = 0; a < num_actions; ++a) out.push_back(Contract(alpha.middleCols(a * q, q), raw));
+  for (int first = 0; first < num_actions; first += per_chunk) {
+    const int count = std::min(per_chunk, num_actions - first);
+    RowMatrix queries(q * count, train_.cols());
+    for (int c = 0; c < count; ++c)
+      queries.middleRows(c * q, q) = StateActionRows(mdp_, states, first + c);
+    Eigen::MatrixXd alpha;
+    system_->SolveKernel(queries, &alpha);
+    for (int c = 0; c < count; ++c) out.push_back(Contract(alpha.middleCols(c * q, q), raw));
+  }
   return out;
 }
 

@@ -97,6 +97,30 @@ TEST_P(CmeTest, ContractionsKeepTheL1NormAtOne) {
   }
 }
 
+// WeightsAllActions solves several actions at once within a memory budget; one action per chunk
+// (budget 1) and all in one (the default) must give each action's own Weights().
+TEST_P(CmeTest, ChunkedAllActionWeightsEqualPerActionWeights) {
+  for (long long budget : {1LL, 1LL << 28}) {
+    CmeOptions o = options_;
+    o.bandwidth = 0.3;
+    o.regulariser = 1e-4;
+    o.contraction = Contraction::kL1Projection;
+    o.max_rhs_doubles = budget;
+    CmeModel model(mdp_, "cme", o);
+    Rng rng(1);
+    FitSummary s;
+    std::string error;
+    ASSERT_TRUE(model.Fit(data_, rng, &s, &error)) << error;
+    const std::vector<WeightMatrix> all = model.WeightsAllActions(model.Support(), 3, nullptr);
+    ASSERT_EQ(all.size(), 3u);
+    for (int a = 0; a < 3; ++a) {
+      const WeightMatrix one = model.Weights(model.Support(), a, nullptr);
+      const Eigen::MatrixXd diff = Eigen::MatrixXd(all[a].sparse()) - Eigen::MatrixXd(one.sparse());
+      EXPECT_LT(diff.cwiseAbs().maxCoeff(), 1e-12) << "budget " << budget << " action " << a;
+    }
+  }
+}
+
 TEST_P(CmeTest, FastCrossValidationEqualsTheNaiveOne) {
   CmeOptions o = options_;
   o.cv_bandwidth_count = 4;
