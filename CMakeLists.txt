@@ -31,6 +31,21 @@ execute_process(COMMAND git describe --always --dirty --abbrev=12
 if(NOT CMERL_GIT_VERSION)
   set(CMERL_GIT_VERSION "unknown")
 endif()
+# The source key that `cmerl reproduce` caches under: a hash of the tracked files that make
+# results and reports (not the README, the experiment files, which are hashed into each run's
+# config, or the goldens), so a commit that only edits documentation reruns nothing.
+# "-dirty" when those files have uncommitted changes.
+set(CMERL_KEY_PATHS backends data algorithms pipelines reports bench CMakeLists.txt)
+execute_process(COMMAND git ls-tree -r HEAD -- ${CMERL_KEY_PATHS}
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE CMERL_TREE ERROR_QUIET)
+string(REGEX REPLACE "[^\n]*\t(pipelines/experiments|data/reference)/[^\n]*\n" "" CMERL_TREE "${CMERL_TREE}")
+string(SHA1 CMERL_SOURCE_KEY "${CMERL_TREE}")
+string(SUBSTRING "${CMERL_SOURCE_KEY}" 0 16 CMERL_SOURCE_KEY)
+execute_process(COMMAND git status --porcelain -- ${CMERL_KEY_PATHS} ":!pipelines/experiments" ":!data/reference"
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE CMERL_DIRTY ERROR_QUIET)
+if(CMERL_DIRTY)
+  string(APPEND CMERL_SOURCE_KEY "-dirty")
+endif()
 configure_file(${CMAKE_SOURCE_DIR}/pipelines/version.h.in ${CMAKE_BINARY_DIR}/generated/version.h)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-maybe-uninitialized)

@@ -1,6 +1,6 @@
 #pragma once
 // A build graph with a cache: the shape of `cmerl reproduce` (runs → per-figure aggregates →
-// figures → the report). Each node's key hashes its own key material (config, code version)
+// figures → the report). Each node's key hashes its own key material (config, source key)
 // with its inputs' keys; a node whose stamp file holds its key and whose outputs exist is
 // cached and not rebuilt. A node writes its outputs (atomically, by rename), then the DAG writes
 // its stamp, so a process killed at any moment leaves either no stamp or a complete node:

@@ -175,7 +175,7 @@ bool Reproduce(const ReproduceOptions& options, std::string* error) {
   }
   const fs::path root = fs::path(options.results_dir) / options.profile;
   const fs::path reports(options.reports_dir), stamps = reports / "data";
-  const std::string version = "code " + CodeVersion();
+  const std::string version = "source " + SourceKey();
   ProgressDisplay* progress_ptr = nullptr;  // set below, once the runs to build are counted
 
   // The DAG: per experiment its optimum (experiment.json) and runs, per run an aggregate, per

@@ -4,7 +4,8 @@
 //   RESULTS/<profile>/<experiment>/<run>/seed_<s>/
 // then per run its aggregate over seeds, per experiment its figure, and the report's index:
 // a DAG (pipelines/dag.h) whose nodes are cached under keys hashed from their config and the
-// code version, so a rerun builds only what changed and a killed one resumes where it stopped.
+// source key (the code that makes results; CMakeLists.txt), so a rerun builds only what
+// changed and a killed one resumes where it stopped.
 #include <yaml-cpp/yaml.h>
 
 #include <map>

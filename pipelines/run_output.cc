@@ -20,6 +20,8 @@ namespace fs = std::filesystem;
 
 std::string CodeVersion() { return std::string(CMERL_VERSION) + "+" + CMERL_GIT_VERSION; }
 
+std::string SourceKey() { return CMERL_SOURCE_KEY; }
+
 namespace {
 
 std::string Format(const char* fmt, double x) {
@@ -84,6 +86,7 @@ std::string Manifest(const RunConfig& c, const RunResult& r) {
   m["config_hash"] = c.hash;
   m["config_yaml"] = c.canonical_yaml;
   m["code_version"] = CodeVersion();
+  m["source_key"] = SourceKey();
   m["build"] = {{"compiler", __VERSION__},
                 {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." +
                               std::to_string(EIGEN_MAJOR_VERSION) + "." +

@@ -23,5 +23,7 @@ std::string ResultsCsv(const RunConfig& config, const RunResult& result);
 
 // The manifest's description of this build and machine.
 std::string CodeVersion();
+// The hash of the sources that make results (CMakeLists.txt): the code part of cache keys.
+std::string SourceKey();
 
 }  // namespace cmerl
