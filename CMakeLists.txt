@@ -104,6 +104,9 @@ if(BUILD_TESTING)
   add_executable(cmerl_tests ${TEST_SOURCES})
   target_link_libraries(cmerl_tests PRIVATE pipelines GTest::gtest_main)
   target_compile_definitions(cmerl_tests PRIVATE CMERL_BINARY="$<TARGET_FILE:cmerl>")
+  # GCC 12 flags Eigen's AVX-512 packet loads when a fixed-size Vector2d/3d is assigned to a
+  # dynamic vector (a dead branch for those sizes): a false positive, silenced for the tests.
+  target_compile_options(cmerl_tests PRIVATE -Wno-array-bounds)
   add_dependencies(cmerl_tests cmerl)
   include(GoogleTest)
   gtest_discover_tests(cmerl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

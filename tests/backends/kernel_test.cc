@@ -36,7 +36,9 @@ TEST(GramMatrix, MatchesTheFormulaEntryByEntry) {
       for (int j = 0; j < 517; ++j) worst = std::max(worst, std::abs(gxy(i, j) - Naive(k, X, Y, i, j)));
     }
     EXPECT_LT(worst, 1e-13) << "d = " << d;
-    if (d <= 16) EXPECT_EQ((gxx - gxx.transpose()).cwiseAbs().maxCoeff(), 0.0);  // mirrored
+    if (d <= 16) {
+      EXPECT_EQ((gxx - gxx.transpose()).cwiseAbs().maxCoeff(), 0.0);  // mirrored
+    }
   }
 }
 
