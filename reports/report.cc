@@ -415,7 +415,8 @@ bool BuildReport(const std::string& results_dir, const std::string& reports_dir,
     bool any = false;
     for (const auto& run : exp.at("runs")) {
       const fs::path run_dir = fs::path(dir) / run.at("name").get<std::string>();
-      if (!fs::is_directory(run_dir)) continue;
+      // A report of what exists: runs without a finished seed (not yet run) are left out.
+      if (CompletedSeeds(run_dir, run.value("seeds", 20)).empty()) continue;
       if (!WriteRunAggregate(run_dir.string(), run.value("seeds", 20),
                              AggregatePath(reports_dir, exp.at("id"), run.at("name")), error))
         return false;

@@ -52,7 +52,8 @@ bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
 bool ListExperiments(const std::string& results_dir, std::vector<std::string>* dirs,
                      std::string* error);
 
-// Every aggregate, every figure, then the index, without a cache.
+// Every aggregate, every figure, then the index, without a cache, from the runs that have at
+// least one finished seed (so a partial results directory gives a partial report).
 bool BuildReport(const std::string& results_dir, const std::string& reports_dir,
                  std::string* error);
 

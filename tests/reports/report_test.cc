@@ -36,7 +36,9 @@ TEST(Report, AggregatesSeedsWithATIntervalAndDrawsFigures) {
   std::ofstream(exp / "experiment.json")
       << R"({"id": "figX", "title": "Test", "thesis_figure": "9.9", "caption": "c",
              "reference_return": 25, "optimal_return": 31.5,
-             "runs": [{"name": "ks", "label": "Kernel Smoothing", "seeds": 4}]})";
+             "runs": [{"name": "ks", "label": "Kernel Smoothing", "seeds": 4},
+                      {"name": "cme", "label": "Unfinished CME", "seeds": 2}]})";
+  fs::create_directories(exp / "cme" / "seed_1");  // started, never finished: left out
   std::vector<SeriesPoint> series;
   std::string error;
   ASSERT_TRUE(AggregateRun((exp / "ks").string(), 4, &series, &error)) << error;
@@ -55,6 +57,7 @@ TEST(Report, AggregatesSeedsWithATIntervalAndDrawsFigures) {
   const std::string page((std::istreambuf_iterator<char>(html)), {});
   EXPECT_NE(page.find("figX.png"), std::string::npos);
   EXPECT_NE(page.find("not met, short by 5.00"), std::string::npos);
+  EXPECT_EQ(page.find("Unfinished CME"), std::string::npos);
   fs::remove_all(root);
 }
 
