@@ -93,11 +93,26 @@ bool AllSparse(const FiniteMdp& mdp) {
   return true;
 }
 
+// Non-zeros of P^π: the multiply-adds of one sweep.
+double PolicyNonZeros(const FiniteMdp& mdp, const FinitePolicy& policy) {
+  double nnz = 0.0;
+  for (int s = 0; s < mdp.num_states(); ++s) {
+    const auto& p = mdp.transitions[policy[s]];
+    nnz += p.is_sparse() ? p.sparse().outerIndexPtr()[s + 1] - p.sparse().outerIndexPtr()[s]
+                         : mdp.num_states();
+  }
+  return nnz;
+}
+
+// Below this density of P^π the direct solve uses sparse LU, above it dense LAPACK LU (sparse
+// LU on near-dense rows fills in and runs far slower than the dense factorisation).
+constexpr double kSparseLuMaxDensity = 0.01;
+
 // Alg 2: v^π = (I − γP^π)⁻¹ r^π, by factorisation rather than an explicit inverse.
 Eigen::VectorXd SolveDirect(const FiniteMdp& mdp, const FinitePolicy& policy) {
   const int n = mdp.num_states();
   const Eigen::VectorXd r = PolicyRewards(mdp, policy);
-  if (AllSparse(mdp)) {
+  if (AllSparse(mdp) && PolicyNonZeros(mdp, policy) <= kSparseLuMaxDensity * n * double(n)) {
     std::vector<Eigen::Triplet<double>> t;
     for (int s = 0; s < n; ++s) {
       t.emplace_back(s, s, 1.0);

@@ -105,7 +105,8 @@ int Simulate(const std::string& mdp_name, int steps, long long seed, const std::
 }
 
 // The best return the configured MDP allows from its start, by grid DP (algorithms/grid_dp.h):
-// noise off, that policy on the noisy MDP, and a DP over sampled noise.
+// noise off, that policy on the noisy MDP, a DP over sampled noise and its policy on the noisy
+// MDP.
 int Optimum(const std::string& mdp_name, const std::vector<std::string>& sets, int points,
             int noisy_points, int noise_samples, int episodes, int horizon, double gamma) {
   Params params;
@@ -135,6 +136,14 @@ int Optimum(const std::string& mdp_name, const std::vector<std::string>& sets, i
     if (!GridOptimalReturn(*noisy, n, &rn, &error)) return Fail(error);
     std::printf("  grid DP over %d sampled noisy successors per state-action (%d states): %.3f\n",
                 noise_samples, rn.num_states, rn.start_return);
+    // That value is optimistic (a max over noisy sample means); its greedy policy's return on
+    // the noisy MDP is achievable, a lower bound on the optimum.
+    Rng noisy_rng(1);
+    const GridGreedyPolicy noisy_policy(*clean, n, rn.values);
+    const EvaluationResult en =
+        EvaluatePolicy(*noisy, noisy_policy, episodes, horizon, gamma, noisy_rng);
+    std::printf("  its greedy policy on the noisy MDP: %.3f (sd %.3f over %d episodes)\n",
+                en.mean_return, en.std_return, episodes);
   }
   return 0;
 }

@@ -7,7 +7,8 @@ caption: >-
   Choices where the thesis is silent: each decision holds its action for 4 simulator steps
   (read literally, one step per decision cannot reach the thesis's line: its grid-DP optimum
   is about 9.5) with the thesis's noise at every simulator step (the noise-free optimal policy
-  then earns about 37, a noisy grid DP estimates the optimum near 41); x and v are clipped to
+  then earns about 36, a noisy grid DP estimates the optimum near 41 and its policy earns 39.3:
+  the line of 40 is at the optimum); x and v are clipped to
   their ranges; the start is N((-0.5, 0), diag(0.01², 0.001²)). The quick profile runs 2 seeds.
 reference_return: 40
 base:

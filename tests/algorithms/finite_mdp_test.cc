@@ -62,6 +62,48 @@ TEST(FiniteMdp, EvaluationMatchesTheClosedForm) {
   }
 }
 
+// The direct solve on sparse storage: near-dense rows (a CSR matrix with every entry set) go to
+// dense LU, truly sparse rows to sparse LU; both against closed forms.
+// Uniform rows: P = 11ᵀ/n ⇒ v = r + γ/(1 − γ)·mean(r)·1.
+TEST(FiniteMdp, DirectSolveOfDenseRowsInSparseStorage) {
+  const int n = 300;
+  const double g = 0.99;
+  FiniteMdp m;
+  m.gamma = g;
+  m.rewards.resize(n, 1);
+  for (int s = 0; s < n; ++s) m.rewards(s, 0) = std::sin(0.1 * s) + 1.0;
+  m.transitions.emplace_back(SparseRowMatrix(RowMatrix::Constant(n, n, 1.0 / n).sparseView()));
+  EvaluationOptions o;
+  o.mode = EvaluationMode::kDirect;
+  Eigen::VectorXd v;
+  const auto summary = EvaluatePolicy(m, FinitePolicy(n, 0), o, &v);
+  const Eigen::VectorXd r = m.rewards.col(0);
+  const Eigen::VectorXd expected = r.array() + g / (1 - g) * r.mean();
+  EXPECT_LT((v - expected).lpNorm<Eigen::Infinity>(), 1e-10);
+  EXPECT_EQ(summary.sweeps, 0);
+  EXPECT_LE(summary.residual, 1e-10);
+}
+
+// Four successors ahead on a ring, each 1/8 (mass 0.5): every state is alike, so
+// v = 1 / (1 − 0.99·0.5). Density 0.2%: the sparse LU path.
+TEST(FiniteMdp, DirectSolveOfSparseRows) {
+  const int n = 2000;
+  FiniteMdp m;
+  m.gamma = 0.99;
+  m.rewards = Eigen::MatrixXd::Ones(n, 1);
+  std::vector<Eigen::Triplet<double>> t;
+  for (int s = 0; s < n; ++s)
+    for (int k = 1; k <= 4; ++k) t.emplace_back(s, (s + k) % n, 0.125);
+  SparseRowMatrix p(n, n);
+  p.setFromTriplets(t.begin(), t.end());
+  m.transitions.emplace_back(std::move(p));
+  EvaluationOptions o;
+  o.mode = EvaluationMode::kDirect;
+  Eigen::VectorXd v;
+  EvaluatePolicy(m, FinitePolicy(n, 0), o, &v);
+  EXPECT_LT((v.array() - 1.0 / (1 - 0.495)).abs().maxCoeff(), 1e-12);
+}
+
 TEST(FiniteMdp, FixedSweepsFromZeroGiveTheTruncatedSeries) {
   // k sweeps from v = 0 on a one-state MDP with reward 1: v = Σ_{t<k} γᵗ.
   FiniteMdp m;
