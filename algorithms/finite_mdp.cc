@@ -104,8 +104,9 @@ double PolicyNonZeros(const FiniteMdp& mdp, const FinitePolicy& policy) {
   return nnz;
 }
 
-// Below this density of P^π the direct solve uses sparse LU, above it dense LAPACK LU (sparse
-// LU on near-dense rows fills in and runs far slower than the dense factorisation).
+// Below this density of P^π the direct solve uses sparse LU, above it dense LAPACK LU: on
+// near-dense rows (a CME at large λ stored sparse) sparse LU fills in completely, dense work
+// with a sparse solver's overheads.
 constexpr double kSparseLuMaxDensity = 0.01;
 
 // Alg 2: v^π = (I − γP^π)⁻¹ r^π, by factorisation rather than an explicit inverse.
