@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "data/dataset.h"
+
 namespace cmerl {
 namespace {
 
@@ -55,6 +59,29 @@ TEST(RunLoop, KernelSmoothingLearnsTheCartPoleSwingUp) {
   const double last3 = (r.iterations[5].mean_return + r.iterations[6].mean_return +
                         r.iterations[7].mean_return) / 3.0;
   EXPECT_GE(last3, 31.0);
+}
+
+// Every example config parses, and one that starts from a dataset finds it (paths are relative
+// to the repository root, where the README runs them): the offline cart-pole study's 4000
+// KS-collected transitions, every state finite, every reward the cart-pole's (1 + cos θ)/2.
+TEST(ExampleConfigs, ParseAndFindTheirData) {
+  const std::string root = CMERL_SOURCE_DIR;
+  for (const char* name : {"ks_mountain_car", "ks_cart_pole", "offline_cart_pole"}) {
+    RunConfig c;
+    std::string error;
+    ASSERT_TRUE(LoadRunConfig(root + "/pipelines/experiments/examples/" + name + ".yaml", {}, &c,
+                              &error))
+        << name << ": " << error;
+    if (c.initial_data.empty()) continue;
+    Dataset d;
+    ASSERT_TRUE(Dataset::Load(root + "/" + c.initial_data, 3, &d, &error)) << error;
+    EXPECT_EQ(d.size(), 4000);
+    EXPECT_EQ(d.state_dim(), 2);
+    for (int i = 0; i < d.size(); ++i) {
+      ASSERT_TRUE(d.state(i).allFinite() && d.next_state(i).allFinite());
+      EXPECT_NEAR(d.rewards()[i], 0.5 * (1.0 + std::cos(d.state(i)[0])), 1e-12);
+    }
+  }
 }
 
 }  // namespace
