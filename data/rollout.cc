@@ -26,22 +26,32 @@ std::vector<RolloutResult> RolloutEpisodes(const Mdp& mdp, const Policy& policy,
   for (int e = 0; e < episodes; ++e) states.row(e) = mdp.Reset(rng).transpose();
   std::vector<RolloutResult> out(episodes);
   std::vector<Dataset> trajectories(data ? episodes : 0, Dataset(d));
+  std::vector<int> running(episodes);  // episodes not yet absorbed, in order
+  for (int e = 0; e < episodes; ++e) running[e] = e;
   double discount = 1.0;
-  for (int t = 0; t < horizon; ++t) {
-    const std::vector<int> greedy = policy.ActMany(states);
-    for (int e = 0; e < episodes; ++e) {
-      int a = greedy[e];
+  for (int t = 0; t < horizon && !running.empty(); ++t) {
+    RowMatrix current(running.size(), d);
+    for (std::size_t i = 0; i < running.size(); ++i) current.row(i) = states.row(running[i]);
+    const std::vector<int> greedy = policy.ActMany(current);
+    std::vector<int> still_running;
+    for (std::size_t i = 0; i < running.size(); ++i) {
+      const int e = running[i];
+      int a = greedy[i];
       // Draw the exploration coin only when exploring, so ε = 0 consumes no randomness.
       if (epsilons[e] > 0.0 && Uniform(rng, 0.0, 1.0) < epsilons[e])
         a = UniformInt(rng, 0, mdp.NumActions() - 1);
-      const State s = states.row(e).transpose();
+      const State s = current.row(i).transpose();
       const double r = mdp.Reward(s, a);
       const State next = mdp.Step(s, a, rng);
       if (data) trajectories[e].Append(s, a, r, next);
       out[e].discounted_return += discount * r;
       out[e].undiscounted_return += r;
       states.row(e) = next.transpose();
+      // An absorbing state's one recorded transition tells a model how it behaves; the rest of
+      // the episode would repeat it and earn 0.
+      if (!mdp.IsAbsorbing(s)) still_running.push_back(e);
     }
+    running.swap(still_running);
     discount *= gamma;
   }
   for (const auto& trajectory : trajectories)

@@ -46,7 +46,8 @@ struct RolloutResult {
 // step): episode e takes a uniformly random action with probability epsilons[e], otherwise the
 // policy's. Randomness is drawn in a fixed order (starts, then per step: per episode the
 // exploration coin if ε > 0, the random action if exploring, the step's noise). Transitions
-// are appended to *data (when non-null) episode after episode.
+// are appended to *data (when non-null) episode after episode. An episode ends after its one
+// transition out of an absorbing state (Mdp::IsAbsorbing), which earns 0 from then on.
 std::vector<RolloutResult> RolloutEpisodes(const Mdp& mdp, const Policy& policy,
                                            const std::vector<double>& epsilons, int horizon,
                                            double gamma, Rng& rng, Dataset* data);

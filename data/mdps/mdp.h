@@ -32,6 +32,9 @@ class Mdp {
   virtual bool Noisy() const = 0;
   // Coordinates that wrap around (angles): period > 0, otherwise 0.
   virtual Eigen::VectorXd Periods() const { return Eigen::VectorXd::Zero(StateDim()); }
+  // True for an absorbing state that earns 0 for every action (the quadrocopter's crash):
+  // rollouts record one transition out of it and end the episode there.
+  virtual bool IsAbsorbing(const State& s) const { return false; }
 };
 
 }  // namespace cmerl

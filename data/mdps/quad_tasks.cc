@@ -96,11 +96,12 @@ State QuadrotorMdp::Step(const State& s, int a, Rng& rng) const {
   bool failed = false;
   const QuadX x =
       Fly(ToSimulatorState(s), DesiredVelocity(a), options_.action_repeat, rng, &failed);
-  if (!failed) return FromSimulatorState(x);
+  return failed ? CrashedState() : FromSimulatorState(x);
+}
+
+State QuadrotorMdp::CrashedState() const {
   State crashed = State::Zero(13);
-  Eigen::Vector3d p = x.head<3>();
-  if (!p.allFinite()) p = s.head<3>();
-  crashed.head<3>() = p.cwiseMax(options_.area_lower).cwiseMin(options_.area_upper);
+  crashed.head<3>() = options_.area_upper.array() + 100.0;
   return crashed;
 }
 

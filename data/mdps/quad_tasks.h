@@ -13,8 +13,10 @@
 // drawn afresh from its stationary law at every decision: the 13-d state is then Markov.
 //
 // Failure (a body speed beyond 15 m/s, a rate beyond 3 rad/s, or leaving the flight-area box)
-// ends the flight: the state becomes the *crashed* state — the position (clamped into the box)
-// with every other coordinate 0, thrust included — which is absorbing and earns reward 0.
+// ends the flight: the state becomes the *crashed* state, absorbing with reward 0. It is one
+// point 100 m beyond the area's upper corner with every other coordinate 0: kept at the crash
+// position it was, in the kernels (thrust weighs 0, velocity 1/100), a flight through that
+// position, and its zero value leaked into the flights around it.
 #include "data/mdps/mdp.h"
 #include "data/mdps/quadrotor.h"
 #include "data/mdps/turbulence.h"
@@ -56,6 +58,8 @@ class QuadrotorMdp : public Mdp {
   Eigen::VectorXd StateLower() const override;
   Eigen::VectorXd StateUpper() const override;
   bool Noisy() const override { return options_.noise; }
+  bool IsAbsorbing(const State& s) const override { return IsCrashed(s); }
+  State CrashedState() const;
   // The PID set-point (NED velocity) of action a.
   virtual Eigen::Vector3d DesiredVelocity(int a) const = 0;
   // Flies `steps` simulator steps from X toward v_des with a freshly reset PID; sets *failed

@@ -137,13 +137,44 @@ TEST(QuadNavigation, FailureEndsInTheAbsorbingCrashedStateWithZeroReward) {
   const int north = NavigationOracle(mdp).Nearest(Eigen::Vector3d(3, 0, 0));
   State next = mdp.Step(s, north, rng);
   ASSERT_TRUE(IsCrashed(next));
-  EXPECT_DOUBLE_EQ(next[0], 25.0);  // the position where it left, clamped to the box
+  EXPECT_TRUE(mdp.IsAbsorbing(next));
+  EXPECT_FALSE(mdp.IsAbsorbing(s));
+  EXPECT_EQ(next, mdp.CrashedState());
+  // One point far from every flight state, so no kernel mistakes it for a flight through the
+  // crash position: 100 m beyond the area in each axis.
+  EXPECT_DOUBLE_EQ(next[0], 125.0);
+  EXPECT_DOUBLE_EQ(next[2], 109.0);
   EXPECT_DOUBLE_EQ(mdp.Reward(next, 0), 0.0);
   EXPECT_EQ(mdp.Step(next, 3, rng), next);
   // A rate beyond 3 rad/s fails too.
   State spin = mdp.Reset(rng);
   spin[11] = 3.5;
   EXPECT_TRUE(IsCrashed(mdp.Step(spin, 0, rng)));
+}
+
+// Flying north (set-point 3 m/s) from the launch point leaves the ±25 m area after about 12 s
+// (measured: 60 decisions; the PID, reset at every decision, averages ~2.1 m/s): the rollout
+// records the flight, the crash, one transition out of the crashed state, and stops (61 of the
+// 100); its return is the recorded rewards' discounted sum.
+TEST(QuadNavigation, RolloutStopsAfterOneTransitionOutOfTheCrash) {
+  QuadNavigationOptions o;
+  o.quad.noise = false;
+  const QuadNavigation mdp(o);
+  const int north = NavigationOracle(mdp).Nearest(Eigen::Vector3d(3, 0, 0));
+  Rng rng(1);
+  Dataset data(13);
+  const RolloutResult r = Rollout(mdp, ConstantPolicy(north), 0.0, 100, 0.99, rng, &data);
+  const int n = data.size();
+  ASSERT_GT(n, 40);
+  ASSERT_LT(n, 80);
+  EXPECT_FALSE(mdp.IsAbsorbing(data.state(n - 2)));
+  EXPECT_TRUE(mdp.IsAbsorbing(data.next_state(n - 2)));
+  EXPECT_EQ(data.state(n - 1), mdp.CrashedState());
+  EXPECT_EQ(data.next_state(n - 1), mdp.CrashedState());
+  EXPECT_EQ(data.rewards()[n - 1], 0.0);
+  double expected = 0.0;
+  for (int i = 0; i < n; ++i) expected += std::pow(0.99, i) * data.rewards()[i];
+  EXPECT_NEAR(r.discounted_return, expected, 1e-12);
 }
 
 TEST(QuadNavigation, ScriptedOracleReachesTheNearOptimalLine) {
