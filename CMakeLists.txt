@@ -24,11 +24,6 @@ find_package(LAPACK REQUIRED)
 find_library(LAPACKE_LIBRARY lapacke REQUIRED)
 
 # The code version that manifests carry: the git commit, with "-dirty" for uncommitted changes.
-# Refresh the index's stat cache first: right after a commit, files written within the index's
-# timestamp granularity are "racily clean" and made `git describe --dirty` read "-dirty" on a
-# clean tree (seen: `make build` straight after `git commit -a`).
-execute_process(COMMAND git update-index -q --refresh WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_QUIET ERROR_QUIET)
 execute_process(COMMAND git describe --always --dirty --abbrev=12
                 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                 OUTPUT_VARIABLE CMERL_GIT_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE
