@@ -34,7 +34,8 @@ endif()
 # The source key that `cmerl reproduce` caches under: a hash of the tracked files that make
 # results and reports (not the README, the experiment files, which are hashed into each run's
 # config, or the goldens), so a commit that only edits documentation reruns nothing.
-# "-dirty" when those files have uncommitted changes.
+# "-dirty" when those files have uncommitted changes. Both are computed when CMake configures;
+# `make build` reconfigures every time, a bare `cmake --build` after a commit does not.
 set(CMERL_KEY_PATHS backends data algorithms pipelines reports bench CMakeLists.txt)
 execute_process(COMMAND git ls-tree -r HEAD -- ${CMERL_KEY_PATHS}
                 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE CMERL_TREE ERROR_QUIET)

@@ -18,7 +18,8 @@ test: build
 	@# oversubscribing two cores made the suite 3x slower.
 	cd $(BUILD) && OMP_NUM_THREADS=1 ctest --output-on-failure -j $(JOBS)
 
-# PROFILE=full for the thesis's scale; REPRODUCE_JOBS=2 runs two runs at once (one thread each).
+# PROFILE=full for the thesis's scale; REPRODUCE_JOBS=2 runs two runs at once, sharing the OpenMP
+# threads between them (one each on these 2-core machines).
 PROFILE ?= quick
 REPRODUCE_JOBS ?= 1
 reproduce: build

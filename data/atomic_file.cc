@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace cmerl {
 
@@ -23,6 +24,13 @@ bool WriteFileAtomically(const std::string& path, const std::string& text, std::
     return false;
   }
   return true;
+}
+
+std::string ReadFileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  if (in) text << in.rdbuf();
+  return text.str();
 }
 
 }  // namespace cmerl

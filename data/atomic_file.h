@@ -1,10 +1,14 @@
 #pragma once
-// Files that are either absent or complete: written to `path.tmp` and renamed over `path`
-// (rename is atomic on POSIX), so a process killed mid-write leaves no partial results file.
+// Whole files. Written so that they are either absent or complete: to `path.tmp`, then renamed
+// over `path` (rename is atomic on POSIX), so a process killed mid-write leaves no partial
+// results file.
 #include <string>
 
 namespace cmerl {
 
 bool WriteFileAtomically(const std::string& path, const std::string& text, std::string* error);
+
+// The file's bytes; empty when it cannot be read.
+std::string ReadFileText(const std::string& path);
 
 }  // namespace cmerl

@@ -91,10 +91,7 @@ bool RunDag(std::vector<DagNode>* nodes_ptr, const DagOptions& options, Progress
     for (;;) {
       int i;
       changed.wait(lock, [&] { return (i = next_ready()) >= 0 || !pending() || running == 0; });
-      if (i < 0) {
-        if (!pending() || running == 0) break;
-        continue;
-      }
+      if (i < 0) break;  // nothing pending, or nothing running that could unblock it
       state[i] = State::kRunning;
       ++running;
       DagNode& node = nodes[i];

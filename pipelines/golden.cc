@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "data/atomic_file.h"
 #include "pipelines/run_loop.h"
 #include "pipelines/run_output.h"
 #include "reports/csv_table.h"

@@ -3,11 +3,10 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "algorithms/grid_dp.h"
+#include "data/atomic_file.h"
 #include "data/mdps/registry.h"
 #include "pipelines/config.h"
 #include "pipelines/dag.h"
@@ -42,10 +41,7 @@ YAML::Node Merge(const YAML::Node& a, const YAML::Node& b) {
 bool ParseExperiment(const fs::path& path, Experiment* e, std::string* error) {
   YAML::Node root;
   try {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    e->source = text.str();
+    e->source = ReadFileText(path);  // an unreadable file fails in the parse below
     root = YAML::Load(e->source);
     e->id = root["id"].as<std::string>();
     e->title = root["title"].as<std::string>();

@@ -9,7 +9,6 @@
 // Each file is written to a temporary name and renamed, so a killed run leaves no partial file.
 #include <string>
 
-#include "data/atomic_file.h"
 #include "pipelines/config.h"
 #include "pipelines/run_loop.h"
 

@@ -1,8 +1,9 @@
 #include "reports/csv_table.h"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
+
+#include "data/atomic_file.h"
 
 namespace cmerl {
 
@@ -17,14 +18,12 @@ std::vector<std::string> Split(const std::string& line) {
 }  // namespace
 
 bool CsvTable::Read(const std::string& path, CsvTable* out, std::string* error) {
-  std::ifstream in(path);
-  std::stringstream text;
-  if (in) text << in.rdbuf();
-  if (!in || text.str().empty()) {
+  const std::string text = ReadFileText(path);
+  if (text.empty()) {
     *error = "cannot read " + path;
     return false;
   }
-  return Parse(text.str(), path, out, error);
+  return Parse(text, path, out, error);
 }
 
 bool CsvTable::Parse(const std::string& text, const std::string& path, CsvTable* out,

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "data/atomic_file.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -16,13 +18,6 @@ struct Output {
   int exit_code = -1;
   std::string out, err;
 };
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 class Cli : public ::testing::Test {
  protected:
@@ -38,7 +33,7 @@ class Cli : public ::testing::Test {
     const std::string out = (dir_ / "stdout").string(), err = (dir_ / "stderr").string();
     const std::string cmd = env + " " + std::string(CMERL_BINARY) + " " + args + " >" + out + " 2>" + err;
     const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, Slurp(out), Slurp(err)};
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, cmerl::ReadFileText(out), cmerl::ReadFileText(err)};
   }
 
   std::string WriteConfig(const std::string& name, const std::string& yaml) {
@@ -136,7 +131,7 @@ TEST_F(Cli, QuadrocopterSimulatesAndHasNoGridOptimum) {
   for (const auto& f : fs::recursive_directory_iterator(dir_ / "res")) {
     if (f.path().filename() != "experiment.json") continue;
     found = true;
-    const std::string json = Slurp(f.path());
+    const std::string json = cmerl::ReadFileText(f.path());
     EXPECT_EQ(json.find("optimal_return"), std::string::npos) << json;
     EXPECT_NE(json.find("\"reference_return\": 45"), std::string::npos) << json;
   }
@@ -181,16 +176,16 @@ TEST_F(Cli, RunIsByteIdenticalForAFixedSeed) {
   ASSERT_EQ(Run("run --quiet --config " + config + " --out " + a.string()).exit_code, 0);
   ASSERT_EQ(Run("run --quiet --config " + config + " --out " + b.string()).exit_code, 0);
   ASSERT_EQ(Run("run --quiet --config " + config + " --set seed=4 --out " + c.string()).exit_code, 0);
-  const std::string ra = Slurp(a / "results.csv");
-  EXPECT_EQ(ra, Slurp(b / "results.csv"));
-  EXPECT_EQ(Slurp(a / "dataset.csv"), Slurp(b / "dataset.csv"));
-  EXPECT_NE(ra, Slurp(c / "results.csv"));
+  const std::string ra = cmerl::ReadFileText(a / "results.csv");
+  EXPECT_EQ(ra, cmerl::ReadFileText(b / "results.csv"));
+  EXPECT_EQ(cmerl::ReadFileText(a / "dataset.csv"), cmerl::ReadFileText(b / "dataset.csv"));
+  EXPECT_NE(ra, cmerl::ReadFileText(c / "results.csv"));
   // The contract's columns, a row per iteration.
   EXPECT_EQ(ra.rfind("experiment,algorithm,mdp,seed,iteration,samples,return,", 0), 0u);
   EXPECT_EQ(std::count(ra.begin(), ra.end(), '\n'), 4);
-  const std::string timings = Slurp(a / "timings.csv");
+  const std::string timings = cmerl::ReadFileText(a / "timings.csv");
   EXPECT_NE(timings.find("model_seconds,planning_seconds,iteration_seconds"), std::string::npos);
-  const std::string manifest = Slurp(a / "manifest.json");
+  const std::string manifest = cmerl::ReadFileText(a / "manifest.json");
   for (const char* key : {"\"config_hash\"", "\"config_yaml\"", "\"code_version\"", "\"backend\"",
                           "\"machine\""})
     EXPECT_NE(manifest.find(key), std::string::npos) << key;

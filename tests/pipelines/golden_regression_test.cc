@@ -6,11 +6,10 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
-#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
+#include "data/atomic_file.h"
 #include "pipelines/golden.h"
 
 namespace cmerl {
@@ -33,14 +32,12 @@ TEST_P(GoldenRegression, ReturnsEqualTheGoldens) {
   const std::string cmd = std::string(CMERL_BINARY) + " golden --only " + GetParam() + " >" +
                           out + " 2>&1";
   const int status = std::system(cmd.c_str());
-  std::ifstream in(out);
-  std::stringstream log;
-  log << in.rdbuf();
+  const std::string log = cmerl::ReadFileText(out);
   std::filesystem::remove(out);
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  if (code == 3) GTEST_SKIP() << log.str();
-  EXPECT_EQ(code, 0) << log.str();
-  EXPECT_NE(log.str().find("returns identical"), std::string::npos) << log.str();
+  if (code == 3) GTEST_SKIP() << log;
+  EXPECT_EQ(code, 0) << log;
+  EXPECT_NE(log.find("returns identical"), std::string::npos) << log;
 }
 
 INSTANTIATE_TEST_SUITE_P(regression, GoldenRegression, ::testing::ValuesIn(GoldenNames()),

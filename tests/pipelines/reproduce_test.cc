@@ -12,16 +12,11 @@
 #include <sstream>
 #include <thread>
 
+#include "data/atomic_file.h"
+
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 class Reproduce : public ::testing::Test {
  protected:
@@ -90,7 +85,7 @@ profiles:
     kill(pid, SIGKILL);
     waitpid(pid, nullptr, 0);
   }
-  std::string Log(const std::string& name) { return Slurp(dir_ / (name + ".log")); }
+  std::string Log(const std::string& name) { return cmerl::ReadFileText(dir_ / (name + ".log")); }
 
   fs::path dir_;
 };
@@ -113,7 +108,7 @@ TEST_F(Reproduce, KilledAndRestartedEqualsUninterruptedAndARerunIsCached) {
       const fs::path b = dir_ / "killed" / "results" / "quick" / "tiny" / run / seed;
       for (const std::string file : {"results.csv", "dataset.csv", "node.key"}) {
         ASSERT_TRUE(fs::exists(b / file)) << b / file;
-        EXPECT_EQ(Slurp(a / file), Slurp(b / file)) << run << " " << seed << " " << file;
+        EXPECT_EQ(cmerl::ReadFileText(a / file), cmerl::ReadFileText(b / file)) << run << " " << seed << " " << file;
       }
       for (const auto& e : fs::directory_iterator(b))
         EXPECT_NE(e.path().extension(), ".tmp") << "a temporary file survived: " << e.path();
