@@ -50,7 +50,8 @@ struct CmeOptions {
   bool incremental = false;            // CME-Schur
   std::vector<int> relearn_at = {1, 2, 5};
   KernelSystemOptions system;  // backend by name and its options (`cmerl list backends`)
-  // Memory budget of one solve's right-hand sides in WeightsAllActions: 2^28 doubles (2 GiB)
+  // Memory budget of one solve's right-hand sides in WeightsAllActions: 2^28 doubles (2 GiB;
+  // the solve's peak is a small multiple: the solution and its copy exist beside them)
   // lets the quadrocopter's 81 or 169 actions run at n = 7000; every quick-profile size of
   // the 2-D tasks is a single chunk.
   long long max_rhs_doubles = 1LL << 28;

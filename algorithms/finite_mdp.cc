@@ -96,11 +96,7 @@ bool AllSparse(const FiniteMdp& mdp) {
 // Non-zeros of P^π: the multiply-adds of one sweep.
 double PolicyNonZeros(const FiniteMdp& mdp, const FinitePolicy& policy) {
   double nnz = 0.0;
-  for (int s = 0; s < mdp.num_states(); ++s) {
-    const auto& p = mdp.transitions[policy[s]];
-    nnz += p.is_sparse() ? p.sparse().outerIndexPtr()[s + 1] - p.sparse().outerIndexPtr()[s]
-                         : mdp.num_states();
-  }
+  for (int s = 0; s < mdp.num_states(); ++s) nnz += mdp.transitions[policy[s]].RowNonZeros(s);
   return nnz;
 }
 

@@ -34,6 +34,11 @@ class WeightMatrix {
     for (SparseRowMatrix::InnerIterator it(sparse_, row); it; ++it) s += it.value() * v[it.index()];
     return s;
   }
+  // Stored entries of one row (every column when dense).
+  Eigen::Index RowNonZeros(Eigen::Index row) const {
+    return is_sparse_ ? sparse_.outerIndexPtr()[row + 1] - sparse_.outerIndexPtr()[row]
+                      : dense_.cols();
+  }
   // Σⱼ αⱼ (the mass) and Σⱼ |αⱼ| (the L1 norm) of one row.
   double RowSum(Eigen::Index row) const;
   double RowL1(Eigen::Index row) const;

@@ -12,7 +12,7 @@
 // derivative term starts at 0, as QRSim does when the set-point changes) and the turbulence is
 // drawn afresh from its stationary law at every decision: the 13-d state is then Markov.
 //
-// Failure (a body speed beyond 15 m/s, a rate beyond 3 rad/s, or leaving the flight-area box)
+// Failure (a body velocity component beyond 15 m/s, a rate beyond 3 rad/s, or leaving the flight-area box)
 // ends the flight: the state becomes the *crashed* state, absorbing with reward 0. It is one
 // point 100 m beyond the area's upper corner with every other coordinate 0: kept at the crash
 // position it was, in the kernels (thrust weighs 0, velocity 1/100), a flight through that
@@ -111,7 +111,7 @@ struct QuadHoldingOptions {
   bool IsValid(std::string* error) const;
 };
 
-// Holding pattern (thesis §5.2.1): action a = (i, j) ↦ v_des = (v_i, v_j, 0), a = i·13 + j.
+// Holding pattern (thesis §5.2.1): action a = (i, j) ↦ v_des = (v_i, v_j, 0), a = i·grid_points + j (13 by default).
 // r(s) = exp(−(ρ − ρ_targ)²/(2σ_ρ²)) exp(−(c − c_targ)²/(2σ_c²)), ρ = √(x² + y²), c = √(ẋ² + ẏ²).
 class QuadHolding final : public QuadrotorMdp {
  public:

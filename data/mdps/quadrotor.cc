@@ -105,11 +105,6 @@ bool ExceedsLimits(const QuadrotorParams& p, const QuadX& x) {
          x.segment<3>(9).cwiseAbs().maxCoeff() > p.max_rate;
 }
 
-void VelocityPid::Reset() {
-  sum_.setZero();
-  past_.setZero();
-  first_ = true;
-}
 
 QuadControls VelocityPid::Compute(const QuadX& x, const Eigen::Vector3d& v_des_ned,
                                   double psi_des) {

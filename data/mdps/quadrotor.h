@@ -63,7 +63,7 @@ QuadX QuadDerivative(const QuadrotorParams& p, const QuadX& x, const QuadControl
 QuadX HeunStep(const QuadrotorParams& p, const QuadX& x, const QuadControls& u,
                const Eigen::Vector3d& wind_body, const Vector6d& noise);
 
-// The thrust that hovers (mass·g), and the throttle whose target thrust is it.
+// The thrust that hovers (mass·g).
 double HoverThrust(const QuadrotorParams& p);
 
 // True when X breaks a limit of QuadrotorParams (speed or rate), or is not finite.
@@ -83,11 +83,11 @@ struct VelocityPidParams {
 // The nested-loop velocity PID (QRSim's VelocityPID, SPEC §5): the desired NED velocity is
 // rotated to body axes and clamped; θ_des = kvp e + kvi Σe + kvd Δe/dt with e = −(v_des,x − u),
 // φ_des likewise with e = v_des,y − v; throttle = hover + kwp e_w + kwi Σe_w; the sums are per
-// step. Δe is 0 on the first call after Reset (QRSim zeroes it when the set-point changes).
+// step. Δe is 0 on the first call (QRSim zeroes it when the set-point changes; the MDP builds a
+// fresh PID at every decision).
 class VelocityPid {
  public:
   VelocityPid(const VelocityPidParams& params, double dt) : params_(params), dt_(dt) {}
-  void Reset();
   QuadControls Compute(const QuadX& x, const Eigen::Vector3d& v_des_ned, double psi_des);
 
  private:

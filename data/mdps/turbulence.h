@@ -6,7 +6,8 @@
 //   x⁺ = (1 − V dt/L) x + √(2 V dt/L) σ η,  η ~ N(0, 1),
 //   σ_uv = 0.1 W20 / (0.177 + 0.000823 h)^0.4,  σ_w = 0.1 W20,
 //   L_uv = h / (0.177 + 0.000823 h)^1.2,         L_w = h,
-// with h the height above ground and V = V_offset + |uvw| the airspeed, in feet and ft/s. Its
+// with h the height above ground in feet (L converted back to metres) and V = V_offset + |uvw|
+// the airspeed in m/s, so V dt/L is unit-free. Its
 // standard deviation is σ (to first order in V dt/L) and its correlation time L/V.
 #include <Eigen/Dense>
 #include <string>
@@ -50,7 +51,6 @@ class Turbulence {
   const Eigen::Vector3d& WindAxes() const { return x_; }
   // The gust in NED: wind axes rotated so that u lies along the mean wind.
   Eigen::Vector3d Ned() const;
-  void Set(const Eigen::Vector3d& x) { x_ = x; }
 
  private:
   Eigen::Vector3d Coefficient(double height_m, double airspeed_ms, double dt,

@@ -153,7 +153,7 @@ TEST(QuadNavigation, FailureEndsInTheAbsorbingCrashedStateWithZeroReward) {
 }
 
 // Flying north (set-point 3 m/s) from the launch point leaves the ±25 m area after about 12 s
-// (measured: 60 decisions; the PID, reset at every decision, averages ~2.1 m/s): the rollout
+// (measured: 60 decisions, so about 25 m in 12 s with the PID reset at every decision): the rollout
 // records the flight, the crash, one transition out of the crashed state, and stops (61 of the
 // 100); its return is the recorded rewards' discounted sum.
 TEST(QuadNavigation, RolloutStopsAfterOneTransitionOutOfTheCrash) {
