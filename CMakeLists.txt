@@ -7,7 +7,17 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-set(CMAKE_CXX_FLAGS_RELEASE "-O2 -march=native -DNDEBUG")
+# The target instruction set. Portable by default (x86-64-v3: AVX2 and FMA, on every x86-64 CPU
+# since 2015, Intel and AMD alike), so one build gives the same bits on any such CPU and the
+# regression's bit-exact layer compares there (pipelines/golden.h). `-DCMERL_ARCH=native` for
+# speed studies (AVX-512 in Eigen's own kernels); the goldens then compare within their band only.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set(CMERL_ARCH_DEFAULT "x86-64-v3")
+else()
+  set(CMERL_ARCH_DEFAULT "native")
+endif()
+set(CMERL_ARCH "${CMERL_ARCH_DEFAULT}" CACHE STRING "-march= target: x86-64-v3 (portable) or native")
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -march=${CMERL_ARCH} -DNDEBUG")
 
 option(WITH_CHOLMOD "Build the SuiteSparse CHOLMOD backend" ON)
 option(WITH_CERES "Build the Ceres least-squares backend" ON)

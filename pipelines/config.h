@@ -6,7 +6,7 @@
 //   algorithm: ks               # `cmerl list algorithms`
 //   seed: 1
 //   iterations: 10              # policy iterations K
-//   mdp:    {name: mountain_car, noise: true, action_repeat: 4}
+//   mdp:    {name: mountain_car, noise: true, action_repeat: 5}
 //   kernel: {state_scaling: [1, 100], state_action_scaling: [1, 100, 0.04], state_bandwidth: 0.5}
 //   model:  {}                  # algorithm parameters (e.g. bandwidth: 0.2 fixes σ_SA, no CV)
 //   loop:   {horizon: 100, gamma: 0.99, epsilon: 0.3, eval_episodes: 20}

@@ -1,10 +1,12 @@
 #include "pipelines/golden.h"
 
+#include <gnu/libc-version.h>
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Core>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
@@ -12,6 +14,11 @@
 #include "pipelines/run_loop.h"
 #include "pipelines/run_output.h"
 #include "reports/csv_table.h"
+#include "version.h"
+
+// OpenBLAS's own queries; weak, so a build against another BLAS links and records "none".
+extern "C" char* openblas_get_config(void) __attribute__((weak));
+extern "C" char* openblas_get_corename(void) __attribute__((weak));
 
 namespace cmerl {
 
@@ -19,48 +26,58 @@ namespace fs = std::filesystem;
 
 std::string GoldenDir() { return std::string(CMERL_SOURCE_DIR) + "/data/reference/golden"; }
 
-bool LoadGoldenRuns(const std::string& dir, std::vector<GoldenRun>* runs, std::string* error) {
-  const fs::path spec = fs::path(dir) / "runs.yaml";
-  runs->clear();
+bool LoadGoldenSpec(const std::string& dir, GoldenSpec* spec, std::string* error) {
+  const fs::path file = fs::path(dir) / "runs.yaml";
+  *spec = GoldenSpec();
   try {
-    const YAML::Node root = YAML::LoadFile(spec.string());
+    const YAML::Node root = YAML::LoadFile(file.string());
+    const int seeds = root["seeds"].as<int>();
+    if (seeds < 2) {
+      *error = file.string() + ": seeds must be >= 2 (the band needs a spread)";
+      return false;
+    }
+    spec->checkpoints = root["checkpoints"].as<std::vector<int>>();
+    spec->band_width = root["band_width"].as<double>();
     for (const auto& base : root["bases"])
-      for (const auto& algorithm : root["algorithms"])
-        for (const auto& seed : root["seeds"]) {
+      for (const auto& algorithm : root["algorithms"]) {
+        GoldenGroup group;
+        group.name = base.first.as<std::string>() + "_" + algorithm.as<std::string>();
+        for (int seed = 1; seed <= seeds; ++seed) {
           YAML::Node node = YAML::Clone(base.second);
           node["experiment"] = "golden";
           node["algorithm"] = algorithm.as<std::string>();
-          node["seed"] = seed.as<int>();
+          node["seed"] = seed;
           node["iterations"] = root["iterations"].as<int>();
-          GoldenRun run;
-          run.name = base.first.as<std::string>() + "_" + algorithm.as<std::string>() + "_seed" +
-                     std::to_string(seed.as<int>());
-          if (!ParseRunConfig(node, &run.config, error)) {
-            *error = spec.string() + ": " + run.name + ": " + *error;
+          RunConfig config;
+          if (!ParseRunConfig(node, &config, error)) {
+            *error = file.string() + ": " + group.name + ": " + *error;
             return false;
           }
-          runs->push_back(std::move(run));
+          group.seeds.push_back(std::move(config));
         }
+        spec->groups.push_back(std::move(group));
+      }
+    for (int c : spec->checkpoints)
+      if (c < 1 || c > root["iterations"].as<int>()) {
+        *error = file.string() + ": checkpoint " + std::to_string(c) + " is not an iteration";
+        return false;
+      }
   } catch (const YAML::Exception& e) {
-    *error = spec.string() + ": " + e.what();
+    *error = file.string() + ": " + e.what();
     return false;
   }
-  if (runs->empty()) {
-    *error = spec.string() + ": no runs";
+  if (spec->groups.empty() || spec->checkpoints.empty()) {
+    *error = file.string() + ": no runs or no checkpoints";
     return false;
   }
   return true;
 }
 
-std::string InstructionSet() {
+namespace {
+
+std::string CpuName() {
   std::ifstream in("/proc/cpuinfo");
   std::string line, vendor = "?", model = "?";
-  std::set<std::string> flags;
-  // Extensions that change which kernels Eigen (-march=native) and OpenBLAS use.
-  const std::set<std::string> relevant = {
-      "sse4_2", "avx", "avx2", "fma", "f16c", "avx512f", "avx512dq", "avx512cd", "avx512bw",
-      "avx512vl", "avx512ifma", "avx512vbmi", "avx512_vnni", "avx512_bf16", "avx512_fp16",
-      "amx_tile"};
   while (std::getline(in, line)) {
     const auto colon = line.find(':');
     if (colon == std::string::npos) continue;
@@ -68,93 +85,206 @@ std::string InstructionSet() {
     key.erase(key.find_last_not_of(" \t") + 1);
     const std::string value = colon + 2 <= line.size() ? line.substr(colon + 2) : "";
     if (key == "vendor_id") vendor = value;
-    if (key == "model name") model = value;
-    if (key == "flags") {
-      std::stringstream ss(value);
-      for (std::string f; ss >> f;)
-        if (relevant.count(f)) flags.insert(f);
+    if (key == "model name") {
+      model = value;
       break;  // the first processor speaks for all
     }
   }
-  std::string out = vendor + " | " + model + " |";
-  for (const auto& f : flags) out += " " + f;
-  return out;
-}
-
-namespace {
-
-bool RunCsv(const GoldenRun& run, std::string* csv, std::string* error) {
-  RunResult result;
-  if (!RunExplorativePseudoPi(run.config, nullptr, &result, error)) return false;
-  *csv = ResultsCsv(run.config, result);
-  return true;
-}
-
-bool ReadMachine(const std::string& dir, std::string* isa) {
-  try {
-    std::ifstream in(fs::path(dir) / "machine.json");
-    *isa = nlohmann::json::parse(in).at("instruction_set");
-    return true;
-  } catch (...) {
-    return false;
-  }
+  return vendor + " | " + model;
 }
 
 }  // namespace
 
-bool WriteGolden(const std::string& dir, const GoldenRun& run, std::string* error) {
+nlohmann::ordered_json NumericsFingerprint() {
+  nlohmann::ordered_json j;
+  j["compiler"] = __VERSION__;
+  j["march"] = CMERL_ARCH;
+  j["eigen"] = std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +
+               "." + std::to_string(EIGEN_MINOR_VERSION);
+  j["glibc"] = gnu_get_libc_version();
+  j["openblas"] = openblas_get_config ? openblas_get_config() : "none";
+  j["openblas_core"] = openblas_get_corename ? openblas_get_corename() : "none";
+  const char* threads = std::getenv("OMP_NUM_THREADS");
+  j["threads"] = threads ? threads : "unset";
+  j["cpu"] = CpuName();  // not compared: the point of the portable build
+  return j;
+}
+
+std::string FingerprintMismatch(const nlohmann::json& recorded, const nlohmann::json& now) {
+  std::string out;
+  for (const char* key :
+       {"compiler", "march", "eigen", "glibc", "openblas", "openblas_core", "threads"}) {
+    const std::string a = recorded.value(key, std::string("?")), b = now.value(key, "?");
+    if (a != b) out += std::string(out.empty() ? "" : "; ") + key + " '" + b + "', goldens '" + a + "'";
+  }
+  return out;
+}
+
+void PinEigenCacheSizes() {
+  // Any fixed sizes do; these are common ones (32 KiB L1d, 1 MiB L2, 32 MiB L3).
+  Eigen::setCpuCacheSizes(32 << 10, 1 << 20, 32 << 20);
+}
+
+namespace {
+
+// The seeds' results.csv, one header, rows in seed order.
+bool RunGroup(const GoldenGroup& group, std::string* csv, std::string* error) {
+  csv->clear();
+  for (const auto& config : group.seeds) {
+    RunResult result;
+    if (!RunExplorativePseudoPi(config, nullptr, &result, error)) {
+      *error = group.name + " seed " + std::to_string(config.seed) + ": " + *error;
+      return false;
+    }
+    const std::string text = ResultsCsv(config, result);
+    *csv += csv->empty() ? text : text.substr(text.find('\n') + 1);
+  }
+  return true;
+}
+
+struct Checkpoint {
+  int iteration = 0;
+  double mean = 0.0, sd = 0.0;
+  int seeds = 0;
+};
+
+std::vector<Checkpoint> SeedMeans(const CsvTable& t, const std::vector<int>& checkpoints) {
+  std::vector<Checkpoint> out;
+  for (int c : checkpoints) {
+    std::vector<double> x;
+    for (int r = 0; r < t.rows(); ++r)
+      if (static_cast<int>(t.Number("iteration", r)) == c) x.push_back(t.Number("return", r));
+    Checkpoint p;
+    p.iteration = c;
+    p.seeds = static_cast<int>(x.size());
+    for (double v : x) p.mean += v / x.size();
+    for (double v : x) p.sd += (v - p.mean) * (v - p.mean) / std::max<double>(x.size() - 1, 1);
+    p.sd = std::sqrt(p.sd);
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::string Num(double x, int digits = 4) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+  return buf;
+}
+
+fs::path GroupFile(const std::string& dir, const std::string& group, const char* suffix) {
+  return fs::path(dir) / (group + suffix);
+}
+
+// Every column the golden has, row by row, as text; the first few differences in `diff`.
+bool SameText(const std::string& golden_text, const CsvTable& golden, const CsvTable& now,
+              const std::string& group, std::string* diff) {
+  if (now.rows() != golden.rows()) {
+    *diff = group + ": " + std::to_string(now.rows()) + " rows, golden has " +
+            std::to_string(golden.rows());
+    return false;
+  }
+  std::vector<std::string> columns;
+  std::stringstream header(golden_text.substr(0, golden_text.find('\n')));
+  for (std::string c; std::getline(header, c, ',');) columns.push_back(c);
+  int differences = 0;
+  std::ostringstream o;
+  for (int r = 0; r < now.rows(); ++r)
+    for (const auto& c : columns) {
+      if (now.Has(c) && now.Text(c, r) == golden.Text(c, r)) continue;
+      if (differences++ < 4)
+        o << (differences > 1 ? "; " : "") << "seed " << golden.Text("seed", r) << " iteration "
+          << golden.Text("iteration", r) << " " << c << " "
+          << (now.Has(c) ? now.Text(c, r) : "(no column)") << ", golden " << golden.Text(c, r);
+    }
+  if (differences > 4) o << "; … " << differences << " cells in all";
+  *diff = o.str();
+  return differences == 0;
+}
+
+}  // namespace
+
+bool WriteGoldenGroup(const std::string& dir, const GoldenSpec& spec, const GoldenGroup& group,
+                      std::string* error) {
   std::string csv;
-  if (!RunCsv(run, &csv, error)) return false;
-  nlohmann::ordered_json machine;
-  machine["instruction_set"] = InstructionSet();
-  machine["threads"] = 1;
-  machine["note"] = "made by `make golden`; compared only on the same instruction set";
-  return WriteFileAtomically((fs::path(dir) / (run.name + ".csv")).string(), csv, error) &&
+  if (!RunGroup(group, &csv, error)) return false;
+  CsvTable table;
+  if (!CsvTable::Parse(csv, group.name, &table, error)) return false;
+  nlohmann::ordered_json band;
+  band["statistic"] = "mean over seeds of the return at each checkpoint iteration";
+  band["band"] = "golden mean ± band_width · sd / √seeds (sd over seeds, n − 1)";
+  band["band_width"] = spec.band_width;
+  band["checkpoints"] = nlohmann::json::array();
+  for (const auto& p : SeedMeans(table, spec.checkpoints)) {
+    const double half = spec.band_width * p.sd / std::sqrt(static_cast<double>(p.seeds));
+    band["checkpoints"].push_back({{"iteration", p.iteration}, {"seeds", p.seeds},
+                                   {"mean", p.mean}, {"sd", p.sd}, {"half_width", half},
+                                   {"lower", p.mean - half}, {"upper", p.mean + half}});
+  }
+  nlohmann::ordered_json machine = NumericsFingerprint();
+  machine["note"] = "made by `make golden`; the bit-exact layer compares where all but cpu agree";
+  return WriteFileAtomically(GroupFile(dir, group.name, ".csv").string(), csv, error) &&
+         WriteFileAtomically(GroupFile(dir, group.name, ".band.json").string(),
+                             band.dump(2) + "\n", error) &&
          WriteFileAtomically((fs::path(dir) / "machine.json").string(), machine.dump(2) + "\n",
                              error);
 }
 
-GoldenCheck CheckGolden(const std::string& dir, const GoldenRun& run, std::string* report) {
-  std::string isa;
-  if (!ReadMachine(dir, &isa)) {
-    *report = "no readable " + dir + "/machine.json: make golden";
-    return GoldenCheck::kDifferent;
-  }
-  if (isa != InstructionSet()) {
-    *report = "goldens were made on '" + isa + "', this machine is '" + InstructionSet() +
-              "': bits would differ for reasons other than the code (make golden here to compare)";
-    return GoldenCheck::kOtherMachine;
-  }
+GoldenCheck CheckGoldenGroup(const std::string& dir, const GoldenSpec& spec,
+                             const GoldenGroup& group) {
+  GoldenCheck check;
+  std::string error, csv;
+  nlohmann::json machine, band;
   CsvTable golden, now;
-  std::string csv, error;
-  if (!CsvTable::Read((fs::path(dir) / (run.name + ".csv")).string(), &golden, &error)) {
-    *report = error;
-    return GoldenCheck::kDifferent;
+  const std::string golden_text = ReadFileText(GroupFile(dir, group.name, ".csv").string());
+  try {
+    std::ifstream m(fs::path(dir) / "machine.json"), b(GroupFile(dir, group.name, ".band.json"));
+    machine = nlohmann::json::parse(m);
+    band = nlohmann::json::parse(b);
+  } catch (const std::exception& e) {
+    check.report = group.name + ": unreadable machine.json or " + group.name +
+                   ".band.json (make golden): " + e.what();
+    return check;
   }
-  if (!RunCsv(run, &csv, &error)) {
-    *report = run.name + ": " + error;
-    return GoldenCheck::kDifferent;
+  if (!CsvTable::Parse(golden_text, group.name + ".csv", &golden, &error) ||
+      !RunGroup(group, &csv, &error) || !CsvTable::Parse(csv, group.name, &now, &error)) {
+    check.report = group.name + ": " + error;
+    return check;
   }
-  if (!CsvTable::Parse(csv, run.name, &now, &error)) {
-    *report = error;
-    return GoldenCheck::kDifferent;
+  std::ostringstream report;
+  const std::string mismatch = FingerprintMismatch(machine, NumericsFingerprint());
+  check.bit_exact_compared = mismatch.empty();
+  if (check.bit_exact_compared) {
+    std::string diff;
+    check.bit_exact_same = SameText(golden_text, golden, now, group.name, &diff);
+    report << group.name << ": bit-exact: "
+           << (check.bit_exact_same ? "identical, " + std::to_string(now.rows()) +
+                                          " rows (seeds × iterations), every column"
+                                    : "DIFFERENT: " + diff)
+           << "\n";
+  } else {
+    report << group.name << ": bit-exact: not compared (" << mismatch << ")\n";
   }
-  if (now.rows() != golden.rows()) {
-    *report = run.name + ": " + std::to_string(now.rows()) + " iterations, golden has " +
-              std::to_string(golden.rows());
-    return GoldenCheck::kDifferent;
+  check.band_ok = true;
+  const auto means = SeedMeans(now, spec.checkpoints);
+  for (const auto& p : means) {
+    const nlohmann::json* rec = nullptr;
+    for (const auto& c : band.at("checkpoints"))
+      if (c.at("iteration") == p.iteration) rec = &c;
+    if (!rec) {
+      check.band_ok = false;
+      report << group.name << ": band: iteration " << p.iteration << " not in the goldens\n";
+      continue;
+    }
+    const double lower = rec->at("lower"), upper = rec->at("upper");
+    const bool inside = p.mean >= lower && p.mean <= upper;
+    check.band_ok = check.band_ok && inside;
+    report << group.name << ": band: iteration " << p.iteration << " seed-mean return "
+           << Num(p.mean) << (inside ? " inside " : " OUTSIDE ") << "[" << Num(lower) << ", "
+           << Num(upper) << "] (golden " << Num(rec->at("mean").get<double>()) << ", "
+           << p.seeds << " seeds)\n";
   }
-  std::ostringstream diff;
-  for (int r = 0; r < now.rows(); ++r)
-    for (const char* column : {"samples", "return"})
-      if (now.Text(column, r) != golden.Text(column, r))
-        diff << run.name << ": iteration " << now.Text("iteration", r) << " " << column << " "
-             << now.Text(column, r) << ", golden " << golden.Text(column, r) << "\n";
-  *report = diff.str();
-  if (!report->empty()) return GoldenCheck::kDifferent;
-  *report = run.name + ": " + std::to_string(now.rows()) + " iterations, returns identical (final " +
-            now.Text("return", now.rows() - 1) + ")";
-  return GoldenCheck::kSame;
+  check.report = report.str();
+  return check;
 }
 
 }  // namespace cmerl

@@ -1,15 +1,24 @@
 #pragma once
-// The regression on reported returns (issue: CI must catch any change in the returns the
-// project reports). data/reference/golden/runs.yaml defines a small fixed-seed set of runs
-// (MDP × algorithm × seed); <name>.csv beside it holds each run's results.csv as it was when
-// the goldens were last made, and machine.json the instruction set they were made on.
+// The regression on reported returns, in two layers that hold wherever `make test` runs.
+// data/reference/golden/runs.yaml defines groups (MDP × algorithm), each run for seeds 1..N;
+// beside it, per group, <group>.csv (the seeds' results.csv rows as made) and <group>.band.json
+// (the band of its seed-mean returns), and machine.json (what the bits depend on).
 //
-// The runs are bit-deterministic for one build on one instruction set with one thread (every
-// random draw comes from the run's seeded engine; OpenBLAS and -march=native code differ
-// between instruction sets, and OpenBLAS's LAPACK between thread counts), so a check compares
-// every iteration's samples and return as printed (12 significant digits): any change fails.
-// On a machine whose instruction set differs from machine.json the comparison would test the
-// CPU, not the code: CheckGolden reports that as kOtherMachine instead.
+// Layer 1, bit-exact. A run is a pure function of its config and seed, and its bits depend on
+// the build and the numerical libraries only, not on the CPU, once (a) the code is compiled for
+// a portable target (x86-64-v3, CMakeLists.txt's CMERL_ARCH), (b) OpenBLAS is told which kernels
+// to use (OPENBLAS_CORETYPE=Haswell: its own detection picks per CPU), (c) Eigen's product
+// blocking uses fixed cache sizes (it reads them from CPUID otherwise) and (d) one thread runs.
+// `cmerl golden` sets all four, so every column of every row must equal the golden's text (12
+// significant digits) on any x86-64 CPU with AVX2 and FMA, Intel or AMD. Where the build or the
+// libraries differ from machine.json (another compiler, glibc, OpenBLAS, Eigen, -march), bits
+// would move for reasons other than the code: that layer then says why it did not compare.
+//
+// Layer 2, the band, always compared. At each checkpoint iteration the mean over the N seeds of
+// the return must lie within band_width standard errors (sd over seeds / √N, recorded when the
+// goldens were made) of the golden mean. It sees changes that move returns by more than the
+// band (a lost contraction, a myopic planner), not rounding-sized ones.
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -19,20 +28,40 @@ namespace cmerl {
 
 std::string GoldenDir();  // the source tree's data/reference/golden
 
-struct GoldenRun {
-  std::string name;  // "<mdp>_<algorithm>_seed<s>", also the file name
-  RunConfig config;
+struct GoldenGroup {
+  std::string name;              // "<mdp>_<algorithm>", also the files' stem
+  std::vector<RunConfig> seeds;  // seeds 1..N, in order
 };
-bool LoadGoldenRuns(const std::string& dir, std::vector<GoldenRun>* runs, std::string* error);
 
-// The CPU's vendor, model and numerics-relevant ISA flags, e.g. "GenuineIntel | ... | avx2 fma".
-std::string InstructionSet();
+struct GoldenSpec {
+  std::vector<GoldenGroup> groups;
+  std::vector<int> checkpoints;  // iterations whose seed-mean return the band holds
+  double band_width = 5.0;       // half-width of the band, in standard errors of the mean
+};
+bool LoadGoldenSpec(const std::string& dir, GoldenSpec* spec, std::string* error);
 
-// Runs one golden run and writes dir/<name>.csv (and dir/machine.json).
-bool WriteGolden(const std::string& dir, const GoldenRun& run, std::string* error);
+// What a run's bits depend on besides the code: compiler, -march, Eigen, glibc, OpenBLAS and
+// the kernels it chose, threads; and, for the reader only, the CPU.
+nlohmann::ordered_json NumericsFingerprint();
+// "" when `recorded` and `now` agree on everything but the CPU; else what differs.
+std::string FingerprintMismatch(const nlohmann::json& recorded, const nlohmann::json& now);
 
-enum class GoldenCheck { kSame, kDifferent, kOtherMachine };
-// Runs one golden run and compares it with dir/<name>.csv; `report` says what differs.
-GoldenCheck CheckGolden(const std::string& dir, const GoldenRun& run, std::string* report);
+// Pins Eigen's cache sizes (its GEMM blocking, hence summation order, follows them).
+void PinEigenCacheSizes();
+
+// Runs every seed of `group` and writes <group>.csv, <group>.band.json and machine.json.
+bool WriteGoldenGroup(const std::string& dir, const GoldenSpec& spec, const GoldenGroup& group,
+                      std::string* error);
+
+struct GoldenCheck {
+  bool bit_exact_compared = false;
+  bool bit_exact_same = false;
+  bool band_ok = false;
+  std::string report;  // a line per layer
+  bool Passed() const { return band_ok && (!bit_exact_compared || bit_exact_same); }
+};
+// Runs every seed of `group` and compares it with its goldens, both layers.
+GoldenCheck CheckGoldenGroup(const std::string& dir, const GoldenSpec& spec,
+                             const GoldenGroup& group);
 
 }  // namespace cmerl

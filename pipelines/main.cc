@@ -11,6 +11,7 @@
 #include "algorithms/model_registry.h"
 #include "backends/kernel_system.h"
 #include "backends/least_squares.h"
+#include "data/atomic_file.h"
 #include "data/mdps/registry.h"
 #include "data/rollout.h"
 #include "pipelines/config.h"
@@ -154,6 +155,7 @@ int Run(const std::string& config_path, const std::vector<std::string>& sets,
   std::string error;
   if (!LoadRunConfig(config_path, sets, &config, &error)) return Fail(error);
   if (!ValidateRunConfig(config, &error)) return Fail(config_path + ": " + error);
+  if (!EnsureWritableDirectory(out, &error)) return Fail("--out: " + error);
   RunResult result;
   auto progress = [&](const IterationRecord& r) {
     if (quiet) return;
@@ -170,47 +172,50 @@ int Run(const std::string& config_path, const std::vector<std::string>& sets,
   return 0;
 }
 
-// The golden runs are compared bit for bit, which holds with one thread only (OpenBLAS's LAPACK
-// takes other paths per thread count) and OpenBLAS reads its thread count when it loads: so
-// the command re-executes itself with both set to 1 when they are not.
-void ReexecSingleThreaded(char** argv) {
-  const char* omp = std::getenv("OMP_NUM_THREADS");
-  const char* blas = std::getenv("OPENBLAS_NUM_THREADS");
-  if (omp && blas && std::string(omp) == "1" && std::string(blas) == "1") return;
+// The golden runs are compared bit for bit, which needs one thread (OpenBLAS's LAPACK takes
+// other paths per thread count) and OpenBLAS's kernels chosen by name, not by its CPU detection
+// (pipelines/golden.h). OpenBLAS reads both when it loads, so the command re-executes itself
+// with them set when they are not.
+void ReexecForGoldens(char** argv, const std::string& openblas_core) {
+  auto is = [](const char* name, const std::string& want) {
+    const char* v = std::getenv(name);
+    return want.empty() ? v == nullptr : v && want == v;
+  };
+  const std::string core = openblas_core == "auto" ? "" : openblas_core;
+  if (is("OMP_NUM_THREADS", "1") && is("OPENBLAS_NUM_THREADS", "1") &&
+      is("OPENBLAS_CORETYPE", core))
+    return;
   setenv("OMP_NUM_THREADS", "1", 1);
   setenv("OPENBLAS_NUM_THREADS", "1", 1);
+  if (core.empty()) unsetenv("OPENBLAS_CORETYPE");
+  else setenv("OPENBLAS_CORETYPE", core.c_str(), 1);
   execv("/proc/self/exe", argv);
-  std::fprintf(stderr, "cmerl: warning: could not re-execute single-threaded\n");
+  std::fprintf(stderr, "cmerl: warning: could not re-execute for the goldens\n");
 }
 
 int Golden(const std::string& dir, const std::string& only, bool write) {
-  std::vector<GoldenRun> runs;
+  GoldenSpec spec;
   std::string error;
-  if (!LoadGoldenRuns(dir, &runs, &error)) return Fail(error);
+  if (!LoadGoldenSpec(dir, &spec, &error)) return Fail(error);
   if (!only.empty()) {
-    std::erase_if(runs, [&](const GoldenRun& r) { return r.name != only; });
-    if (runs.empty()) return Fail("no golden run '" + only + "' in " + dir + "/runs.yaml");
+    std::erase_if(spec.groups, [&](const GoldenGroup& g) { return g.name != only; });
+    if (spec.groups.empty()) return Fail("no golden group '" + only + "' in " + dir + "/runs.yaml");
   }
-  int different = 0, other_machine = 0;
-  for (const auto& run : runs) {
+  PinEigenCacheSizes();
+  int failed = 0;
+  for (const auto& group : spec.groups) {
     if (write) {
-      if (!WriteGolden(dir, run, &error)) return Fail(error);
-      std::printf("wrote %s/%s.csv\n", dir.c_str(), run.name.c_str());
+      if (!WriteGoldenGroup(dir, spec, group, &error)) return Fail(error);
+      std::printf("wrote %s/%s.csv and .band.json (%zu seeds)\n", dir.c_str(), group.name.c_str(),
+                  group.seeds.size());
       continue;
     }
-    std::string report;
-    const GoldenCheck check = CheckGolden(dir, run, &report);
-    different += check == GoldenCheck::kDifferent;
-    other_machine += check == GoldenCheck::kOtherMachine;
-    std::fprintf(check == GoldenCheck::kSame ? stdout : stderr, "%s%s\n",
-                 check == GoldenCheck::kSame ? "" : check == GoldenCheck::kDifferent
-                                                        ? "DIFFERENT: "
-                                                        : "NOT COMPARED: ",
-                 report.c_str());
-    if (other_machine) break;
+    const GoldenCheck check = CheckGoldenGroup(dir, spec, group);
+    failed += !check.Passed();
+    std::fprintf(check.Passed() ? stdout : stderr, "%s%s", check.Passed() ? "" : "FAILED: ",
+                 check.report.c_str());
   }
-  if (different) return 1;
-  return other_machine ? 3 : 0;
+  return failed ? 1 : 0;
 }
 
 }  // namespace
@@ -287,13 +292,26 @@ int main(int argc, char** argv) {
   rep->add_option("--reports", ro.reports_dir, "where figures are written")->capture_default_str();
 
   auto* golden = app.add_subcommand(
-      "golden", "rerun the fixed-seed regression runs and compare their returns with the goldens "
-                "(exit 1: a return changed; 3: goldens from another instruction set)");
+      "golden",
+      "rerun the regression groups (MDP x algorithm, several seeds each) and compare them with "
+      "their goldens: bit for bit where the build and libraries match the goldens' (any x86-64 "
+      "CPU with AVX2), and the seed-mean returns within their band everywhere (exit 1: either "
+      "failed)");
+  #if defined(__x86_64__)
+  std::string golden_core = "Haswell";  // OpenBLAS's AVX2 kernels, the goldens' (machine.json)
+#else
+  std::string golden_core = "auto";
+#endif
   std::string golden_dir = GoldenDir(), golden_only;
   bool golden_write = false;
-  golden->add_option("--dir", golden_dir, "goldens (runs.yaml, <name>.csv)")->capture_default_str();
-  golden->add_option("--only", golden_only, "one run, e.g. mountain_car_ks_seed1");
+  golden->add_option("--dir", golden_dir, "goldens (runs.yaml, <group>.csv, <group>.band.json)")
+      ->capture_default_str();
+  golden->add_option("--only", golden_only, "one group, e.g. mountain_car_ks");
   golden->add_flag("--write", golden_write, "regenerate the goldens instead (make golden)");
+  golden->add_option("--openblas-core", golden_core,
+                     "OpenBLAS kernels to run with (OPENBLAS_CORETYPE); 'auto' lets OpenBLAS pick "
+                     "per CPU: the bits then differ and only the band compares")
+      ->capture_default_str();
 
   auto* report = app.add_subcommand("report", "figures and tables from saved results");
   std::string results_dir = "results/quick", reports_dir = "reports";
@@ -328,11 +346,12 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*golden) {
-      ReexecSingleThreaded(argv);
+      ReexecForGoldens(argv, golden_core);
       return Golden(golden_dir, golden_only, golden_write);
     }
     if (*report) {
       std::string error;
+      if (!EnsureWritableDirectory(reports_dir, &error)) return Fail("--out: " + error);
       if (!BuildReport(results_dir, reports_dir, &error)) return Fail(error);
       return 0;
     }

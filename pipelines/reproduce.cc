@@ -49,11 +49,17 @@ bool ParseExperiment(const fs::path& path, Experiment* e, std::string* error) {
     e->caption = root["caption"].as<std::string>("");
     e->reference_return = root["reference_return"].as<double>();
     if (root["reference_grid_points"]) e->reference_grid_points = root["reference_grid_points"].as<int>();
+    e->layout = root["layout"].as<std::string>("figure");
+    if (e->layout != "figure" && e->layout != "table") {
+      *error = path.string() + ": layout must be figure or table, got '" + e->layout + "'";
+      return false;
+    }
     e->base = root["base"];
     for (const auto& r : root["runs"]) {
       ExperimentRun run;
       run.name = r["name"].as<std::string>();
       run.label = r["label"].as<std::string>(run.name);
+      run.claim = r["claim"].as<std::string>("");
       run.config = r["config"];
       for (const auto& p : r["profiles"])
         run.profiles[p.first.as<std::string>()] = {p.second["seeds"].as<int>(),
@@ -131,6 +137,7 @@ bool WriteExperimentJson(const Experiment& e, const std::string& profile, const 
   j["title"] = e.title;
   j["thesis_figure"] = e.thesis_figure;
   j["caption"] = e.caption;
+  j["layout"] = e.layout;
   j["profile"] = profile;
   j["mdp"] = probe.mdp;
   j["reference_return"] = e.reference_return;
@@ -142,8 +149,8 @@ bool WriteExperimentJson(const Experiment& e, const std::string& profile, const 
   j["runs"] = nlohmann::json::array();
   for (const auto& r : e.runs) {
     const Profile& p = RunProfile(e, r, profile);
-    j["runs"].push_back({{"name", r.name}, {"label", r.label}, {"seeds", p.seeds},
-                         {"iterations", p.iterations}});
+    j["runs"].push_back({{"name", r.name}, {"label", r.label}, {"claim", r.claim},
+                         {"seeds", p.seeds}, {"iterations", p.iterations}});
   }
   fs::create_directories(dir);
   *summary = has_optimum ? "grid-DP optimum of " + probe.mdp + " from the start state " +
@@ -168,6 +175,15 @@ bool Reproduce(const ReproduceOptions& options, std::string* error) {
       *error = "unknown experiment '" + id + "' (cmerl list experiments)";
       return false;
     }
+  }
+  // Fail before computing: both output trees must be writable before the first run.
+  if (!EnsureWritableDirectory(options.results_dir, error)) {
+    *error = "--results: " + *error;
+    return false;
+  }
+  if (!EnsureWritableDirectory(options.reports_dir, error)) {
+    *error = "--reports: " + *error;
+    return false;
   }
   const fs::path root = fs::path(options.results_dir) / options.profile;
   const fs::path reports(options.reports_dir), stamps = reports / "data";
@@ -247,7 +263,7 @@ bool Reproduce(const ReproduceOptions& options, std::string* error) {
       aggregate.inputs = seed_nodes;
       const std::string csv = AggregatePath(options.reports_dir, e.id, run.name);
       aggregate.stamp = csv + ".key";
-      aggregate.outputs = {csv};
+      aggregate.outputs = {csv, SeedReturnsPath(csv)};
       const fs::path run_dir = exp_dir / run.name;
       const int seeds = p.seeds;
       aggregate.build = [run_dir, seeds, csv](std::string*, std::string* err) {
@@ -261,7 +277,7 @@ bool Reproduce(const ReproduceOptions& options, std::string* error) {
     figure.key_material = version;
     figure.inputs = figure_inputs;
     figure.stamp = (stamps / (e.id + ".key")).string();
-    figure.outputs = {(reports / (e.id + ".png")).string(), (reports / (e.id + ".svg")).string()};
+    figure.outputs = FigureOutputs(options.reports_dir, e.id, e.layout);
     const std::string reports_dir = options.reports_dir;
     figure.build = [exp_dir, reports_dir](std::string*, std::string* err) {
       return WriteFigure(exp_dir.string(), reports_dir, err);

@@ -22,6 +22,7 @@ struct Profile {
 struct ExperimentRun {
   std::string name;       // directory name and key, e.g. "ks"
   std::string label;      // legend text, e.g. "Kernel Smoothing"
+  std::string claim;      // what the thesis claims of it, for a table-layout experiment
   YAML::Node config;      // merged over the experiment's base: at least `algorithm`
   // Per-profile exceptions for this run (e.g. fewer seeds for a method whose cost is cubic).
   std::map<std::string, Profile> profiles;
@@ -29,6 +30,7 @@ struct ExperimentRun {
 
 struct Experiment {
   std::string id, title, thesis_figure, caption;
+  std::string layout = "figure";  // "figure" (return and seconds per iteration) or "table"
   double reference_return = 0.0;  // the thesis's near-optimal line
   int reference_grid_points = 401;  // 0: no grid-DP optimum (MDPs beyond 3 state dimensions)
   std::string source;  // the file's text: part of the cache key of everything it defines

@@ -1,5 +1,6 @@
 #include "pipelines/run_loop.h"
 
+#include <filesystem>
 
 #include "algorithms/model_registry.h"
 #include "data/mdps/registry.h"
@@ -23,7 +24,12 @@ bool Build(const RunConfig& config, Parts* parts, std::string* error) {
   if (!parts->model) return false;
   parts->initial = Dataset(parts->mdp->StateDim());
   if (!config.initial_data.empty()) {
-    if (!Dataset::Load(config.initial_data, parts->mdp->NumActions(), &parts->initial, error))
+    // A relative path is the repository's (experiments name data/reference/…): from the working
+    // directory when it is there, else from the source tree.
+    std::string path = config.initial_data;
+    if (std::filesystem::path(path).is_relative() && !std::filesystem::exists(path))
+      path = std::string(CMERL_SOURCE_DIR) + "/" + path;
+    if (!Dataset::Load(path, parts->mdp->NumActions(), &parts->initial, error))
       return false;
     if (parts->initial.size() > 0 && parts->initial.state_dim() != parts->mdp->StateDim()) {
       *error = config.initial_data + ": states have " +

@@ -88,6 +88,7 @@ std::string Manifest(const RunConfig& c, const RunResult& r) {
   m["code_version"] = CodeVersion();
   m["source_key"] = SourceKey();
   m["build"] = {{"compiler", __VERSION__},
+                {"march", CMERL_ARCH},
                 {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." +
                               std::to_string(EIGEN_MAJOR_VERSION) + "." +
                               std::to_string(EIGEN_MINOR_VERSION)},

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "data/atomic_file.h"
-#include "reports/backend_timings.h"
+#include "reports/stage_seconds.h"
 #include "reports/csv_table.h"
 #include "reports/robust_statistics.h"
 #include "reports/statistics.h"
@@ -54,6 +54,12 @@ double Mean(const std::vector<double>& v) {
 std::string Fixed(double x, int digits = 2) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+  return buf;
+}
+
+std::string Significant(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
   return buf;
 }
 
@@ -138,6 +144,39 @@ std::string AggregatePath(const std::string& reports_dir, const std::string& exp
   return (fs::path(reports_dir) / "data" / (experiment + "_" + run + ".csv")).string();
 }
 
+std::string SeedReturnsPath(const std::string& aggregate_path) {
+  return aggregate_path.substr(0, aggregate_path.size() - 4) + "_seeds.csv";
+}
+
+namespace {
+
+// A row per iteration, a column per completed seed: the returns the figure draws one by one
+// when there are too few seeds for an interval.
+bool WriteSeedReturns(const std::string& run_dir, int seeds_wanted, const std::string& path,
+                      std::string* error) {
+  std::map<int, std::map<int, std::string>> table;  // iteration → column → return as printed
+  std::ostringstream o;
+  o << "iteration";
+  int column = 0;
+  for (const auto& dir : CompletedSeeds(run_dir, seeds_wanted)) {
+    CsvTable results;
+    if (!CsvTable::Read((dir / "results.csv").string(), &results, error)) return false;
+    o << "," << dir.filename().string();
+    for (int r = 0; r < results.rows(); ++r)
+      table[static_cast<int>(results.Number("iteration", r))][column] = results.Text("return", r);
+    ++column;
+  }
+  o << "\n";
+  for (const auto& [k, row] : table) {
+    o << k;
+    for (int c = 0; c < column; ++c) o << "," << (row.count(c) ? row.at(c) : "NaN");
+    o << "\n";
+  }
+  return WriteFileAtomically(path, o.str(), error);
+}
+
+}  // namespace
+
 // Column numbers (1-based) that the figure script reads.
 constexpr int kColIteration = 1, kColMean = 4, kColLower = 5, kColUpper = 6,
               kColIterationSeconds = 10, kColModelSeconds = 11, kColPlanningSeconds = 12;
@@ -156,21 +195,93 @@ bool WriteRunAggregate(const std::string& run_dir, int seeds, const std::string&
       << G(p.planning_seconds) << ',' << G(p.cumulative_seconds) << '\n';
   std::error_code ec;
   fs::create_directories(fs::path(csv_path).parent_path(), ec);
-  return WriteFileAtomically(csv_path, o.str(), error);
+  return WriteSeedReturns(run_dir, seeds, SeedReturnsPath(csv_path), error) &&
+         WriteFileAtomically(csv_path, o.str(), error);
 }
+
+std::vector<std::string> FigureOutputs(const std::string& reports_dir, const std::string& id,
+                                       const std::string& layout) {
+  const fs::path r(reports_dir);
+  if (layout == "table") return {(r / (id + ".html")).string()};
+  return {(r / (id + ".png")).string(), (r / (id + ".svg")).string()};
+}
+
+namespace {
+
+// The table layout: per run, the last iteration of its seeds (numbers averaged over seeds).
+bool WriteRunTable(const nlohmann::json& exp, const std::string& experiment_dir,
+                   const std::string& reports_dir, std::string* error) {
+  const std::string id = exp.at("id");
+  const double line = exp.value("reference_return", NAN);
+  std::ostringstream o;
+  o << "<table><tr><th>run</th><th>seeds</th><th>samples</th><th>σ_SA</th><th>κ = nλ</th>"
+       "<th>raw mass Σα<br>median / p10</th><th>raw ‖α‖₁<br>median / p10</th><th>mass Σα after "
+       "contraction<br>median / p10</th><th>‖α‖₁ after<br>median / p10</th><th>return (sd over "
+       "evaluation episodes)</th><th>against the line of "
+    << Fixed(line, 0) << "</th><th>the thesis's claim</th></tr>\n";
+  int rows = 0;
+  for (const auto& run : exp.at("runs")) {
+    const auto seeds = CompletedSeeds(fs::path(experiment_dir) / run.at("name").get<std::string>(),
+                                      run.value("seeds", 20));
+    if (seeds.empty()) continue;
+    std::map<std::string, std::vector<double>> v;
+    double samples = 0.0;
+    for (const auto& dir : seeds) {
+      CsvTable t;
+      if (!CsvTable::Read((dir / "results.csv").string(), &t, error)) return false;
+      const int last = t.rows() - 1;
+      for (const char* c : {"return", "return_std", "bandwidth", "regulariser", "raw_mass_median",
+                            "raw_mass_p10", "raw_l1_median", "raw_l1_p10", "mass_median",
+                            "mass_p10", "l1_median", "l1_p10"})
+        v[c].push_back(t.Number(c, last));
+      samples = t.Number("samples", last);
+    }
+    auto pair = [&](const char* a, const char* b) {
+      return Fixed(Mean(v[a])) + " / " + Fixed(Mean(v[b]));
+    };
+    const double mean = Mean(v["return"]);
+    const bool met = mean >= line;
+    const double kappa = Mean(v["regulariser"]);
+    o << "<tr><td>" << Html(run.at("label")) << "</td><td>" << seeds.size() << "</td><td>"
+      << samples << "</td><td>" << Fixed(Mean(v["bandwidth"]), 3) << "</td><td>"
+      << (kappa > 0 ? Significant(kappa) : std::string("—")) << "</td><td>"
+      << pair("raw_mass_median", "raw_mass_p10") << "</td><td>"
+      << pair("raw_l1_median", "raw_l1_p10") << "</td><td>" << pair("mass_median", "mass_p10")
+      << "</td><td>" << pair("l1_median", "l1_p10") << "</td><td>"
+      << MeanAndSpreadText(v["return"]) << " (" << Fixed(Mean(v["return_std"])) << ")</td><td class='"
+      << (met ? "met'>met, by " + Fixed(mean - line)
+              : "notmet'>short by " + Fixed(line - mean))
+      << "</td><td>" << Html(run.value("claim", std::string())) << "</td></tr>\n";
+    ++rows;
+  }
+  if (rows == 0) {
+    *error = "no completed runs for " + id;
+    return false;
+  }
+  o << "</table>\n";
+  return WriteFileAtomically(FigureOutputs(reports_dir, id, "table").front(), o.str(), error);
+}
+
+}  // namespace
 
 bool WriteFigure(const std::string& experiment_dir, const std::string& reports_dir,
                  std::string* error) {
   nlohmann::json exp;
   if (!ReadJson(fs::path(experiment_dir) / "experiment.json", &exp, error)) return false;
   const std::string id = exp.at("id");
+  if (exp.value("layout", std::string("figure")) == "table")
+    return WriteRunTable(exp, experiment_dir, reports_dir, error);
   struct Curve {
     std::string label, csv;
+    int seeds = 0;
   };
   std::vector<Curve> curves;
   for (const auto& run : exp.at("runs")) {
     const std::string csv = AggregatePath(reports_dir, id, run.at("name"));
-    if (fs::exists(csv)) curves.push_back({run.at("label"), csv});
+    CsvTable t;
+    std::string ignored;
+    if (fs::exists(csv) && CsvTable::Read(csv, &t, &ignored) && t.rows() > 0)
+      curves.push_back({run.at("label"), csv, static_cast<int>(t.Number("seeds", t.rows() - 1))});
   }
   if (curves.empty()) {
     *error = "no aggregated runs for " + id;
@@ -179,48 +290,68 @@ bool WriteFigure(const std::string& experiment_dir, const std::string& reports_d
   const fs::path reports(reports_dir);
   const double line = exp.value("reference_return", NAN);
   const double optimum = exp.value("optimal_return", NAN);
-  auto plots = [&](int column, bool band) {
+  // Panel (a): the mean with its t-band, or, below kMinSeedsForInterval seeds, every seed thin
+  // and the mean bold (a t-band from 2 seeds spans ±12.7 standard errors).
+  auto returns_plot = [&]() {
     std::ostringstream o;
     o << "plot ";
     for (size_t i = 0; i < curves.size(); ++i) {
-      const std::string f = GnuplotQuote(curves[i].csv) + " skip 1";
-      if (band)
+      const Curve& c = curves[i];
+      const std::string f = GnuplotQuote(c.csv) + " skip 1";
+      if (c.seeds >= kMinSeedsForInterval) {
         o << f << " using " << kColIteration << ':' << kColLower << ':' << kColUpper
           << " with filledcurves lc " << i + 1 << " fs transparent solid 0.12 noborder notitle, ";
-      o << f << " using " << kColIteration << ':' << column << " with linespoints lc " << i + 1
-        << " pt " << i + 5 << " title " << GnuplotQuote(curves[i].label)
-        << (i + 1 < curves.size() ? ", " : "");
+      } else {
+        for (int s = 0; s < c.seeds; ++s)
+          o << GnuplotQuote(SeedReturnsPath(c.csv)) << " skip 1 using 1:" << s + 2
+            << " with lines lw 0.8 lc " << i + 1 << " notitle, ";
+      }
+      o << f << " using " << kColIteration << ':' << kColMean << " with linespoints lw 2.5 lc "
+        << i + 1 << " pt " << i + 5 << " title " << GnuplotQuote(c.label) << ", ";
     }
-    if (band && std::isfinite(line))
-      o << ", " << line << " with lines dt 2 lc rgb 'black' title 'thesis near-optimal line ("
-        << line << ")'";
-    if (band && std::isfinite(optimum))
-      o << ", " << optimum << " with lines dt 3 lc rgb 'gray40' title 'grid-DP optimum ("
+    o << (std::isfinite(line) ? std::to_string(line) : std::string("NaN"))
+      << " with lines dt 2 lw 1.5 lc rgb 'black' title 'thesis near-optimal line ("
+      << (std::isfinite(line) ? Fixed(line, 0) : std::string("none")) << ")'";
+    if (std::isfinite(optimum))
+      o << ", " << optimum << " with lines dt 3 lw 1.5 lc rgb 'gray40' title 'grid-DP optimum ("
         << Fixed(optimum, 1) << ")'";
     return o.str();
   };
+  auto seconds_plot = [&](int column) {
+    std::ostringstream o;
+    o << "plot ";
+    for (size_t i = 0; i < curves.size(); ++i)
+      o << GnuplotQuote(curves[i].csv) << " skip 1 using " << kColIteration << ':' << column
+        << " with linespoints lw 1.5 lc " << i + 1 << " pt " << i + 5 << " notitle"
+        << (i + 1 < curves.size() ? ", " : "");
+    return o.str();
+  };
+  bool few_seeds = false;
+  for (const auto& c : curves) few_seeds = few_seeds || c.seeds < kMinSeedsForInterval;
   const std::string title = exp.value("title", id);
   const fs::path script = reports / "data" / (id + ".gp");
   std::ostringstream gp;
   gp << "set datafile separator ','\n";
-  for (const std::string term : {"pngcairo size 1400,1000 font 'Sans,11'", "svg size 1400,1000"}) {
+  for (const std::string term : {"pngcairo size 1400,1100 font 'Sans,11'", "svg size 1400,1100"}) {
     const std::string ext = term.rfind("png", 0) == 0 ? ".png" : ".svg";
+    // The key sits below panel (a), outside every data area; (b)–(d) use its colours.
     gp << "set terminal " << term << "\nset output " << GnuplotQuote((reports / (id + ext)).string())
        << "\nset multiplot layout 2,2 title "
        << GnuplotQuote("Thesis fig. " + exp.value("thesis_figure", std::string("?")) + ": " + title)
-       << "\nset grid\nset key left top font ',9'\nset xlabel 'Iteration'\n";
-    // With few seeds the t-interval is wide (t_{0.975,1} = 12.7): clip the axis to the
-    // returns that exist, 0 to the higher reference line plus room for the key.
-    const double top = 1.4 * std::max(std::isfinite(line) ? line : 0.0,
-                                      std::isfinite(optimum) ? optimum : 0.0);
-    gp << "set title '(a) Empirical discounted return (mean, 95% t-interval over seeds)'\n"
-       << "set ylabel 'Return'\n";
+       << "\nset grid\nset xlabel 'Iteration'\n"
+       << "set key outside below left Left reverse font ',9' maxcols 2\n";
+    const double top = 1.15 * std::max(std::isfinite(line) ? line : 0.0,
+                                       std::isfinite(optimum) ? optimum : 0.0);
+    gp << "set title "
+       << GnuplotQuote(few_seeds ? "(a) Empirical discounted return (thin: each seed; bold: mean)"
+                                 : "(a) Empirical discounted return (mean, 95% t-interval over seeds)")
+       << "\nset ylabel 'Return'\n";
     if (top > 0) gp << "set yrange [0:" << top << "]\n";
-    gp << plots(kColMean, true) << "\n";
-    gp << "set autoscale y\nset title '(b) Iteration time'\nset ylabel 'Seconds'\n"
-       << plots(kColIterationSeconds, false) << "\n";
-    gp << "set title '(c) Model construction time'\n" << plots(kColModelSeconds, false) << "\n";
-    gp << "set title '(d) Planning time'\n" << plots(kColPlanningSeconds, false) << "\n";
+    gp << returns_plot() << "\n";
+    gp << "unset key\nset autoscale y\nset title '(b) Iteration time (colours as in (a))'\n"
+       << "set ylabel 'Seconds'\n" << seconds_plot(kColIterationSeconds) << "\n";
+    gp << "set title '(c) Model construction time'\n" << seconds_plot(kColModelSeconds) << "\n";
+    gp << "set title '(d) Planning time'\n" << seconds_plot(kColPlanningSeconds) << "\n";
     gp << "unset multiplot\n";
   }
   if (!WriteFileAtomically(script.string(), gp.str(), error)) return false;
@@ -270,6 +401,26 @@ bool FinalRow(const std::string& csv, CsvTable* table, int* row, std::string* er
   return true;
 }
 
+struct Verdict {
+  std::string label;
+  double mean = 0.0;
+  bool met = false;
+};
+
+// The caption's sentence on the thesis's line: who met it at the last iteration, by how much.
+std::string LineSentence(double line, const std::vector<Verdict>& verdicts) {
+  if (!std::isfinite(line) || verdicts.empty()) return "";
+  std::string met, missed;
+  for (const auto& v : verdicts) {
+    std::string& to = v.met ? met : missed;
+    to += std::string(to.empty() ? "" : "; ") + v.label + " " + Fixed(v.mean) + " (" +
+          (v.met ? "+" + Fixed(v.mean - line) : "short by " + Fixed(line - v.mean)) + ")";
+  }
+  return "Against the thesis's line of " + Fixed(line, 0) + " at the last iteration (seed mean): " +
+         (met.empty() ? "no run met it" : "met by " + met) +
+         (missed.empty() ? "" : std::string(met.empty() ? ": " : "; not met by ") + missed) + ".";
+}
+
 // Final returns per seed, read from the seeds' results.csv.
 std::vector<double> FinalReturns(const fs::path& run_dir, int seeds) {
   std::vector<double> out;
@@ -290,11 +441,13 @@ bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
   if (!ListExperiments(results_dir, &experiments, error)) return false;
   std::ostringstream returns, timings, manifests, figures;
   returns << "<h2>Final returns against the thesis's lines</h2><p>Mean over seeds with its 95% "
-             "t-interval (as the thesis), and the interquartile mean with its 95% stratified-"
-             "bootstrap interval (as rliable).</p><table><tr><th>experiment</th><th>run</th>"
-             "<th>seeds</th><th>samples</th><th>final return, mean (95% t-CI)</th><th>IQM "
-             "(95% bootstrap CI)</th><th>thesis line</th><th>grid-DP optimum</th><th>verdict"
-             "</th></tr>\n";
+             "t-interval [in brackets] (as the thesis), and the interquartile mean with its 95% "
+             "stratified-bootstrap interval (as rliable). Below 5 seeds an interval says nothing "
+             "(from 2 seeds the t-interval spans ±12.7 standard errors): the seeds' minimum and "
+             "maximum are given instead (in parentheses), and no IQM.</p><table><tr><th>"
+             "experiment</th><th>run</th><th>seeds</th><th>samples</th><th>final return, mean"
+             "</th><th>IQM (95% bootstrap CI)</th><th>thesis line</th><th>grid-DP optimum</th>"
+             "<th>verdict (seed mean against the line)</th></tr>\n";
   timings << "<h2>Seconds per iteration (last iteration, seed mean)</h2><table><tr><th>"
              "experiment</th><th>run</th><th>samples</th><th>model</th><th>planning</th><th>"
              "iteration</th><th>whole run</th></tr>\n";
@@ -310,6 +463,7 @@ bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
     const std::string id = exp.at("id");
     const double line = exp.value("reference_return", NAN);
     bool any = false;
+    std::vector<Verdict> verdicts;
     for (const auto& run : exp.at("runs")) {
       const std::string name = run.at("name"), label = run.at("label");
       const std::string csv = AggregatePath(reports_dir, id, name);
@@ -320,26 +474,31 @@ bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
       if (!FinalRow(csv, &t, &r, error)) return false;
       const double mean = t.Number("mean", r);
       const bool met = mean >= line;
+      const int seeds = run.value("seeds", 20);
+      const fs::path run_dir = fs::path(dir) / name;
+      const std::vector<double> finals = FinalReturns(run_dir, seeds);
+      const bool interval = static_cast<int>(finals.size()) >= kMinSeedsForInterval;
       returns << "<tr><td>" << id << "</td><td>" << Html(label) << "</td><td>"
               << t.Text("seeds", r) << "</td><td>" << t.Text("samples", r) << "</td><td>"
-              << Fixed(mean) << " [" << Fixed(t.Number("t_lower", r)) << ", "
-              << Fixed(t.Number("t_upper", r)) << "]</td><td>" << Fixed(t.Number("iqm", r))
-              << " [" << Fixed(t.Number("iqm_lower", r)) << ", "
-              << Fixed(t.Number("iqm_upper", r)) << "]</td><td>" << line << "</td><td>"
+              << MeanAndSpreadText(finals) << "</td><td>"
+              << (interval ? Fixed(t.Number("iqm", r)) + " [" + Fixed(t.Number("iqm_lower", r)) +
+                                 ", " + Fixed(t.Number("iqm_upper", r)) + "]"
+                           : std::string("— (fewer than 5 seeds)"))
+              << "</td><td>" << line << "</td><td>"
               << (exp.contains("optimal_return") ? Fixed(exp["optimal_return"].get<double>())
                                                  : std::string("none (no grid DP)"))
               << "</td><td class='"
-              << (met ? "met'>met" : "notmet'>not met, short by " + Fixed(line - mean))
+              << (met ? "met'>met, by " + Fixed(mean - line)
+                      : "notmet'>not met, short by " + Fixed(line - mean))
               << "</td></tr>\n";
+      verdicts.push_back({label, mean, met});
       timings << "<tr><td>" << id << "</td><td>" << Html(label) << "</td><td>"
               << t.Text("samples", r) << "</td><td>" << Fixed(t.Number("model_seconds", r))
               << "</td><td>" << Fixed(t.Number("planning_seconds", r)) << "</td><td>"
               << Fixed(t.Number("iteration_seconds", r)) << "</td><td>"
               << Fixed(t.Number("cumulative_seconds", r), 1) << "</td></tr>\n";
-      const int seeds = run.value("seeds", 20);
-      const fs::path run_dir = fs::path(dir) / name;
       if (std::isfinite(line) && line > 0) {
-        std::vector<double> scores = FinalReturns(run_dir, seeds);
+        std::vector<double> scores = finals;
         for (double& s : scores) s /= line;
         normalised[name].push_back(scores);
         normalised_tasks[name].push_back(id);
@@ -364,17 +523,32 @@ bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
     if (!any) continue;
     figures << "<h2>Thesis figure " << Html(exp.value("thesis_figure", std::string("?"))) << ": "
             << Html(exp.value("title", id)) << "</h2><p>" << Html(exp.value("caption", std::string()))
-            << "</p><p>Profile <b>" << Html(exp.value("profile", std::string("?")))
-            << "</b>; dashed: the thesis's near-optimal line (" << line << ")"
-            << (exp.contains("optimal_return")
-                    ? "; dotted: this MDP's grid-DP optimum (" +
-                          Fixed(exp["optimal_return"].get<double>()) + ", " +
-                          Html(exp.value("optimal_return_method", std::string())) + ")"
-                    : std::string("; no grid-DP optimum (the state space is too large for one)"))
-            << ".</p><p><a href='"
-            << id << ".svg'>SVG</a> · <a href='" << id << ".png'>PNG</a></p><img src='" << id
-            << ".png' alt='" << id << "'>\n";
-    figures << BackendTimingTable(dir, exp);  // "" unless the runs differ by backend
+            << " " << Html(LineSentence(line, verdicts)) << "</p>";
+    const bool table = exp.value("layout", std::string("figure")) == "table";
+    figures << "<p>Profile <b>" << Html(exp.value("profile", std::string("?"))) << "</b>";
+    if (!table) {
+      int fewest = 1 << 30;
+      for (const auto& run : exp.at("runs"))
+        fewest = std::min<int>(fewest, CompletedSeeds(fs::path(dir) / run.at("name").get<std::string>(),
+                                                      run.value("seeds", 20)).size());
+      figures << "; dashed: the thesis's near-optimal line (" << line << ")"
+              << (exp.contains("optimal_return")
+                      ? "; dotted: this MDP's grid-DP optimum (" +
+                            Fixed(exp["optimal_return"].get<double>()) + ", " +
+                            Html(exp.value("optimal_return_method", std::string())) + ")"
+                      : std::string("; no grid-DP optimum (the state space is too large for one)"))
+              << (fewest < kMinSeedsForInterval
+                      ? ". With fewer than 5 seeds, panel (a) draws each seed as a thin line and "
+                        "the mean bold, without an interval"
+                      : std::string());
+    }
+    figures << ".</p>";
+    if (table)
+      figures << ReadFileText(FigureOutputs(reports_dir, id, "table").front());
+    else
+      figures << "<p><a href='" << id << ".svg'>SVG</a> · <a href='" << id
+              << ".png'>PNG</a></p><img src='" << id << ".png' alt='" << id << "'>\n";
+    figures << StageSecondsTable(dir, exp);
   }
   std::ostringstream across;
   across << "<h2>Across tasks: IQM of final return ÷ thesis line</h2><p>Runs of the same name in "

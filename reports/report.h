@@ -38,10 +38,19 @@ bool AggregateRun(const std::string& run_dir, int seeds, std::vector<SeriesPoint
 
 std::string AggregatePath(const std::string& reports_dir, const std::string& experiment,
                           const std::string& run);
+// Beside the aggregate: <experiment>_<run>_seeds.csv, each seed's return per iteration.
+std::string SeedReturnsPath(const std::string& aggregate_path);
 bool WriteRunAggregate(const std::string& run_dir, int seeds, const std::string& csv_path,
                        std::string* error);
 
-// Draws RESULTS/<experiment>/experiment.json's runs whose aggregates exist.
+// What WriteFigure writes for an experiment of `layout`: <id>.png and .svg for "figure",
+// <id>.html (a fragment that index.html includes) for "table".
+std::vector<std::string> FigureOutputs(const std::string& reports_dir, const std::string& id,
+                                       const std::string& layout);
+
+// Draws RESULTS/<experiment>/experiment.json's runs whose aggregates exist; for layout "table",
+// a row per run at its last iteration instead: the contraction diagnostics (mass Σα and ‖α‖₁,
+// median and 10th percentile, raw and contracted), the return, and the thesis's claim.
 bool WriteFigure(const std::string& experiment_dir, const std::string& reports_dir,
                  std::string* error);
 

@@ -1,6 +1,8 @@
 #include "reports/statistics.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace cmerl {
 
@@ -78,6 +80,19 @@ MeanInterval MeanWithTInterval(const std::vector<double>& x, double confidence) 
   out.lower = out.mean - t * se;
   out.upper = out.mean + t * se;
   return out;
+}
+
+std::string MeanAndSpreadText(const std::vector<double>& x, int digits) {
+  auto f = [digits](double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+    return std::string(buf);
+  };
+  const MeanInterval m = MeanWithTInterval(x);
+  if (x.size() < 2) return f(m.mean);
+  if (m.n >= kMinSeedsForInterval) return f(m.mean) + " [" + f(m.lower) + ", " + f(m.upper) + "]";
+  const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+  return f(m.mean) + " (seeds " + f(*lo) + " … " + f(*hi) + ")";
 }
 
 }  // namespace cmerl

@@ -4,15 +4,15 @@ title: "Mountain car: benchmark algorithms"
 thesis_figure: "3.1"
 caption: >-
   Explorative pseudo-PI (Alg 8) on mountain car, 200 new transitions per iteration.
-  Choices where the thesis is silent: each decision holds its action for 4 simulator steps
+  Choices where the thesis is silent: each decision holds its action for 5 simulator steps
   (read literally, one step per decision cannot reach the thesis's line: its grid-DP optimum
-  is about 9.5) with the thesis's noise at every simulator step (the noise-free optimal policy
-  then earns about 36, a noisy grid DP estimates the optimum near 41 and its policy earns 39.3:
-  the line of 40 is at the optimum); x and v are clipped to
-  their ranges; the start is N((-0.5, 0), diag(0.01², 0.001²)). The quick profile runs 2 seeds.
+  is about 9.5) with the thesis's noise at every simulator step; there the noisy grid DP's own
+  policy earns 43.2 (sd 6.4 over 4000 episodes), so the line of 40 sits below the achievable
+  optimum (at 4 steps it earned 39.3, below the line). x and v are clipped to their ranges; the
+  start is N((-0.5, 0), diag(0.01², 0.001²)). The quick profile runs 2 seeds.
 reference_return: 40
 base:
-  mdp: {name: mountain_car, noise: true, action_repeat: 4, start_sigma: [0.01, 0.001]}
+  mdp: {name: mountain_car, noise: true, action_repeat: 5, start_sigma: [0.01, 0.001]}
   kernel:
     state_scaling: [1, 100]              # M_S (§3.1.4)
     state_action_scaling: [1, 100, 0.04] # M_SA = diag(1, 100, 1/25)

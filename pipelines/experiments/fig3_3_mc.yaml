@@ -7,7 +7,7 @@ caption: >-
   iteration (ε = 0: both trajectories greedy). Same MDP settings as the benchmark figure.
 reference_return: 40
 base:
-  mdp: {name: mountain_car, noise: true, action_repeat: 4, start_sigma: [0.01, 0.001]}
+  mdp: {name: mountain_car, noise: true, action_repeat: 5, start_sigma: [0.01, 0.001]}
   kernel:
     state_scaling: [1, 100]              # M_S (§3.1.4)
     state_action_scaling: [1, 100, 0.04] # M_SA = diag(1, 100, 1/25)

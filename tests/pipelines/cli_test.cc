@@ -245,4 +245,42 @@ TEST_F(Cli, RunBadInputIsOneLineAndNoResults) {
                  "nan.csv:3: non-finite value");
 }
 
+// Output locations are checked before the first iteration: an existing regular file and a
+// path under /proc (refused at write time, even to root) fail in one line, with no progress
+// line (none of the 50 iterations ran) and exit 2. The same for reproduce and report.
+TEST_F(Cli, UnwritableOutputFailsBeforeComputing) {
+  const std::string config = WriteConfig("long.yaml", SmallConfig());
+  const fs::path file = dir_ / "a_file";
+  std::ofstream(file) << "x";
+  const fs::path exps = dir_ / "experiments";
+  fs::create_directories(exps);
+  std::ofstream(exps / "tiny.yaml")
+      << "id: tiny\ntitle: t\nthesis_figure: '3.1'\nreference_return: 40\n"
+         "base: {mdp: {name: mountain_car}}\nruns: [{name: ks, config: {algorithm: ks}}]\n"
+         "profiles: {quick: {seeds: 1, iterations: 50}}\n";
+  const std::string env = "CMERL_EXPERIMENTS=" + exps.string();
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"run --config " + config + " --set iterations=50 --out " + file.string(),
+            "--out: cannot create " + file.string() + ": it exists and is not a directory"},
+           {"run --config " + config + " --set iterations=50 --out /proc/cmerl_out",
+            "--out: cannot create /proc/cmerl_out"},
+           {"run --config " + config + " --set iterations=50 --out " + (file / "sub").string(),
+            "--out: cannot create"},
+           {"reproduce --only tiny --results " + file.string() + " --reports " +
+                (dir_ / "rep").string(),
+            "--results: cannot create " + file.string()},
+           {"reproduce --only tiny --results " + (dir_ / "res").string() +
+                " --reports /proc/cmerl_rep",
+            "--reports: cannot create /proc/cmerl_rep"},
+           {"report --results " + (dir_ / "res").string() + " --out " + file.string(),
+            "--out: cannot create " + file.string()}}) {
+    const Output o = Run(args, env);
+    EXPECT_EQ(o.exit_code, 2) << args << ": " << o.err;
+    EXPECT_EQ(o.err.rfind("cmerl: error: " + message, 0), 0u) << args << ": " << o.err;
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << args << ": " << o.err;
+    EXPECT_EQ(o.out.find("runs,"), std::string::npos) << args << ": " << o.out;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "res" / "quick"));
+}
+
 }  // namespace

@@ -1,13 +1,15 @@
-// The CI regression on reported returns: each fixed-seed run of data/reference/golden/runs.yaml
-// is rerun by `cmerl golden --only NAME` (single-threaded, in its own process) and must print
-// the same samples and return, to 12 significant digits, at every iteration as its golden CSV.
-// Goldens made on another instruction set are not compared (the command exits 3): the test
-// skips, saying so. `make golden` regenerates them (README: when that is right).
+// The CI regression on reported returns (pipelines/golden.h): each group of
+// data/reference/golden/runs.yaml is rerun by `cmerl golden --only GROUP` (single-threaded, its
+// OpenBLAS kernels named, in its own process). It passes when the seed-mean returns lie in their
+// band and, where the build and libraries match the goldens' (any x86-64 CPU with AVX2), every
+// row is bit-identical. Nothing is skipped: the band compares on every machine. The log is
+// printed either way, so CI shows which layers compared.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 
 #include "data/atomic_file.h"
 #include "pipelines/golden.h"
@@ -15,32 +17,42 @@
 namespace cmerl {
 namespace {
 
-std::vector<std::string> GoldenNames() {
-  std::vector<GoldenRun> runs;
+std::vector<std::string> GroupNames() {
+  GoldenSpec spec;
   std::string error;
+  if (!LoadGoldenSpec(GoldenDir(), &spec, &error)) return {"unreadable_runs_yaml"};
   std::vector<std::string> names;
-  if (!LoadGoldenRuns(GoldenDir(), &runs, &error)) return {"unreadable_runs_yaml"};
-  for (const auto& r : runs) names.push_back(r.name);
+  for (const auto& g : spec.groups) names.push_back(g.name);
   return names;
+}
+
+struct Outcome {
+  int code = -1;
+  std::string log;
+};
+
+Outcome Golden(const std::string& group) {
+  const std::string out =
+      (std::filesystem::temp_directory_path() / ("cmerl_golden_" + group + ".log")).string();
+  const int status =
+      std::system((std::string(CMERL_BINARY) + " golden --only " + group + " >" + out + " 2>&1").c_str());
+  Outcome o{WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadFileText(out)};
+  std::filesystem::remove(out);
+  return o;
 }
 
 class GoldenRegression : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GoldenRegression, ReturnsEqualTheGoldens) {
-  const std::string out = (std::filesystem::temp_directory_path() /
-                           ("cmerl_golden_" + GetParam() + ".log")).string();
-  const std::string cmd = std::string(CMERL_BINARY) + " golden --only " + GetParam() + " >" +
-                          out + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  const std::string log = cmerl::ReadFileText(out);
-  std::filesystem::remove(out);
-  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  if (code == 3) GTEST_SKIP() << log;
-  EXPECT_EQ(code, 0) << log;
-  EXPECT_NE(log.find("returns identical"), std::string::npos) << log;
+  const Outcome o = Golden(GetParam());
+  std::cout << o.log;
+  EXPECT_EQ(o.code, 0) << o.log;
+  EXPECT_NE(o.log.find(": band: iteration"), std::string::npos) << o.log;
+  EXPECT_EQ(o.log.find("OUTSIDE"), std::string::npos) << o.log;
+  EXPECT_EQ(o.log.find("DIFFERENT"), std::string::npos) << o.log;
 }
 
-INSTANTIATE_TEST_SUITE_P(regression, GoldenRegression, ::testing::ValuesIn(GoldenNames()),
+INSTANTIATE_TEST_SUITE_P(regression, GoldenRegression, ::testing::ValuesIn(GroupNames()),
                          [](const auto& info) { return info.param; });
 
 }  // namespace

@@ -3,7 +3,7 @@ experiment: example
 algorithm: ks
 seed: 1
 iterations: 10
-mdp: {name: mountain_car, noise: true, action_repeat: 4, start_sigma: [0.01, 0.001]}
+mdp: {name: mountain_car, noise: true, action_repeat: 5, start_sigma: [0.01, 0.001]}
 kernel:
   state_scaling: [1, 100]
   state_action_scaling: [1, 100, 0.04]

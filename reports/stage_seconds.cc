@@ -1,4 +1,4 @@
-#include "reports/backend_timings.h"
+#include "reports/stage_seconds.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -22,7 +22,7 @@ const char* const kStages[] = {"cv_seconds",      "model_seconds",   "weights_se
                                "evaluate_seconds", "iteration_seconds"};
 
 struct RunRow {
-  std::string label, backend;
+  std::string label, algorithm, backend;
   int seeds = 0;
   double samples = 0.0;
   std::map<std::string, double> seconds;  // stage → mean over seeds of the sum over iterations
@@ -46,7 +46,9 @@ bool ReadRun(const fs::path& run_dir, int seeds, RunRow* row) {
       continue;
     try {
       std::ifstream in(dir / "manifest.json");
-      row->backend = nlohmann::json::parse(in).value("backend", "?");
+      const nlohmann::json manifest = nlohmann::json::parse(in);
+      row->backend = manifest.value("backend", "?");
+      row->algorithm = manifest.value("algorithm", "?");
     } catch (const std::exception&) {
       continue;
     }
@@ -66,26 +68,23 @@ bool ReadRun(const fs::path& run_dir, int seeds, RunRow* row) {
   return row->seeds > 0;
 }
 
-std::string WithInterval(const std::vector<double>& v) {
-  const MeanInterval m = MeanWithTInterval(v);
-  if (v.size() < 2) return F("%.2f", m.mean);
-  return F("%.2f", m.mean) + " [" + F("%.2f", m.lower) + ", " + F("%.2f", m.upper) + "]";
-}
 
 }  // namespace
 
-std::string BackendTimingTable(const std::string& experiment_dir, const nlohmann::json& exp) {
+std::string StageSecondsTable(const std::string& experiment_dir, const nlohmann::json& exp) {
   std::vector<RunRow> rows;
-  std::set<std::string> backends;
+  std::set<std::string> algorithms, backends;
   for (const auto& run : exp.at("runs")) {
     RunRow row;
     row.label = run.value("label", run.value("name", "?"));
     if (!ReadRun(fs::path(experiment_dir) / run.value("name", ""), run.value("seeds", 20), &row))
       continue;
+    algorithms.insert(row.algorithm);
     backends.insert(row.backend);
     rows.push_back(std::move(row));
   }
-  if (backends.size() < 2) return "";
+  if (rows.empty()) return "";
+  const bool by_backend = algorithms.size() == 1 && backends.size() == rows.size() && rows.size() > 1;
   // The seconds a backend can change: factor/append (model − cv) and the kernel solves of
   // building the pseudo-MDP (weights). The other stages run the same code for every backend, so
   // their differences between runs measure the machine's load.
@@ -99,28 +98,35 @@ std::string BackendTimingTable(const std::string& experiment_dir, const nlohmann
       eigen_la = linear_algebra(r);
     }
   std::ostringstream o;
-  o << "<h3>Seconds per stage by backend (summed over iterations, mean over seeds)</h3>"
-       "<table><tr><th>run</th><th>backend</th><th>seeds</th><th>samples</th><th>final return "
-       "(95% CI)</th><th>mean return over iterations</th>";
+  o << "<h3>Seconds per stage" << (by_backend ? " by backend" : "")
+    << " (summed over iterations, mean over seeds)</h3><table><tr><th>run</th><th>algorithm"
+       "</th><th>backend</th><th>seeds</th><th>samples</th><th>final return</th><th>mean return "
+       "over iterations</th>";
   for (const char* stage : kStages) o << "<th>" << std::string(stage).substr(0, std::string(stage).size() - 8) << "</th>";
-  o << "<th>speed-up over eigen (iteration total)</th><th>kernel system (model − cv + weights)"
-       "</th><th>its speed-up over eigen</th></tr>\n";
+  if (by_backend)
+    o << "<th>speed-up over eigen (iteration total)</th><th>kernel system (model − cv + "
+         "weights)</th><th>its speed-up over eigen</th>";
+  o << "</tr>\n";
   for (const auto& r : rows) {
-    o << "<tr><td>" << r.label << "</td><td>" << r.backend << "</td><td>" << r.seeds << "</td><td>"
-      << r.samples << "</td><td>" << WithInterval(r.final_returns) << "</td><td>"
-      << WithInterval(r.mean_returns) << "</td>";
+    o << "<tr><td>" << r.label << "</td><td>" << r.algorithm << "</td><td>" << r.backend
+      << "</td><td>" << r.seeds << "</td><td>" << r.samples << "</td><td>"
+      << MeanAndSpreadText(r.final_returns) << "</td><td>" << MeanAndSpreadText(r.mean_returns) << "</td>";
     for (const char* stage : kStages) o << "<td>" << F("%.1f", r.seconds.at(stage)) << "</td>";
-    o << "<td>" << (eigen_total > 0 ? F("%.2f×", eigen_total / r.seconds.at("iteration_seconds")) : "")
-      << "</td><td>" << F("%.1f", linear_algebra(r)) << "</td><td>"
-      << (eigen_la > 0 ? F("%.2f×", eigen_la / linear_algebra(r)) : "") << "</td></tr>\n";
+    if (by_backend)
+      o << "<td>" << (eigen_total > 0 ? F("%.2f×", eigen_total / r.seconds.at("iteration_seconds")) : "")
+        << "</td><td>" << F("%.1f", linear_algebra(r)) << "</td><td>"
+        << (eigen_la > 0 ? F("%.2f×", eigen_la / linear_algebra(r)) : "") << "</td>";
+    o << "</tr>\n";
   }
-  o << "</table><p>model includes cv; the runs ran one after another on a shared machine, so "
-       "compare stages that do not depend on the backend (cv, collect, evaluate) to see how much "
-       "the load moved; planning = weights (building the pseudo-MDP, where the CME "
-       "solves its kernel system for every support state and action) + solve (policy "
-       "iteration). Exact backends (eigen, lapack, schur) solve the same system; cholmod "
-       "(tapered kernel) and incomplete_cholesky (low rank) are approximations, so their returns "
-       "may differ beyond seed noise.</p>\n";
+  o << "</table><p>model includes cv; planning = weights (building the pseudo-MDP, where a "
+       "kernel model solves its system for every support state and action) + solve (policy "
+       "iteration). The runs ran one after another on a shared machine: compare stages that do "
+       "not depend on the model (collect, evaluate) to see how much the load moved.";
+  if (by_backend)
+    o << " The runs differ by backend alone. Exact backends (eigen, lapack, schur) solve the "
+         "same system; cholmod (tapered kernel) and incomplete_cholesky (low rank) are "
+         "approximations, so their returns may differ beyond seed noise.";
+  o << "</p>\n";
   return o.str();
 }
 
