@@ -237,7 +237,7 @@ bool WriteRunTable(const nlohmann::json& exp, const std::string& experiment_dir,
       samples = t.Number("samples", last);
     }
     auto pair = [&](const char* a, const char* b) {
-      return Fixed(Mean(v[a])) + " / " + Fixed(Mean(v[b]));
+      return Significant(Mean(v[a])) + " / " + Significant(Mean(v[b]));
     };
     const double mean = Mean(v["return"]);
     const bool met = mean >= line;
