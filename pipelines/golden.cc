@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -14,6 +15,7 @@
 #include "pipelines/run_loop.h"
 #include "pipelines/run_output.h"
 #include "reports/csv_table.h"
+#include "reports/statistics.h"
 #include "version.h"
 
 // OpenBLAS's own queries; weak, so a build against another BLAS links and records "none".
@@ -36,8 +38,8 @@ bool LoadGoldenSpec(const std::string& dir, GoldenSpec* spec, std::string* error
       *error = file.string() + ": seeds must be >= 2 (the band needs a spread)";
       return false;
     }
-    spec->checkpoints = root["checkpoints"].as<std::vector<int>>();
-    spec->band_width = root["band_width"].as<double>();
+    spec->band_statistics = root["band_statistics"].as<std::vector<std::string>>();
+    spec->band_alpha = root["band_alpha"].as<double>();
     for (const auto& base : root["bases"])
       for (const auto& algorithm : root["algorithms"]) {
         GoldenGroup group;
@@ -57,17 +59,16 @@ bool LoadGoldenSpec(const std::string& dir, GoldenSpec* spec, std::string* error
         }
         spec->groups.push_back(std::move(group));
       }
-    for (int c : spec->checkpoints)
-      if (c < 1 || c > root["iterations"].as<int>()) {
-        *error = file.string() + ": checkpoint " + std::to_string(c) + " is not an iteration";
-        return false;
-      }
+    if (!(spec->band_alpha > 0.0 && spec->band_alpha < 1.0)) {
+      *error = file.string() + ": band_alpha must be in (0, 1)";
+      return false;
+    }
   } catch (const YAML::Exception& e) {
     *error = file.string() + ": " + e.what();
     return false;
   }
-  if (spec->groups.empty() || spec->checkpoints.empty()) {
-    *error = file.string() + ": no runs or no checkpoints";
+  if (spec->groups.empty() || spec->band_statistics.empty()) {
+    *error = file.string() + ": no runs or no band statistics";
     return false;
   }
   return true;
@@ -142,27 +143,33 @@ bool RunGroup(const GoldenGroup& group, std::string* csv, std::string* error) {
   return true;
 }
 
-struct Checkpoint {
-  int iteration = 0;
+// Per seed the mean of one column over the run's iterations; then their mean and sd over seeds.
+struct SeedMean {
   double mean = 0.0, sd = 0.0;
   int seeds = 0;
+  // The two-sided 1 − α interval's half-width for the difference of two such means.
+  double HalfWidth(double alpha) const {
+    if (seeds < 2) return 1e-9;
+    const double t = StudentTQuantile(1.0 - alpha / 2.0, seeds - 1.0);
+    return std::max(t * std::sqrt(2.0) * sd / std::sqrt(static_cast<double>(seeds)), 1e-9);
+  }
 };
 
-std::vector<Checkpoint> SeedMeans(const CsvTable& t, const std::vector<int>& checkpoints) {
-  std::vector<Checkpoint> out;
-  for (int c : checkpoints) {
-    std::vector<double> x;
-    for (int r = 0; r < t.rows(); ++r)
-      if (static_cast<int>(t.Number("iteration", r)) == c) x.push_back(t.Number("return", r));
-    Checkpoint p;
-    p.iteration = c;
-    p.seeds = static_cast<int>(x.size());
-    for (double v : x) p.mean += v / x.size();
-    for (double v : x) p.sd += (v - p.mean) * (v - p.mean) / std::max<double>(x.size() - 1, 1);
-    p.sd = std::sqrt(p.sd);
-    out.push_back(p);
+SeedMean SeedMeanOf(const CsvTable& t, const std::string& column) {
+  std::map<std::string, std::pair<double, int>> per_seed;  // seed → (sum, rows)
+  for (int r = 0; r < t.rows(); ++r) {
+    auto& [sum, rows] = per_seed[t.Text("seed", r)];
+    sum += t.Number(column, r);
+    ++rows;
   }
-  return out;
+  std::vector<double> x;
+  for (const auto& [seed, sr] : per_seed) x.push_back(sr.first / sr.second);
+  SeedMean m;
+  m.seeds = static_cast<int>(x.size());
+  for (double v : x) m.mean += v / x.size();
+  for (double v : x) m.sd += (v - m.mean) * (v - m.mean) / std::max<double>(x.size() - 1, 1);
+  m.sd = std::sqrt(m.sd);
+  return m;
 }
 
 std::string Num(double x, int digits = 4) {
@@ -207,24 +214,9 @@ bool WriteGoldenGroup(const std::string& dir, const GoldenSpec& spec, const Gold
                       std::string* error) {
   std::string csv;
   if (!RunGroup(group, &csv, error)) return false;
-  CsvTable table;
-  if (!CsvTable::Parse(csv, group.name, &table, error)) return false;
-  nlohmann::ordered_json band;
-  band["statistic"] = "mean over seeds of the return at each checkpoint iteration";
-  band["band"] = "golden mean ± band_width · sd / √seeds (sd over seeds, n − 1)";
-  band["band_width"] = spec.band_width;
-  band["checkpoints"] = nlohmann::json::array();
-  for (const auto& p : SeedMeans(table, spec.checkpoints)) {
-    const double half = spec.band_width * p.sd / std::sqrt(static_cast<double>(p.seeds));
-    band["checkpoints"].push_back({{"iteration", p.iteration}, {"seeds", p.seeds},
-                                   {"mean", p.mean}, {"sd", p.sd}, {"half_width", half},
-                                   {"lower", p.mean - half}, {"upper", p.mean + half}});
-  }
   nlohmann::ordered_json machine = NumericsFingerprint();
   machine["note"] = "made by `make golden`; the bit-exact layer compares where all but cpu agree";
   return WriteFileAtomically(GroupFile(dir, group.name, ".csv").string(), csv, error) &&
-         WriteFileAtomically(GroupFile(dir, group.name, ".band.json").string(),
-                             band.dump(2) + "\n", error) &&
          WriteFileAtomically((fs::path(dir) / "machine.json").string(), machine.dump(2) + "\n",
                              error);
 }
@@ -233,16 +225,14 @@ GoldenCheck CheckGoldenGroup(const std::string& dir, const GoldenSpec& spec,
                              const GoldenGroup& group) {
   GoldenCheck check;
   std::string error, csv;
-  nlohmann::json machine, band;
+  nlohmann::json machine;
   CsvTable golden, now;
   const std::string golden_text = ReadFileText(GroupFile(dir, group.name, ".csv").string());
   try {
-    std::ifstream m(fs::path(dir) / "machine.json"), b(GroupFile(dir, group.name, ".band.json"));
+    std::ifstream m(fs::path(dir) / "machine.json");
     machine = nlohmann::json::parse(m);
-    band = nlohmann::json::parse(b);
   } catch (const std::exception& e) {
-    check.report = group.name + ": unreadable machine.json or " + group.name +
-                   ".band.json (make golden): " + e.what();
+    check.report = group.name + ": unreadable machine.json (make golden): " + e.what();
     return check;
   }
   if (!CsvTable::Parse(golden_text, group.name + ".csv", &golden, &error) ||
@@ -265,23 +255,20 @@ GoldenCheck CheckGoldenGroup(const std::string& dir, const GoldenSpec& spec,
     report << group.name << ": bit-exact: not compared (" << mismatch << ")\n";
   }
   check.band_ok = true;
-  const auto means = SeedMeans(now, spec.checkpoints);
-  for (const auto& p : means) {
-    const nlohmann::json* rec = nullptr;
-    for (const auto& c : band.at("checkpoints"))
-      if (c.at("iteration") == p.iteration) rec = &c;
-    if (!rec) {
+  for (const auto& column : spec.band_statistics) {
+    if (!golden.Has(column) || !now.Has(column)) {
       check.band_ok = false;
-      report << group.name << ": band: iteration " << p.iteration << " not in the goldens\n";
+      report << group.name << ": band: no column " << column << "\n";
       continue;
     }
-    const double lower = rec->at("lower"), upper = rec->at("upper");
-    const bool inside = p.mean >= lower && p.mean <= upper;
+    const SeedMean g = SeedMeanOf(golden, column), n = SeedMeanOf(now, column);
+    const double half = g.HalfWidth(spec.band_alpha);
+    const bool inside = n.seeds == g.seeds && std::abs(n.mean - g.mean) <= half;
     check.band_ok = check.band_ok && inside;
-    report << group.name << ": band: iteration " << p.iteration << " seed-mean return "
-           << Num(p.mean) << (inside ? " inside " : " OUTSIDE ") << "[" << Num(lower) << ", "
-           << Num(upper) << "] (golden " << Num(rec->at("mean").get<double>()) << ", "
-           << p.seeds << " seeds)\n";
+    report << group.name << ": band: " << column << " (seed mean of per-seed means) "
+           << Num(n.mean) << (inside ? " inside " : " OUTSIDE ") << "[" << Num(g.mean - half)
+           << ", " << Num(g.mean + half) << "] (golden " << Num(g.mean) << ", sd " << Num(g.sd)
+           << ", " << g.seeds << " seeds)\n";
   }
   check.report = report.str();
   return check;

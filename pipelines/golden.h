@@ -1,8 +1,8 @@
 #pragma once
 // The regression on reported returns, in two layers that hold wherever `make test` runs.
 // data/reference/golden/runs.yaml defines groups (MDP × algorithm), each run for seeds 1..N;
-// beside it, per group, <group>.csv (the seeds' results.csv rows as made) and <group>.band.json
-// (the band of its seed-mean returns), and machine.json (what the bits depend on).
+// beside it, per group, <group>.csv (the seeds' results.csv rows as made) and machine.json
+// (what the bits depend on).
 //
 // Layer 1, bit-exact. A run is a pure function of its config and seed, and its bits depend on
 // the build and the numerical libraries only, not on the CPU, once (a) the code is compiled for
@@ -14,10 +14,16 @@
 // libraries differ from machine.json (another compiler, glibc, OpenBLAS, Eigen, -march), bits
 // would move for reasons other than the code: that layer then says why it did not compare.
 //
-// Layer 2, the band, always compared. At each checkpoint iteration the mean over the N seeds of
-// the return must lie within band_width standard errors (sd over seeds / √N, recorded when the
-// goldens were made) of the golden mean. It sees changes that move returns by more than the
-// band (a lost contraction, a myopic planner), not rounding-sized ones.
+// Layer 2, the band, always compared. Per seed, each band statistic is averaged over the run's
+// iterations: the return, the contracted weights' median mass Σα (the pseudo-MDP's effective
+// discount) and the planner's sweeps (its effective horizon). The seed mean of each must lie
+// within the band around the golden's seed mean, both computed from the CSV rows: half-width
+// t_{1−α/2, N−1} · √2 · sd/√N (sd over the golden's N seeds with N − 1), the two-sided 1 − α
+// interval of the difference of two independent N-seed means, with α = 1e-4 per statistic, at
+// least 1e-9 (KS's mass is exactly 1). Where bits differ each seed's trajectory diverges, yet
+// its seed mean stays a draw of the same statistic, so a sound build fails the band with
+// probability α per statistic. It sees changes that move a statistic by more than the band (a
+// lost contraction, a myopic planner), not rounding-sized ones.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -35,8 +41,8 @@ struct GoldenGroup {
 
 struct GoldenSpec {
   std::vector<GoldenGroup> groups;
-  std::vector<int> checkpoints;  // iterations whose seed-mean return the band holds
-  double band_width = 5.0;       // half-width of the band, in standard errors of the mean
+  std::vector<std::string> band_statistics = {"return", "mass_median", "sweeps"};  // columns
+  double band_alpha = 1e-4;  // a sound build falls outside the band with this probability
 };
 bool LoadGoldenSpec(const std::string& dir, GoldenSpec* spec, std::string* error);
 
@@ -49,7 +55,7 @@ std::string FingerprintMismatch(const nlohmann::json& recorded, const nlohmann::
 // Pins Eigen's cache sizes (its GEMM blocking, hence summation order, follows them).
 void PinEigenCacheSizes();
 
-// Runs every seed of `group` and writes <group>.csv, <group>.band.json and machine.json.
+// Runs every seed of `group` and writes <group>.csv and machine.json.
 bool WriteGoldenGroup(const std::string& dir, const GoldenSpec& spec, const GoldenGroup& group,
                       std::string* error);
 

@@ -206,7 +206,7 @@ int Golden(const std::string& dir, const std::string& only, bool write) {
   for (const auto& group : spec.groups) {
     if (write) {
       if (!WriteGoldenGroup(dir, spec, group, &error)) return Fail(error);
-      std::printf("wrote %s/%s.csv and .band.json (%zu seeds)\n", dir.c_str(), group.name.c_str(),
+      std::printf("wrote %s/%s.csv (%zu seeds)\n", dir.c_str(), group.name.c_str(),
                   group.seeds.size());
       continue;
     }
@@ -304,7 +304,7 @@ int main(int argc, char** argv) {
 #endif
   std::string golden_dir = GoldenDir(), golden_only;
   bool golden_write = false;
-  golden->add_option("--dir", golden_dir, "goldens (runs.yaml, <group>.csv, <group>.band.json)")
+  golden->add_option("--dir", golden_dir, "goldens (runs.yaml, <group>.csv, machine.json)")
       ->capture_default_str();
   golden->add_option("--only", golden_only, "one group, e.g. mountain_car_ks");
   golden->add_flag("--write", golden_write, "regenerate the goldens instead (make golden)");

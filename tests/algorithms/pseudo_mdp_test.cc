@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "algorithms/kernel_smoothing.h"
 #include "data/mdps/cart_pole.h"
 #include "data/rollout.h"
@@ -28,17 +30,34 @@ class PseudoMdpTest : public ::testing::Test {
   std::unique_ptr<KernelSmoothingModel> model_;
 };
 
-TEST_F(PseudoMdpTest, IsBuiltFromTheModelsWeightsAndTheKnownReward) {
+// Row j of P_a is α(s'ⱼ, a), recomputed here by the Nadaraya–Watson formula in a plain loop
+// (eq. 2.59: exp(−‖M^½((s'ⱼ, a) − (sᵢ, aᵢ))‖²/2σ²), normalised), not through the model's
+// Weights; the reward is r(s'ⱼ, a). KS drops kernel values below 1e-16 of a row's largest, so
+// entries agree to 1e-14.
+TEST_F(PseudoMdpTest, IsBuiltFromKernelSmoothingWeightsAndTheKnownReward) {
   const FiniteMdp p = BuildPseudoMdp(mdp_, *model_, 0.99);
   ASSERT_EQ(p.num_states(), data_.size());
   ASSERT_EQ(p.num_actions(), 3);
   std::string error;
   EXPECT_TRUE(p.IsValid(&error)) << error;
+  const Eigen::Vector3d m(1, 0.25, 1e-4);
+  const double sigma = 0.3;
+  const int n = data_.size();
   for (int a = 0; a < 3; ++a) {
-    const WeightMatrix w = model_->Weights(model_->Support(), a);
-    EXPECT_TRUE(p.transitions[a].sparse().isApprox(w.sparse(), 0.0));
-    for (int j = 0; j < data_.size(); ++j)
+    const WeightMatrix& t = p.transitions[a];
+    const Eigen::MatrixXd P = t.is_sparse() ? Eigen::MatrixXd(t.sparse()) : Eigen::MatrixXd(t.dense());
+    for (int j = 0; j < n; ++j) {
+      Eigen::VectorXd w(n);
+      for (int i = 0; i < n; ++i) {
+        const Eigen::Vector3d d(data_.next_state(j)[0] - data_.state(i)[0],
+                                data_.next_state(j)[1] - data_.state(i)[1],
+                                mdp_.ActionValue(a)[0] - mdp_.ActionValue(data_.actions()[i])[0]);
+        w[i] = std::exp(-d.dot(m.cwiseProduct(d)) / (2 * sigma * sigma));
+      }
+      w /= w.sum();
+      EXPECT_LT((P.row(j).transpose() - w).cwiseAbs().maxCoeff(), 1e-14) << "a " << a << " j " << j;
       EXPECT_EQ(p.rewards(j, a), mdp_.Reward(data_.next_state(j), a));
+    }
   }
 }
 

@@ -70,6 +70,32 @@ TEST(GramMatrixFloat, WithinItsBound) {
   std::printf("float Gram: max |ΔG| = %.3g\n", worst);
 }
 
+// Wendland's ψ_{dim,1}, W(r) = (1 − r)₊^(ℓ+1) ((ℓ+1) r + 1), ℓ = ⌊dim/2⌋ + 2, at values worked
+// by hand: dim 3 (ℓ = 3): (1 − r)⁴(4r + 1); dim 1 (ℓ = 2): (1 − r)³(3r + 1).
+TEST(WendlandTaper, ClosedFormValues) {
+  EXPECT_DOUBLE_EQ(WendlandTaper(0.0, 3), 1.0);
+  EXPECT_DOUBLE_EQ(WendlandTaper(0.25, 3), 0.6328125);  // 0.75⁴ · 2
+  EXPECT_DOUBLE_EQ(WendlandTaper(0.5, 3), 0.1875);      // 0.5⁴ · 3
+  EXPECT_DOUBLE_EQ(WendlandTaper(0.5, 2), 0.1875);      // ℓ = 3 as for dim 3
+  EXPECT_DOUBLE_EQ(WendlandTaper(0.5, 1), 0.3125);      // 0.5³ · 2.5
+  EXPECT_DOUBLE_EQ(WendlandTaper(1.0, 3), 0.0);
+  EXPECT_DOUBLE_EQ(WendlandTaper(1.7, 3), 0.0);
+}
+
+// One tapered entry by hand: x = (0, 0, 0), y = (0.3, 0.4, 0) with M = I, σ = 0.5, radius 2:
+// d = 0.5, k = e^(−0.25/0.5) = e^(−0.5), r = d / (2 · 0.5) = 0.5, W = 0.1875.
+TEST(TaperedGram, OneEntryByHand) {
+  const GaussianKernel k{Eigen::Vector3d(1, 1, 1), 0.5};
+  RowMatrix X(1, 3), Y(2, 3);
+  X << 0, 0, 0;
+  Y << 0.3, 0.4, 0, 1.2, 0, 0;  // the second at d = 1.2 > R = 1: outside the support
+  const double expected = std::exp(-0.5) * 0.1875;
+  const SparseColMatrix t = TaperedGram(k, 2.0, X, Y, false);
+  EXPECT_NEAR(t.coeff(0, 0), expected, 1e-15);
+  EXPECT_EQ(t.coeff(0, 1), 0.0);
+  EXPECT_NEAR(TaperedGramDense(k, 2.0, X, Y)(0, 0), expected, 1e-15);
+}
+
 TEST(TaperedGram, SparseEqualsDenseAndIsPositiveDefinite) {
   const GaussianKernel k{Eigen::Vector3d(1, 1, 1), 0.3};
   const RowMatrix X = RandomPoints(250, 3, 1.5, 4);

@@ -38,8 +38,17 @@ TEST_P(LeastSquaresTest, MatchesAStackedQrSolve) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllBackends, LeastSquaresTest,
-                         ::testing::Values(LeastSquaresType::kEigen, LeastSquaresType::kCeres),
+// Every backend compiled in (ceres only with -DWITH_CERES=ON): none fails for being absent.
+std::vector<LeastSquaresType> CompiledIn() {
+  std::vector<LeastSquaresType> out;
+  for (const auto& name : LeastSquaresNames()) {
+    LeastSquaresType t;
+    if (FromString(name, &t)) out.push_back(t);
+  }
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllBackends, LeastSquaresTest, ::testing::ValuesIn(CompiledIn()),
                          [](const auto& info) { return ToString(info.param); });
 
 }  // namespace

@@ -61,15 +61,37 @@ TEST(Rollout, TransitionsChainAndCarryTheReward) {
     EXPECT_EQ(data.rewards()[i], mdp.Reward(data.state(i), data.actions()[i]));
 }
 
-TEST(EvaluatePolicy, MeanAndSpreadOverEpisodes) {
-  MountainCarOptions o;
-  o.noise = false;
-  MountainCar mdp(o);
-  Rng rng(3);
-  const auto e = EvaluatePolicy(mdp, ConstantPolicy(1), 5, 30, 0.9, rng);
-  const double single = Rollout(mdp, ConstantPolicy(1), 0.0, 30, 0.9, rng, nullptr).discounted_return;
-  EXPECT_DOUBLE_EQ(e.mean_return, single);  // deterministic: every episode is the same
-  EXPECT_NEAR(e.std_return, 0.0, 1e-12);
+// Noisy cart-pole under a policy whose reward depends on the trajectory: every episode differs.
+// The reference recomputes each episode's return by hand, Σ γᵗ r(sₜ, aₜ) over the recorded
+// transitions of the same draws (same seed), then the mean and the sample standard deviation
+// (n − 1) of those returns.
+TEST(EvaluatePolicy, MeanAndSpreadOverEpisodesByHand) {
+  CartPole mdp{CartPoleOptions{}};
+  const ConstantPolicy push(2);  // +50 N: swings the pole, so the reward varies along the way
+  const int episodes = 7, horizon = 30;
+  const double gamma = 0.9;
+  Rng rng(3), same(3);
+  const auto e = EvaluatePolicy(mdp, push, episodes, horizon, gamma, rng);
+  Dataset data(2);
+  RolloutEpisodes(mdp, push, std::vector<double>(episodes, 0.0), horizon, gamma, same, &data);
+  ASSERT_EQ(data.size(), episodes * horizon);
+  std::vector<double> returns;
+  for (int ep = 0; ep < episodes; ++ep) {
+    double g = 0.0, discount = 1.0;
+    for (int t = 0; t < horizon; ++t, discount *= gamma) {
+      const int i = ep * horizon + t;
+      g += discount * mdp.Reward(data.state(i), data.actions()[i]);
+    }
+    returns.push_back(g);
+  }
+  double mean = 0.0, ss = 0.0;
+  for (double g : returns) mean += g / episodes;
+  for (double g : returns) ss += (g - mean) * (g - mean);
+  const double sd = std::sqrt(ss / (episodes - 1));
+  EXPECT_GT(mean, 0.5);  // not a zero-reward trajectory
+  EXPECT_GT(sd, 1e-3);   // the episodes differ
+  EXPECT_NEAR(e.mean_return, mean, 1e-12);
+  EXPECT_NEAR(e.std_return, sd, 1e-12);
 }
 
 TEST(RewardGreedyPolicy, PicksTheFirstBestAction) {

@@ -47,7 +47,7 @@ TEST_P(GoldenRegression, ReturnsEqualTheGoldens) {
   const Outcome o = Golden(GetParam());
   std::cout << o.log;
   EXPECT_EQ(o.code, 0) << o.log;
-  EXPECT_NE(o.log.find(": band: iteration"), std::string::npos) << o.log;
+  EXPECT_NE(o.log.find(": band: return"), std::string::npos) << o.log;
   EXPECT_EQ(o.log.find("OUTSIDE"), std::string::npos) << o.log;
   EXPECT_EQ(o.log.find("DIFFERENT"), std::string::npos) << o.log;
 }

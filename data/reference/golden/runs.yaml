@@ -1,7 +1,6 @@
 # The CI regression on reported returns (tests/pipelines/golden_regression_test.cc, layers in
 # pipelines/golden.h): groups MDP × algorithm, each run for seeds 1..N, whose results.csv rows
-# are kept in <group>.csv beside this file and the band of their seed-mean returns in
-# <group>.band.json. `make golden` regenerates them; see the README ("The regression on
+# are kept in <group>.csv beside this file; the band is computed from them. `make golden` regenerates them; see the README ("The regression on
 # returns"). Settings are fig3_1's and fig3_2's, shortened to 8 iterations (1600 samples) and 10
 # evaluation episodes so a group of 8 seeds takes about a minute on one core.
 bases:
@@ -18,5 +17,8 @@ bases:
 iterations: 8
 algorithms: [ks, cme_schur_l1proj]
 seeds: 8                # each group runs seeds 1..8
-checkpoints: [4, 8]     # iterations (800 and 1600 samples) whose seed-mean return the band holds
-band_width: 5           # the band's half-width in standard errors of that mean
+# The band (pipelines/golden.h): per seed the mean over iterations of each column, then the seed
+# mean within t_{1-α/2,7} · √2 · sd/√8 of the golden's: return, the contracted weights' median
+# mass (the effective discount) and the planner's sweeps (its effective horizon).
+band_statistics: [return, mass_median, sweeps]
+band_alpha: 1.0e-4
