@@ -89,7 +89,7 @@ add_library(data ${DATA_SOURCES})
 target_link_libraries(data PUBLIC backends)
 
 # --- algorithms: transition models and planners ----------------------------------------------
-file(GLOB ALGORITHM_SOURCES CONFIGURE_DEPENDS algorithms/*.cc)
+file(GLOB_RECURSE ALGORITHM_SOURCES CONFIGURE_DEPENDS algorithms/*.cc)
 add_library(algorithms ${ALGORITHM_SOURCES})
 target_link_libraries(algorithms PUBLIC data)
 

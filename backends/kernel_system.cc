@@ -68,20 +68,24 @@ bool KernelSystemOptions::IsValid(std::string* error) const {
   return true;
 }
 
-bool ReadKernelSystemOptions(const Params& p, KernelSystemOptions* o, std::string* error) {
-  struct Key {
-    const char* name;
-    KernelSystemType owner;
-  };
-  for (const Key& k : {Key{"taper_radius", KernelSystemType::kCholmod},
-                       Key{"rank_cap", KernelSystemType::kIncompleteCholesky},
-                       Key{"tolerance", KernelSystemType::kIncompleteCholesky}}) {
-    if (p.Has(k.name) && o->type != k.owner) {
-      *error = std::string("backend option ") + k.name + " applies to backend " +
-               ToString(k.owner) + ", not " + ToString(o->type);
-      return false;
-    }
+ParamSpecs KernelSystemParamSpecs(KernelSystemType type) {
+  const KernelSystemOptions d;
+  switch (type) {
+    case KernelSystemType::kCholmod:
+      return {{"taper_radius", ParamKind::kNumber, {d.taper_radius}, 0, true, kNoBound,
+               "Wendland taper's support radius in units of σ_SA (larger: nearer the Gaussian, "
+               "denser factor)"}};
+    case KernelSystemType::kIncompleteCholesky:
+      return {{"rank_cap", ParamKind::kInteger, {double(d.rank_cap)}, 1, false, kNoBound,
+               "pivots at most (the rank of the approximation)"},
+              {"tolerance", ParamKind::kNumber, {d.tolerance}, 0, false, 1,
+               "stop when the largest residual diagonal is <= tolerance * max diag K"}};
+    default:
+      return {};
   }
+}
+
+bool ReadKernelSystemOptions(const Params& p, KernelSystemOptions* o, std::string* error) {
   return p.Get("taper_radius", &o->taper_radius, error) &&
          p.Get("rank_cap", &o->rank_cap, error) && p.Get("tolerance", &o->tolerance, error) &&
          o->IsValid(error);

@@ -29,7 +29,7 @@
 #include <vector>
 
 #include "backends/kernel.h"
-#include "backends/params.h"
+#include "backends/param_spec.h"
 
 namespace cmerl {
 
@@ -98,6 +98,8 @@ inline std::unique_ptr<KernelSystem> CreateKernelSystem(KernelSystemType type) {
 
 // Backend options from config parameters (keys taper_radius, rank_cap, tolerance), each only for
 // the backend it applies to: a key for another backend or an out-of-range value is one-line error.
+// The backend: section's options of each kernel system (none for eigen, lapack, schur).
+ParamSpecs KernelSystemParamSpecs(KernelSystemType type);
 bool ReadKernelSystemOptions(const Params& params, KernelSystemOptions* options,
                              std::string* error);
 

@@ -6,7 +6,7 @@
 
 #include <Eigen/Dense>
 
-#include "algorithms/finite_mdp.h"
+#include "algorithms/planning/finite_mdp.h"
 #include "backends/kernel.h"
 #include "backends/kernel_system.h"
 #include "backends/l1_projection.h"

@@ -162,6 +162,111 @@ bool CheckKeys(const YAML::Node& node, const std::string& where,
   return true;
 }
 
+// Top level: the run's identity, seed and length.
+bool ParseTopLevel(const YAML::Node& root, RunConfig* c, std::string* error) {
+  if (!CheckKeys(root, "",
+                 {"experiment", "algorithm", "seed", "iterations", "mdp", "kernel", "model", "loop",
+                  "planner", "backend", "data", "label"},
+                 error))
+    return false;
+  if (root["experiment"]) c->experiment = root["experiment"].as<std::string>();
+  if (!RequireString(root, "algorithm", &c->algorithm, error)) return false;
+  Params top;
+  YAML::Node scalars(YAML::NodeType::Map);
+  for (const char* k : {"seed", "iterations"})
+    if (root[k]) scalars[k] = root[k];
+  if (!YamlToParams(scalars, "config", &top, error)) return false;
+  double seed = 1.0;
+  if (!top.Get("seed", &seed, error) || !top.Get("iterations", &c->loop.iterations, error))
+    return false;
+  if (seed < 0 || seed != std::floor(seed)) {
+    *error = "seed must be a non-negative integer";
+    return false;
+  }
+  c->seed = static_cast<std::uint64_t>(seed);
+  return true;
+}
+
+// mdp: {name, noise, the MDP's own parameters}.
+bool ParseMdpSection(const YAML::Node& root, RunConfig* c, std::string* error) {
+  const YAML::Node mdp = root["mdp"];
+  if (!mdp.IsDefined() || !mdp.IsMap()) {
+    *error = "missing key 'mdp' (a map with at least 'name')";
+    return false;
+  }
+  if (!RequireString(mdp, "name", &c->mdp, error)) {
+    *error = "missing key 'mdp.name'";
+    return false;
+  }
+  Params mdp_params;
+  YAML::Node rest = YAML::Clone(mdp);
+  rest.remove("name");
+  if (!YamlToParams(rest, "mdp", &mdp_params, error)) return false;
+  if (mdp_params.Has("noise") && !mdp_params.Get("noise", &c->noise, error)) return false;
+  for (const auto& [k, v] : mdp_params.values())  // the MDP's own, without the noise switch
+    if (k != "noise") c->mdp_params.Set(k, v);
+  return true;
+}
+
+// kernel:, model:, backend: and data:, each kept apart (the learner checks each against its
+// own declaration).
+bool ParseLearnerSections(const YAML::Node& root, RunConfig* c, std::string* error) {
+  if (!YamlToParams(root["kernel"], "kernel", &c->kernel_params, error) ||
+      !YamlToParams(root["model"], "model", &c->model_params, error))
+    return false;
+  // `backend: NAME` or `backend: {name: NAME, option: value...}`.
+  if (root["backend"] && root["backend"].IsMap()) {
+    if (!RequireString(root["backend"], "name", &c->backend, error)) {
+      *error = "missing key 'backend.name'";
+      return false;
+    }
+    YAML::Node options = YAML::Clone(root["backend"]);
+    options.remove("name");
+    if (!YamlToParams(options, "backend", &c->backend_params, error)) return false;
+  } else if (root["backend"]) {
+    c->backend = root["backend"].as<std::string>();
+  }
+  if (!CheckKeys(root["data"], "data", {"initial"}, error)) return false;
+  if (root["data"] && root["data"]["initial"])
+    c->initial_data = root["data"]["initial"].as<std::string>();
+  return true;
+}
+
+bool ParseLoopSection(const YAML::Node& root, RunConfig* c, std::string* error) {
+  if (!CheckKeys(root["loop"], "loop", {"horizon", "gamma", "epsilon", "eval_episodes"}, error))
+    return false;
+  Params loop;
+  return YamlToParams(root["loop"], "loop", &loop, error) &&
+         loop.Get("horizon", &c->loop.horizon, error) &&
+         loop.Get("gamma", &c->loop.gamma, error) &&
+         loop.Get("epsilon", &c->loop.epsilon, error) &&
+         loop.Get("eval_episodes", &c->loop.eval_episodes, error) && c->loop.IsValid(error);
+}
+
+bool ParsePlannerSection(const YAML::Node& root, RunConfig* c, std::string* error) {
+  const YAML::Node planner = root["planner"];
+  if (!CheckKeys(planner, "planner",
+                 {"evaluation", "improvements", "sweeps", "tolerance", "max_sweeps", "warm_start"},
+                 error))
+    return false;
+  if (planner && planner["evaluation"]) {
+    const std::string mode = planner["evaluation"].as<std::string>();
+    if (!FromString(mode, &c->planner.evaluation.mode)) {
+      *error = "planner.evaluation must be sweeps, tolerance, direct or auto, got '" + mode + "'";
+      return false;
+    }
+  }
+  Params plan;
+  YAML::Node rest = planner ? YAML::Clone(planner) : YAML::Node(YAML::NodeType::Map);
+  rest.remove("evaluation");
+  return YamlToParams(rest, "planner", &plan, error) &&
+         plan.Get("improvements", &c->planner.max_improvements, error) &&
+         plan.Get("sweeps", &c->planner.evaluation.sweeps, error) &&
+         plan.Get("tolerance", &c->planner.evaluation.tolerance, error) &&
+         plan.Get("max_sweeps", &c->planner.evaluation.max_sweeps, error) &&
+         plan.Get("warm_start", &c->planner.warm_start, error) && c->planner.IsValid(error);
+}
+
 }  // namespace
 
 bool ParseRunConfig(const YAML::Node& root, RunConfig* out, std::string* error) {
@@ -170,99 +275,11 @@ bool ParseRunConfig(const YAML::Node& root, RunConfig* out, std::string* error) 
     *error = "config must be a YAML map";
     return false;
   }
-  if (!CheckKeys(root, "",
-                 {"experiment", "algorithm", "seed", "iterations", "mdp", "kernel", "model", "loop",
-                  "planner", "backend", "data", "label"},
-                 error))
-    return false;
   RunConfig c;
-  if (root["experiment"]) c.experiment = root["experiment"].as<std::string>();
-  if (!RequireString(root, "algorithm", &c.algorithm, error)) return false;
-  const YAML::Node mdp = root["mdp"];
-  if (!mdp.IsDefined() || !mdp.IsMap()) {
-    *error = "missing key 'mdp' (a map with at least 'name')";
+  if (!ParseTopLevel(root, &c, error) || !ParseMdpSection(root, &c, error) ||
+      !ParseLearnerSections(root, &c, error) || !ParseLoopSection(root, &c, error) ||
+      !ParsePlannerSection(root, &c, error))
     return false;
-  }
-  if (!RequireString(mdp, "name", &c.mdp, error)) {
-    *error = "missing key 'mdp.name'";
-    return false;
-  }
-  // Scalars of the top level and the loop.
-  Params top;
-  YAML::Node scalars(YAML::NodeType::Map);
-  for (const char* k : {"seed", "iterations"})
-    if (root[k]) scalars[k] = root[k];
-  if (!YamlToParams(scalars, "config", &top, error)) return false;
-  double seed = 1.0;
-  if (!top.Get("seed", &seed, error) || !top.Get("iterations", &c.loop.iterations, error))
-    return false;
-  if (seed < 0 || seed != std::floor(seed)) {
-    *error = "seed must be a non-negative integer";
-    return false;
-  }
-  c.seed = static_cast<std::uint64_t>(seed);
-
-  Params mdp_params;
-  YAML::Node mdp_rest = YAML::Clone(mdp);
-  mdp_rest.remove("name");
-  if (!YamlToParams(mdp_rest, "mdp", &mdp_params, error)) return false;
-  if (mdp_params.Has("noise") && !mdp_params.Get("noise", &c.noise, error)) return false;
-  Params clean;  // the MDP's own parameters, without the noise switch
-  for (const auto& [k, v] : mdp_params.values())
-    if (k != "noise") clean.Set(k, v);
-  c.mdp_params = clean;
-
-  if (!YamlToParams(root["kernel"], "kernel", &c.model_params, error) ||
-      !YamlToParams(root["model"], "model", &c.model_params, error))
-    return false;
-
-  if (!CheckKeys(root["loop"], "loop", {"horizon", "gamma", "epsilon", "eval_episodes"}, error))
-    return false;
-  Params loop;
-  if (!YamlToParams(root["loop"], "loop", &loop, error) ||
-      !loop.Get("horizon", &c.loop.horizon, error) || !loop.Get("gamma", &c.loop.gamma, error) ||
-      !loop.Get("epsilon", &c.loop.epsilon, error) ||
-      !loop.Get("eval_episodes", &c.loop.eval_episodes, error) || !c.loop.IsValid(error))
-    return false;
-
-  const YAML::Node planner = root["planner"];
-  if (!CheckKeys(planner, "planner",
-                 {"evaluation", "improvements", "sweeps", "tolerance", "max_sweeps", "warm_start"},
-                 error))
-    return false;
-  if (planner && planner["evaluation"]) {
-    const std::string mode = planner["evaluation"].as<std::string>();
-    if (!FromString(mode, &c.planner.evaluation.mode)) {
-      *error = "planner.evaluation must be sweeps, tolerance, direct or auto, got '" + mode + "'";
-      return false;
-    }
-  }
-  Params plan;
-  YAML::Node plan_rest = planner ? YAML::Clone(planner) : YAML::Node(YAML::NodeType::Map);
-  plan_rest.remove("evaluation");
-  if (!YamlToParams(plan_rest, "planner", &plan, error) ||
-      !plan.Get("improvements", &c.planner.max_improvements, error) ||
-      !plan.Get("sweeps", &c.planner.evaluation.sweeps, error) ||
-      !plan.Get("tolerance", &c.planner.evaluation.tolerance, error) ||
-      !plan.Get("max_sweeps", &c.planner.evaluation.max_sweeps, error) ||
-      !plan.Get("warm_start", &c.planner.warm_start, error) || !c.planner.IsValid(error))
-    return false;
-
-  // `backend: NAME` or `backend: {name: NAME, option: value...}`; checked by the model.
-  if (root["backend"] && root["backend"].IsMap()) {
-    if (!RequireString(root["backend"], "name", &c.backend, error)) {
-      *error = "missing key 'backend.name'";
-      return false;
-    }
-    YAML::Node options = YAML::Clone(root["backend"]);
-    options.remove("name");
-    if (!YamlToParams(options, "backend", &c.model_params, error)) return false;
-  } else if (root["backend"]) {
-    c.backend = root["backend"].as<std::string>();
-  }
-  if (!CheckKeys(root["data"], "data", {"initial"}, error)) return false;
-  if (root["data"] && root["data"]["initial"]) c.initial_data = root["data"]["initial"].as<std::string>();
-
   YAML::Emitter emitter;
   emitter << root;
   c.canonical_yaml = std::string(emitter.c_str()) + "\n";

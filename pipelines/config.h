@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "algorithms/finite_mdp.h"
+#include "algorithms/planning/finite_mdp.h"
 #include "backends/params.h"
 
 namespace cmerl {
@@ -42,7 +42,9 @@ struct RunConfig {
   std::string mdp;
   bool noise = true;
   Params mdp_params;
-  Params model_params;  // kernel.* and model.* together
+  Params kernel_params;   // kernel: (each section is checked by its own declaration,
+  Params model_params;    // model:   algorithms/learners/registry.h)
+  Params backend_params;  // backend: {name: …, options}
   LoopOptions loop;
   PolicyIterationOptions planner;
   std::string backend;  // linear-algebra backend by name; empty: the model's default

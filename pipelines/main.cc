@@ -7,8 +7,9 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "algorithms/grid_dp.h"
-#include "algorithms/model_registry.h"
+#include "algorithms/planning/grid_dp.h"
+#include "algorithms/common/kernel_config.h"
+#include "algorithms/learners/registry.h"
 #include "backends/kernel_system.h"
 #include "backends/least_squares.h"
 #include "data/atomic_file.h"
@@ -30,11 +31,19 @@ int Fail(const std::string& message) {
   return 2;
 }
 
-int List(const std::string& what) {
+int List(const std::string& what, bool verbose) {
   std::vector<std::string> names;
   if (what == "mdps") names = MdpNames();
   else if (what == "algorithms") {
-    for (const auto& a : Algorithms()) names.push_back(a.name + "\t" + a.description);
+    for (const auto& a : Algorithms()) {
+      names.push_back(a.name + "\t" + a.description);
+      if (!verbose) continue;
+      names.push_back("  model: (its own section)\n" + DescribeParams(a.model, "    ") +
+                      "  kernel: (shared by the kernel models)\n" +
+                      DescribeParams(KernelParamSpecs(), "    ") + "  backend: " +
+                      (a.backends.empty() ? "none (it solves no linear system)"
+                                          : a.backends + "; cmerl list backends --verbose"));
+    }
   }
   else if (what == "experiments") {
     std::string error;
@@ -47,6 +56,8 @@ int List(const std::string& what) {
       KernelSystemType t;
       FromString(n, &t);
       names.push_back(n + "\tkernel system (cme*)" + (IsExact(t) ? "" : ", approximate"));
+      const std::string options = DescribeParams(KernelSystemParamSpecs(t), "    ");
+      if (verbose) names.push_back(options.empty() ? "    (no options)" : options.substr(0, options.size() - 1));
     }
     for (const auto& n : LeastSquaresNames()) names.push_back(n + "\tleast squares (flam_admm)");
   }
@@ -235,7 +246,10 @@ int main(int argc, char** argv) {
 
   auto* list = app.add_subcommand("list", "list mdps, algorithms, experiments or backends");
   std::string what;
+  bool list_verbose = false;
   list->add_option("what", what, "mdps | algorithms | experiments | backends")->required();
+  list->add_flag("--verbose,-v", list_verbose,
+                 "algorithms and backends: every parameter with its type, default, range and doc");
 
   auto* sim = app.add_subcommand(
       "simulate", "roll out an MDP and print CSV: t, s0.., a, r, s'0.. (a is 0-based)");
@@ -331,7 +345,7 @@ int main(int argc, char** argv) {
       std::printf("cmerl %s\n", CodeVersion().c_str());
       return 0;
     }
-    if (*list) return List(what);
+    if (*list) return List(what, list_verbose);
     if (*sim) return Simulate(mdp_name, steps, seed, noise, policy, sim_sets);
     if (*run) return Run(config_path, sets, out, quiet);
     if (*opt)

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "algorithms/grid_dp.h"
+#include "algorithms/planning/grid_dp.h"
 #include "data/atomic_file.h"
 #include "data/mdps/registry.h"
 #include "pipelines/config.h"
@@ -162,6 +162,150 @@ bool WriteExperimentJson(const Experiment& e, const std::string& profile, const 
 
 }  // namespace
 
+namespace {
+
+// The DAG as it is built: each Add* makes one kind of node and returns its index.
+struct DagBuilder {
+  const ReproduceOptions& options;
+  std::string version;  // the code part of every key
+  fs::path results_root, reports, stamps;
+  ProgressDisplay** progress;  // set once the runs to build are counted
+  std::vector<DagNode> dag;
+
+  int Add(DagNode node) {
+    dag.push_back(std::move(node));
+    return static_cast<int>(dag.size() - 1);
+  }
+
+  // The experiment's grid-DP optimum and its description (experiment.json).
+  int AddOptimum(const Experiment& e) {
+    const fs::path exp_dir = results_root / e.id;
+    DagNode node;
+    node.name = e.id + " optimum";
+    node.key_material = version + "\nprofile " + options.profile + "\n" + e.source;
+    node.stamp = (exp_dir / "experiment.key").string();
+    node.outputs = {(exp_dir / "experiment.json").string()};
+    const std::string profile = options.profile;
+    const Experiment* ep = &e;
+    node.build = [ep, profile, exp_dir](std::string* summary, std::string* err) {
+      return WriteExperimentJson(*ep, profile, exp_dir, summary, err);
+    };
+    return Add(std::move(node));
+  }
+
+  // One (run, seed): results.csv, timings.csv, dataset.csv, manifest.json.
+  bool AddRun(const Experiment& e, const ExperimentRun& run, int seed, int iterations,
+              int* index, std::string* error) {
+    auto config = std::make_shared<RunConfig>();
+    if (!ParseRunConfig(RunConfigNode(e, run, seed, iterations), config.get(), error) ||
+        !ValidateRunConfig(*config, error)) {
+      *error = e.id + "/" + run.name + ": " + *error;
+      return false;
+    }
+    const fs::path dir = results_root / e.id / run.name / ("seed_" + std::to_string(seed));
+    DagNode node;
+    node.name = e.id + " " + run.name + " seed " + std::to_string(seed);
+    node.is_run = true;
+    node.key_material = version + "\nconfig " + config->hash;
+    node.stamp = (dir / "node.key").string();
+    node.outputs = {(dir / "manifest.json").string()};
+    const std::string name = node.name;
+    ProgressDisplay** progress_ptr = progress;
+    node.build = [config, dir, name, progress_ptr](std::string* summary, std::string* err) {
+      const auto on_iteration = [&](const IterationRecord& it) {
+        if (*progress_ptr)
+          (*progress_ptr)->Update(name, "iteration " + std::to_string(it.iteration) + "/" +
+                                            std::to_string(config->loop.iterations) +
+                                            " return " + FormatNumber(it.mean_return));
+      };
+      RunResult result;
+      if (!RunExplorativePseudoPi(*config, on_iteration, &result, err) ||
+          !WriteRunOutputs(dir.string(), *config, result, err))
+        return false;
+      double seconds = 0.0;
+      for (const auto& it : result.iterations) seconds += it.iteration_seconds;
+      const auto& last = result.iterations.back();
+      *summary = "final return " + FormatNumber(last.mean_return) + " at " +
+                 std::to_string(last.samples) + " samples in " + FormatDuration(seconds);
+      return true;
+    };
+    *index = Add(std::move(node));
+    return true;
+  }
+
+  // A run's seeds → its aggregate CSVs.
+  int AddAggregate(const Experiment& e, const ExperimentRun& run, int seeds,
+                   std::vector<int> seed_nodes) {
+    DagNode node;
+    node.name = e.id + " " + run.name + " aggregate";
+    node.key_material = version + "\nseeds " + std::to_string(seeds);
+    node.inputs = std::move(seed_nodes);
+    const std::string csv = AggregatePath(options.reports_dir, e.id, run.name);
+    node.stamp = csv + ".key";
+    node.outputs = {csv, SeedReturnsPath(csv)};
+    const fs::path run_dir = results_root / e.id / run.name;
+    node.build = [run_dir, seeds, csv](std::string*, std::string* err) {
+      return WriteRunAggregate(run_dir.string(), seeds, csv, err);
+    };
+    return Add(std::move(node));
+  }
+
+  // The experiment's figure (or table) from its aggregates.
+  int AddFigure(const Experiment& e, std::vector<int> inputs) {
+    DagNode node;
+    node.name = e.id + " figure";
+    node.key_material = version;
+    node.inputs = std::move(inputs);
+    node.stamp = (stamps / (e.id + ".key")).string();
+    node.outputs = FigureOutputs(options.reports_dir, e.id, e.layout);
+    const fs::path exp_dir = results_root / e.id;
+    const std::string reports_dir = options.reports_dir;
+    node.build = [exp_dir, reports_dir](std::string*, std::string* err) {
+      return WriteFigure(exp_dir.string(), reports_dir, err);
+    };
+    return Add(std::move(node));
+  }
+
+  // Every experiment's runs, aggregates and figure; returns the nodes the index reads.
+  bool AddExperiment(const Experiment& e, std::vector<int>* index_inputs, std::string* error) {
+    if (!e.profiles.count(options.profile)) {
+      *error = e.id + ": no profile '" + options.profile + "'";
+      return false;
+    }
+    std::vector<int> figure_inputs = {AddOptimum(e)};
+    for (const auto& run : e.runs) {
+      const Profile& p = RunProfile(e, run, options.profile);
+      std::vector<int> seed_nodes;
+      for (int seed = 1; seed <= p.seeds; ++seed) {
+        int index;
+        if (!AddRun(e, run, seed, p.iterations, &index, error)) return false;
+        seed_nodes.push_back(index);
+      }
+      figure_inputs.push_back(AddAggregate(e, run, p.seeds, std::move(seed_nodes)));
+      index_inputs->push_back(figure_inputs.back());
+    }
+    index_inputs->push_back(AddFigure(e, std::move(figure_inputs)));
+    return true;
+  }
+
+  void AddIndex(std::vector<int> inputs) {
+    DagNode node;
+    node.name = "report index";
+    node.key_material = version + "\nresults " + results_root.string();
+    node.inputs = std::move(inputs);
+    node.stamp = (stamps / "index.key").string();
+    node.outputs = {(reports / "index.html").string()};
+    const std::string results = results_root.string(), reports_dir = options.reports_dir;
+    node.build = [results, reports_dir](std::string* summary, std::string* err) {
+      *summary = reports_dir + "/index.html";
+      return WriteIndex(results, reports_dir, err);
+    };
+    Add(std::move(node));
+  }
+};
+
+}  // namespace
+
 bool Reproduce(const ReproduceOptions& options, std::string* error) {
   if (options.jobs < 1) {
     *error = "--jobs must be >= 1";
@@ -185,117 +329,23 @@ bool Reproduce(const ReproduceOptions& options, std::string* error) {
     *error = "--reports: " + *error;
     return false;
   }
-  const fs::path root = fs::path(options.results_dir) / options.profile;
-  const fs::path reports(options.reports_dir), stamps = reports / "data";
-  const std::string version = "source " + SourceKey();
-  ProgressDisplay* progress_ptr = nullptr;  // set below, once the runs to build are counted
-
-  // The DAG: per experiment its optimum (experiment.json) and runs, per run an aggregate, per
-  // experiment a figure; one index over all.
-  std::vector<DagNode> dag;
+  ProgressDisplay* progress_ptr = nullptr;
+  DagBuilder builder{options,
+                     "source " + SourceKey(),
+                     fs::path(options.results_dir) / options.profile,
+                     fs::path(options.reports_dir),
+                     fs::path(options.reports_dir) / "data",
+                     &progress_ptr,
+                     {}};
   std::vector<int> index_inputs;
-  auto add = [&](DagNode node) {
-    dag.push_back(std::move(node));
-    return static_cast<int>(dag.size() - 1);
-  };
   for (const auto& e : experiments) {
     if (!options.only.empty() &&
         std::find(options.only.begin(), options.only.end(), e.id) == options.only.end())
       continue;
-    if (!e.profiles.count(options.profile)) {
-      *error = e.id + ": no profile '" + options.profile + "'";
-      return false;
-    }
-    const fs::path exp_dir = root / e.id;
-    const Experiment* ep = &e;
-    DagNode optimum;
-    optimum.name = e.id + " optimum";
-    optimum.key_material = version + "\nprofile " + options.profile + "\n" + e.source;
-    optimum.stamp = (exp_dir / "experiment.key").string();
-    optimum.outputs = {(exp_dir / "experiment.json").string()};
-    const std::string profile = options.profile;
-    optimum.build = [ep, profile, exp_dir](std::string* summary, std::string* err) {
-      return WriteExperimentJson(*ep, profile, exp_dir, summary, err);
-    };
-    const int optimum_node = add(std::move(optimum));
-    std::vector<int> figure_inputs = {optimum_node};
-    for (const auto& run : e.runs) {
-      const Profile& p = RunProfile(e, run, options.profile);
-      std::vector<int> seed_nodes;
-      for (int seed = 1; seed <= p.seeds; ++seed) {
-        auto config = std::make_shared<RunConfig>();
-        if (!ParseRunConfig(RunConfigNode(e, run, seed, p.iterations), config.get(), error) ||
-            !ValidateRunConfig(*config, error)) {
-          *error = e.id + "/" + run.name + ": " + *error;
-          return false;
-        }
-        const fs::path dir = exp_dir / run.name / ("seed_" + std::to_string(seed));
-        DagNode node;
-        node.name = e.id + " " + run.name + " seed " + std::to_string(seed);
-        node.is_run = true;
-        node.key_material = version + "\nconfig " + config->hash;
-        node.stamp = (dir / "node.key").string();
-        node.outputs = {(dir / "manifest.json").string()};
-        const std::string name = node.name;
-        node.build = [config, dir, name, &progress_ptr](std::string* summary, std::string* err) {
-          const auto progress = [&](const IterationRecord& it) {
-            if (progress_ptr)
-              progress_ptr->Update(name, "iteration " + std::to_string(it.iteration) + "/" +
-                                             std::to_string(config->loop.iterations) + " return " +
-                                             FormatNumber(it.mean_return));
-          };
-          RunResult result;
-          if (!RunExplorativePseudoPi(*config, progress, &result, err) ||
-              !WriteRunOutputs(dir.string(), *config, result, err))
-            return false;
-          double seconds = 0.0;
-          for (const auto& it : result.iterations) seconds += it.iteration_seconds;
-          const auto& last = result.iterations.back();
-          *summary = "final return " + FormatNumber(last.mean_return) + " at " +
-                     std::to_string(last.samples) + " samples in " + FormatDuration(seconds);
-          return true;
-        };
-        seed_nodes.push_back(add(std::move(node)));
-      }
-      DagNode aggregate;
-      aggregate.name = e.id + " " + run.name + " aggregate";
-      aggregate.key_material = version + "\nseeds " + std::to_string(p.seeds);
-      aggregate.inputs = seed_nodes;
-      const std::string csv = AggregatePath(options.reports_dir, e.id, run.name);
-      aggregate.stamp = csv + ".key";
-      aggregate.outputs = {csv, SeedReturnsPath(csv)};
-      const fs::path run_dir = exp_dir / run.name;
-      const int seeds = p.seeds;
-      aggregate.build = [run_dir, seeds, csv](std::string*, std::string* err) {
-        return WriteRunAggregate(run_dir.string(), seeds, csv, err);
-      };
-      figure_inputs.push_back(add(std::move(aggregate)));
-      index_inputs.push_back(figure_inputs.back());
-    }
-    DagNode figure;
-    figure.name = e.id + " figure";
-    figure.key_material = version;
-    figure.inputs = figure_inputs;
-    figure.stamp = (stamps / (e.id + ".key")).string();
-    figure.outputs = FigureOutputs(options.reports_dir, e.id, e.layout);
-    const std::string reports_dir = options.reports_dir;
-    figure.build = [exp_dir, reports_dir](std::string*, std::string* err) {
-      return WriteFigure(exp_dir.string(), reports_dir, err);
-    };
-    index_inputs.push_back(add(std::move(figure)));
+    if (!builder.AddExperiment(e, &index_inputs, error)) return false;
   }
-  DagNode index;
-  index.name = "report index";
-  index.key_material = version + "\nresults " + root.string();
-  index.inputs = index_inputs;
-  index.stamp = (stamps / "index.key").string();
-  index.outputs = {(reports / "index.html").string()};
-  const std::string results_root = root.string(), reports_dir = options.reports_dir;
-  index.build = [results_root, reports_dir](std::string* summary, std::string* err) {
-    *summary = reports_dir + "/index.html";
-    return WriteIndex(results_root, reports_dir, err);
-  };
-  add(std::move(index));
+  builder.AddIndex(std::move(index_inputs));
+  std::vector<DagNode>& dag = builder.dag;
 
   // Count what is to run, for the progress line.
   if (!ComputeDagKeys(&dag, error)) return false;

@@ -2,7 +2,6 @@
 
 #include <filesystem>
 
-#include "algorithms/model_registry.h"
 #include "data/mdps/registry.h"
 #include "data/rollout.h"
 #include "backends/stopwatch.h"
@@ -13,15 +12,23 @@ namespace {
 
 struct Parts {
   std::unique_ptr<Mdp> mdp;
-  std::unique_ptr<TransitionModel> model;
+  std::unique_ptr<Learner> learner;
+  EffectiveParameters parameters;
   Dataset initial;
 };
 
 bool Build(const RunConfig& config, Parts* parts, std::string* error) {
   parts->mdp = MakeMdp(config.mdp, config.noise, config.mdp_params, error);
   if (!parts->mdp) return false;
-  parts->model = MakeModel(config.algorithm, *parts->mdp, config.model_params, config.backend, error);
-  if (!parts->model) return false;
+  LearnerSettings settings;
+  settings.kernel = config.kernel_params;
+  settings.model = config.model_params;
+  settings.backend = config.backend;
+  settings.backend_options = config.backend_params;
+  settings.gamma = config.loop.gamma;
+  settings.planner = config.planner;
+  parts->learner = MakeLearner(config.algorithm, *parts->mdp, settings, &parts->parameters, error);
+  if (!parts->learner) return false;
   parts->initial = Dataset(parts->mdp->StateDim());
   if (!config.initial_data.empty()) {
     // A relative path is the repository's (experiments name data/reference/…): from the working
@@ -52,14 +59,17 @@ bool RunExplorativePseudoPi(const RunConfig& config, const ProgressFn& progress,
                             std::string* error) {
   Parts parts;
   if (!Build(config, &parts, error)) return false;
-  const Mdp& mdp = *parts.mdp;
-  TransitionModel& model = *parts.model;
-  const LoopOptions& loop = config.loop;
-  Rng rng(config.seed);
+  result->parameters = parts.parameters;
+  return RunLearnerLoop(*parts.mdp, *parts.learner, config.loop, std::move(parts.initial),
+                        config.seed, progress, result, error);
+}
 
-  Dataset data = std::move(parts.initial);
+bool RunLearnerLoop(const Mdp& mdp, Learner& learner, const LoopOptions& loop, Dataset data,
+                    std::uint64_t seed, const ProgressFn& progress, RunResult* result,
+                    std::string* error) {
+  Rng rng(seed);
   const RewardGreedyPolicy initial_policy(mdp);
-  std::unique_ptr<PseudoMdpGreedyPolicy> policy;  // π_k; null means π₀
+  const Policy* policy = &initial_policy;  // π_k: π₀ until the first update
   result->iterations.clear();
 
   for (int k = 1; k <= loop.iterations; ++k) {
@@ -69,27 +79,16 @@ bool RunExplorativePseudoPi(const RunConfig& config, const ProgressFn& progress,
 
     // Collect: one trajectory from π_k and one from its ε-greedy ν^{π_k} (Alg 8 line 5).
     Stopwatch start;
-    const Policy& current = policy ? static_cast<const Policy&>(*policy) : initial_policy;
-    RolloutEpisodes(mdp, current, {0.0, loop.epsilon}, loop.horizon, loop.gamma, rng, &data);
+    RolloutEpisodes(mdp, *policy, {0.0, loop.epsilon}, loop.horizon, loop.gamma, rng, &data);
     rec.collect_seconds = start.Seconds();
     rec.samples = data.size();
 
-    // Model (line 6).
-    start = Stopwatch();
-    policy.reset();  // it reads the model about to be refitted
-    if (!model.Fit(data, rng, &rec.fit, error)) {
+    // Learn: fit and plan (lines 6–17).
+    if (!learner.Update(data, rng, &rec, error)) {
       *error = "iteration " + std::to_string(k) + ": " + *error;
       return false;
     }
-    rec.model_seconds = start.Seconds();
-    rec.support_size = static_cast<int>(model.Support().rows());
-
-    // Plan (lines 7–17).
-    start = Stopwatch();
-    PlanResult plan = PlanPseudoMdp(mdp, model, loop.gamma, config.planner);
-    rec.planning_seconds = start.Seconds();
-    rec.plan = plan.summary;
-    policy = std::move(plan.policy);
+    policy = &learner.GreedyPolicy();
 
     // Evaluate π_{k+1}.
     start = Stopwatch();
@@ -103,7 +102,7 @@ bool RunExplorativePseudoPi(const RunConfig& config, const ProgressFn& progress,
     if (progress) progress(rec);
   }
   result->data = std::move(data);
-  result->backend = model.Backend();
+  result->backend = learner.Backend();
   return true;
 }
 

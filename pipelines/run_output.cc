@@ -12,6 +12,8 @@
 #include <thread>
 
 #include "data/atomic_file.h"
+#include "reports/number_format.h"
+#include "reports/results_schema.h"
 #include "version.h"
 
 namespace cmerl {
@@ -24,54 +26,70 @@ std::string SourceKey() { return CMERL_SOURCE_KEY; }
 
 namespace {
 
-std::string Format(const char* fmt, double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, x);
-  return buf;
+std::string G(double x) { return Significant(x, 12); }
+std::string Seconds(double x) { return Fixed(x, 6); }
+
+// The columns every row of both files starts with.
+CsvRow KeyColumns(const RunConfig& c, const IterationRecord& it) {
+  CsvRow row;
+  row.Set("experiment", c.experiment).Set("algorithm", c.algorithm).Set("mdp", c.mdp);
+  row.Set("seed", std::to_string(c.seed)).Set("iteration", std::to_string(it.iteration));
+  row.Set("samples", std::to_string(it.samples));
+  return row;
 }
-std::string G(double x) { return Format("%.12g", x); }
 
 }  // namespace
 
 std::string ResultsCsv(const RunConfig& c, const RunResult& r) {
-  std::ostringstream o;
-  o << "experiment,algorithm,mdp,seed,iteration,samples,return,return_std,support_size,"
-       "basis_size,bandwidth,regulariser,cross_validated,cv_loss,fit_iterations,fit_residual,"
-       "improvements,policy_stable,"
-       "sweeps,residual,nonzeros,raw_mass_median,raw_mass_p10,raw_l1_median,raw_l1_p10,"
-       "mass_median,mass_p10,l1_median,l1_p10\n";
+  std::string out = CsvRow::Header(ResultsColumns()) + "\n";
   for (const auto& it : r.iterations) {
-    o << c.experiment << ',' << c.algorithm << ',' << c.mdp << ',' << c.seed << ','
-      << it.iteration << ',' << it.samples << ',' << G(it.mean_return) << ','
-      << G(it.return_std) << ',' << it.support_size << ',' << it.basis_size << ','
-      << G(it.fit.bandwidth) << ',' << G(it.fit.regulariser) << ',' << it.fit.cross_validated
-      << ',' << G(it.fit.cv_loss) << ',' << it.fit.solver_iterations << ','
-      << G(it.fit.solver_residual) << ',' << it.plan.improvements << ',' << it.plan.stable << ','
-      << it.plan.total_sweeps << ',' << G(it.plan.max_residual) << ',' << it.plan.nonzeros << ','
-      << G(it.plan.raw_weights.mass_median) << ',' << G(it.plan.raw_weights.mass_p10) << ','
-      << G(it.plan.raw_weights.l1_median) << ',' << G(it.plan.raw_weights.l1_p10) << ','
-      << G(it.plan.weights.mass_median) << ',' << G(it.plan.weights.mass_p10) << ','
-      << G(it.plan.weights.l1_median) << ',' << G(it.plan.weights.l1_p10) << '\n';
+    CsvRow row = KeyColumns(c, it);
+    const WeightStats& raw = it.plan.raw_weights;
+    const WeightStats& w = it.plan.weights;
+    row.Set("return", G(it.mean_return)).Set("return_std", G(it.return_std));
+    row.Set("support_size", std::to_string(it.support_size));
+    row.Set("basis_size", std::to_string(it.basis_size));
+    row.Set("bandwidth", G(it.fit.bandwidth)).Set("ridge", G(it.fit.ridge));
+    row.Set("cross_validated", std::to_string(it.fit.cross_validated));
+    row.Set("cv_loss", G(it.fit.cv_loss));
+    row.Set("fit_iterations", std::to_string(it.fit.solver_iterations));
+    row.Set("fit_residual", G(it.fit.solver_residual));
+    row.Set("improvements", std::to_string(it.plan.improvements));
+    row.Set("policy_stable", std::to_string(it.plan.stable));
+    row.Set("sweeps", std::to_string(it.plan.total_sweeps));
+    row.Set("residual", G(it.plan.max_residual)).Set("nonzeros", std::to_string(it.plan.nonzeros));
+    row.Set("raw_mass_median", G(raw.mass_median)).Set("raw_mass_p10", G(raw.mass_p10));
+    row.Set("raw_l1_median", G(raw.l1_median)).Set("raw_l1_p10", G(raw.l1_p10));
+    row.Set("mass_median", G(w.mass_median)).Set("mass_p10", G(w.mass_p10));
+    row.Set("l1_median", G(w.l1_median)).Set("l1_p10", G(w.l1_p10));
+    out += row.Join(ResultsColumns()) + "\n";
   }
-  return o.str();
+  return out;
 }
 
 namespace {
 
 std::string TimingsCsv(const RunConfig& c, const RunResult& r) {
-  std::ostringstream o;
-  o << "experiment,algorithm,mdp,seed,iteration,samples,model_seconds,planning_seconds,"
-       "iteration_seconds,collect_seconds,evaluate_seconds,cv_seconds,weights_seconds,"
-       "solve_seconds\n";
-  auto s = [](double x) { return Format("%.6f", x); };
+  std::string out = CsvRow::Header(TimingsColumns()) + "\n";
   for (const auto& it : r.iterations) {
-    o << c.experiment << ',' << c.algorithm << ',' << c.mdp << ',' << c.seed << ','
-      << it.iteration << ',' << it.samples << ',' << s(it.model_seconds) << ','
-      << s(it.planning_seconds) << ',' << s(it.iteration_seconds) << ','
-      << s(it.collect_seconds) << ',' << s(it.evaluate_seconds) << ',' << s(it.fit.cv_seconds)
-      << ',' << s(it.plan.build_seconds) << ',' << s(it.plan.solve_seconds) << '\n';
+    CsvRow row = KeyColumns(c, it);
+    row.Set("model_seconds", Seconds(it.model_seconds));
+    row.Set("planning_seconds", Seconds(it.planning_seconds));
+    row.Set("iteration_seconds", Seconds(it.iteration_seconds));
+    row.Set("collect_seconds", Seconds(it.collect_seconds));
+    row.Set("evaluate_seconds", Seconds(it.evaluate_seconds));
+    row.Set("cv_seconds", Seconds(it.fit.cv_seconds));
+    row.Set("weights_seconds", Seconds(it.plan.build_seconds));
+    row.Set("solve_seconds", Seconds(it.plan.solve_seconds));
+    out += row.Join(TimingsColumns()) + "\n";
   }
-  return o.str();
+  return out;
+}
+
+nlohmann::ordered_json ParamsJson(const Params& p) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& [k, v] : p.values()) j[k] = v.size() == 1 ? nlohmann::ordered_json(v[0]) : nlohmann::ordered_json(v);
+  return j;
 }
 
 std::string Manifest(const RunConfig& c, const RunResult& r) {
@@ -85,6 +103,11 @@ std::string Manifest(const RunConfig& c, const RunResult& r) {
   m["backend"] = r.backend;
   m["config_hash"] = c.hash;
   m["config_yaml"] = c.canonical_yaml;
+  // Every section's parameters as the run used them, declared defaults filled in.
+  m["parameters"] = {{"kernel", ParamsJson(r.parameters.kernel)},
+                     {"model", ParamsJson(r.parameters.model)},
+                     {"backend", {{"name", r.parameters.backend},
+                                  {"options", ParamsJson(r.parameters.backend_options)}}}};
   m["code_version"] = CodeVersion();
   m["source_key"] = SourceKey();
   m["build"] = {{"compiler", __VERSION__},

@@ -12,6 +12,7 @@
 #include "data/atomic_file.h"
 #include "reports/stage_seconds.h"
 #include "reports/csv_table.h"
+#include "reports/number_format.h"
 #include "reports/robust_statistics.h"
 #include "reports/statistics.h"
 
@@ -51,23 +52,8 @@ double Mean(const std::vector<double>& v) {
   return v.empty() ? 0.0 : s / v.size();
 }
 
-std::string Fixed(double x, int digits = 2) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
-  return buf;
-}
 
-std::string Significant(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3g", x);
-  return buf;
-}
 
-std::string G(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", x);
-  return buf;
-}
 
 std::string Html(const std::string& s) {
   std::string out;
@@ -185,14 +171,15 @@ bool WriteRunAggregate(const std::string& run_dir, int seeds, const std::string&
                        std::string* error) {
   std::vector<SeriesPoint> series;
   if (!AggregateRun(run_dir, seeds, &series, error)) return false;
+  const auto g = [](double x) { return Significant(x, 10); };
   std::ostringstream o;
   o << "iteration,samples,seeds,mean,t_lower,t_upper,iqm,iqm_lower,iqm_upper,"
        "iteration_seconds,model_seconds,planning_seconds,cumulative_seconds\n";
   for (const auto& p : series)
-    o << p.iteration << ',' << G(p.samples) << ',' << p.seeds << ',' << G(p.mean) << ','
-      << G(p.lower) << ',' << G(p.upper) << ',' << G(p.iqm) << ',' << G(p.iqm_lower) << ','
-      << G(p.iqm_upper) << ',' << G(p.iteration_seconds) << ',' << G(p.model_seconds) << ','
-      << G(p.planning_seconds) << ',' << G(p.cumulative_seconds) << '\n';
+    o << p.iteration << ',' << g(p.samples) << ',' << p.seeds << ',' << g(p.mean) << ','
+      << g(p.lower) << ',' << g(p.upper) << ',' << g(p.iqm) << ',' << g(p.iqm_lower) << ','
+      << g(p.iqm_upper) << ',' << g(p.iteration_seconds) << ',' << g(p.model_seconds) << ','
+      << g(p.planning_seconds) << ',' << g(p.cumulative_seconds) << '\n';
   std::error_code ec;
   fs::create_directories(fs::path(csv_path).parent_path(), ec);
   return WriteSeedReturns(run_dir, seeds, SeedReturnsPath(csv_path), error) &&
@@ -230,21 +217,21 @@ bool WriteRunTable(const nlohmann::json& exp, const std::string& experiment_dir,
       CsvTable t;
       if (!CsvTable::Read((dir / "results.csv").string(), &t, error)) return false;
       const int last = t.rows() - 1;
-      for (const char* c : {"return", "return_std", "bandwidth", "regulariser", "raw_mass_median",
+      for (const char* c : {"return", "return_std", "bandwidth", "ridge", "raw_mass_median",
                             "raw_mass_p10", "raw_l1_median", "raw_l1_p10", "mass_median",
                             "mass_p10", "l1_median", "l1_p10"})
         v[c].push_back(t.Number(c, last));
       samples = t.Number("samples", last);
     }
     auto pair = [&](const char* a, const char* b) {
-      return Significant(Mean(v[a])) + " / " + Significant(Mean(v[b]));
+      return Significant(Mean(v[a]), 3) + " / " + Significant(Mean(v[b]), 3);
     };
     const double mean = Mean(v["return"]);
     const bool met = mean >= line;
-    const double kappa = Mean(v["regulariser"]);
+    const double kappa = Mean(v["ridge"]);
     o << "<tr><td>" << Html(run.at("label")) << "</td><td>" << seeds.size() << "</td><td>"
       << samples << "</td><td>" << Fixed(Mean(v["bandwidth"]), 3) << "</td><td>"
-      << (kappa > 0 ? Significant(kappa) : std::string("—")) << "</td><td>"
+      << (kappa > 0 ? Significant(kappa, 3) : std::string("—")) << "</td><td>"
       << pair("raw_mass_median", "raw_mass_p10") << "</td><td>"
       << pair("raw_l1_median", "raw_l1_p10") << "</td><td>" << pair("mass_median", "mass_p10")
       << "</td><td>" << pair("l1_median", "l1_p10") << "</td><td>"
@@ -435,6 +422,130 @@ std::vector<double> FinalReturns(const fs::path& run_dir, int seeds) {
 
 }  // namespace
 
+namespace {
+
+// The index's tables and sections, one function each.
+
+std::string ReturnsRow(const std::string& id, const std::string& label, const CsvTable& t, int r,
+                       const std::vector<double>& finals, double line,
+                       const nlohmann::json& exp) {
+  const double mean = t.Number("mean", r);
+  const bool met = mean >= line;
+  const bool interval = static_cast<int>(finals.size()) >= kMinSeedsForInterval;
+  std::ostringstream o;
+  o << "<tr><td>" << id << "</td><td>" << Html(label) << "</td><td>" << t.Text("seeds", r)
+    << "</td><td>" << t.Text("samples", r) << "</td><td>" << MeanAndSpreadText(finals)
+    << "</td><td>"
+    << (interval ? Fixed(t.Number("iqm", r)) + " [" + Fixed(t.Number("iqm_lower", r)) + ", " +
+                       Fixed(t.Number("iqm_upper", r)) + "]"
+                 : std::string("— (fewer than 5 seeds)"))
+    << "</td><td>" << line << "</td><td>"
+    << (exp.contains("optimal_return") ? Fixed(exp["optimal_return"].get<double>())
+                                       : std::string("none (no grid DP)"))
+    << "</td><td class='"
+    << (met ? "met'>met, by " + Fixed(mean - line)
+            : "notmet'>not met, short by " + Fixed(line - mean))
+    << "</td></tr>\n";
+  return o.str();
+}
+
+std::string TimingsRow(const std::string& id, const std::string& label, const CsvTable& t,
+                       int r) {
+  std::ostringstream o;
+  o << "<tr><td>" << id << "</td><td>" << Html(label) << "</td><td>" << t.Text("samples", r)
+    << "</td><td>" << Fixed(t.Number("model_seconds", r)) << "</td><td>"
+    << Fixed(t.Number("planning_seconds", r)) << "</td><td>"
+    << Fixed(t.Number("iteration_seconds", r)) << "</td><td>"
+    << Fixed(t.Number("cumulative_seconds", r), 1) << "</td></tr>\n";
+  return o.str();
+}
+
+bool ManifestRow(const std::string& id, const std::string& label, const fs::path& run_dir,
+                 int seeds, std::string* row, std::string* error) {
+  const auto done = CompletedSeeds(run_dir, seeds);
+  nlohmann::json m;
+  if (!ReadJson(done.front() / "manifest.json", &m, error)) return false;
+  auto field = [&](const nlohmann::json& j, const char* key) {
+    return j.contains(key) ? Html(j[key].is_string() ? j[key].get<std::string>() : j[key].dump())
+                           : std::string("?");
+  };
+  const nlohmann::json build = m.value("build", nlohmann::json::object());
+  std::ostringstream o;
+  o << "<tr><td>" << id << "</td><td>" << Html(label) << "</td><td>" << done.size()
+    << "</td><td>" << field(m, "algorithm") << "</td><td>" << field(m, "backend")
+    << "</td><td><code>" << field(m, "config_hash") << "</code></td><td>"
+    << field(m, "code_version") << "</td><td>" << field(build, "compiler") << "</td><td>"
+    << field(m.value("machine", nlohmann::json::object()), "hostname") << "</td><td>"
+    << field(build, "openmp_threads") << "</td></tr>\n";
+  *row = o.str();
+  return true;
+}
+
+// An experiment's section: title, caption with the line's verdict, the figure or table, and
+// its seconds per stage.
+std::string FigureSection(const std::string& dir, const nlohmann::json& exp,
+                          const std::string& reports_dir, const std::vector<Verdict>& verdicts) {
+  const std::string id = exp.at("id");
+  const double line = exp.value("reference_return", NAN);
+  const bool table = exp.value("layout", std::string("figure")) == "table";
+  std::ostringstream o;
+  o << "<h2>Thesis figure " << Html(exp.value("thesis_figure", std::string("?"))) << ": "
+    << Html(exp.value("title", id)) << "</h2><p>" << Html(exp.value("caption", std::string()))
+    << " " << Html(LineSentence(line, verdicts)) << "</p>";
+  o << "<p>Profile <b>" << Html(exp.value("profile", std::string("?"))) << "</b>";
+  if (!table) {
+    int fewest = 1 << 30;
+    for (const auto& run : exp.at("runs"))
+      fewest = std::min<int>(
+          fewest, CompletedSeeds(fs::path(dir) / run.at("name").get<std::string>(),
+                                 run.value("seeds", 20))
+                      .size());
+    o << "; dashed: the thesis's near-optimal line (" << line << ")"
+      << (exp.contains("optimal_return")
+              ? "; dotted: this MDP's grid-DP optimum (" +
+                    Fixed(exp["optimal_return"].get<double>()) + ", " +
+                    Html(exp.value("optimal_return_method", std::string())) + ")"
+              : std::string("; no grid-DP optimum (the state space is too large for one)"))
+      << (fewest < kMinSeedsForInterval
+              ? ". With fewer than 5 seeds, panel (a) draws each seed as a thin line and the "
+                "mean bold, without an interval"
+              : std::string());
+  }
+  o << ".</p>";
+  if (table)
+    o << ReadFileText(FigureOutputs(reports_dir, id, "table").front());
+  else
+    o << "<p><a href='" << id << ".svg'>SVG</a> · <a href='" << id
+      << ".png'>PNG</a></p><img src='" << id << ".png' alt='" << id << "'>\n";
+  o << StageSecondsTable(dir, exp);
+  return o.str();
+}
+
+// Final return ÷ thesis line, per run name found in several experiments (rliable).
+std::string AcrossTasksTable(const std::map<std::string, std::vector<std::vector<double>>>& scores,
+                             const std::map<std::string, std::vector<std::string>>& tasks_of) {
+  std::ostringstream o;
+  o << "<h2>Across tasks: IQM of final return ÷ thesis line</h2><p>Runs of the same name in "
+       "several experiments, seeds pooled, bootstrap stratified by experiment (rliable). 1 "
+       "means the thesis's line.</p><table><tr><th>run</th><th>tasks</th><th>runs</th><th>"
+       "IQM (95% CI)</th></tr>\n";
+  for (const auto& [name, tasks] : scores) {
+    if (tasks.size() < 2) continue;
+    size_t runs = 0;
+    for (const auto& t : tasks) runs += t.size();
+    Rng rng(1);
+    const IqmInterval q = IqmWithStratifiedBootstrap(tasks, rng);
+    std::string ids;
+    for (const auto& id : tasks_of.at(name)) ids += (ids.empty() ? "" : ", ") + id;
+    o << "<tr><td>" << Html(name) << "</td><td>" << ids << "</td><td>" << runs << "</td><td>"
+      << Fixed(q.iqm, 3) << " [" << Fixed(q.lower, 3) << ", " << Fixed(q.upper, 3)
+      << "]</td></tr>\n";
+  }
+  return o.str() + "</table>\n";
+}
+
+}  // namespace
+
 bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
                 std::string* error) {
   std::vector<std::string> experiments;
@@ -454,7 +565,6 @@ bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
   manifests << "<h2>Runs: manifests</h2><table><tr><th>experiment</th><th>run</th><th>seeds"
                "</th><th>algorithm</th><th>backend</th><th>config hash (seed 1)</th><th>code "
                "version</th><th>compiler</th><th>machine</th><th>OpenMP threads</th></tr>\n";
-  // Across tasks: final return ÷ thesis line, per run name found in several experiments.
   std::map<std::string, std::vector<std::vector<double>>> normalised;
   std::map<std::string, std::vector<std::string>> normalised_tasks;
   for (const auto& dir : experiments) {
@@ -462,110 +572,31 @@ bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
     if (!ReadJson(fs::path(dir) / "experiment.json", &exp, error)) return false;
     const std::string id = exp.at("id");
     const double line = exp.value("reference_return", NAN);
-    bool any = false;
     std::vector<Verdict> verdicts;
     for (const auto& run : exp.at("runs")) {
       const std::string name = run.at("name"), label = run.at("label");
       const std::string csv = AggregatePath(reports_dir, id, name);
       if (!fs::exists(csv)) continue;
-      any = true;
       CsvTable t;
       int r;
       if (!FinalRow(csv, &t, &r, error)) return false;
-      const double mean = t.Number("mean", r);
-      const bool met = mean >= line;
       const int seeds = run.value("seeds", 20);
       const fs::path run_dir = fs::path(dir) / name;
       const std::vector<double> finals = FinalReturns(run_dir, seeds);
-      const bool interval = static_cast<int>(finals.size()) >= kMinSeedsForInterval;
-      returns << "<tr><td>" << id << "</td><td>" << Html(label) << "</td><td>"
-              << t.Text("seeds", r) << "</td><td>" << t.Text("samples", r) << "</td><td>"
-              << MeanAndSpreadText(finals) << "</td><td>"
-              << (interval ? Fixed(t.Number("iqm", r)) + " [" + Fixed(t.Number("iqm_lower", r)) +
-                                 ", " + Fixed(t.Number("iqm_upper", r)) + "]"
-                           : std::string("— (fewer than 5 seeds)"))
-              << "</td><td>" << line << "</td><td>"
-              << (exp.contains("optimal_return") ? Fixed(exp["optimal_return"].get<double>())
-                                                 : std::string("none (no grid DP)"))
-              << "</td><td class='"
-              << (met ? "met'>met, by " + Fixed(mean - line)
-                      : "notmet'>not met, short by " + Fixed(line - mean))
-              << "</td></tr>\n";
-      verdicts.push_back({label, mean, met});
-      timings << "<tr><td>" << id << "</td><td>" << Html(label) << "</td><td>"
-              << t.Text("samples", r) << "</td><td>" << Fixed(t.Number("model_seconds", r))
-              << "</td><td>" << Fixed(t.Number("planning_seconds", r)) << "</td><td>"
-              << Fixed(t.Number("iteration_seconds", r)) << "</td><td>"
-              << Fixed(t.Number("cumulative_seconds", r), 1) << "</td></tr>\n";
+      returns << ReturnsRow(id, label, t, r, finals, line, exp);
+      timings << TimingsRow(id, label, t, r);
+      verdicts.push_back({label, t.Number("mean", r), t.Number("mean", r) >= line});
       if (std::isfinite(line) && line > 0) {
         std::vector<double> scores = finals;
         for (double& s : scores) s /= line;
         normalised[name].push_back(scores);
         normalised_tasks[name].push_back(id);
       }
-      const auto done = CompletedSeeds(run_dir, seeds);
-      nlohmann::json m;
-      if (!ReadJson(done.front() / "manifest.json", &m, error)) return false;
-      auto field = [&](const nlohmann::json& j, const char* key) {
-        return j.contains(key) ? Html(j[key].is_string() ? j[key].get<std::string>()
-                                                         : j[key].dump())
-                               : std::string("?");
-      };
-      manifests << "<tr><td>" << id << "</td><td>" << Html(label) << "</td><td>"
-                << done.size() << "</td><td>" << field(m, "algorithm") << "</td><td>"
-                << field(m, "backend") << "</td><td><code>" << field(m, "config_hash")
-                << "</code></td><td>" << field(m, "code_version") << "</td><td>"
-                << field(m.value("build", nlohmann::json::object()), "compiler") << "</td><td>"
-                << field(m.value("machine", nlohmann::json::object()), "hostname") << "</td><td>"
-                << field(m.value("build", nlohmann::json::object()), "openmp_threads")
-                << "</td></tr>\n";
+      std::string row;
+      if (!ManifestRow(id, label, run_dir, seeds, &row, error)) return false;
+      manifests << row;
     }
-    if (!any) continue;
-    figures << "<h2>Thesis figure " << Html(exp.value("thesis_figure", std::string("?"))) << ": "
-            << Html(exp.value("title", id)) << "</h2><p>" << Html(exp.value("caption", std::string()))
-            << " " << Html(LineSentence(line, verdicts)) << "</p>";
-    const bool table = exp.value("layout", std::string("figure")) == "table";
-    figures << "<p>Profile <b>" << Html(exp.value("profile", std::string("?"))) << "</b>";
-    if (!table) {
-      int fewest = 1 << 30;
-      for (const auto& run : exp.at("runs"))
-        fewest = std::min<int>(fewest, CompletedSeeds(fs::path(dir) / run.at("name").get<std::string>(),
-                                                      run.value("seeds", 20)).size());
-      figures << "; dashed: the thesis's near-optimal line (" << line << ")"
-              << (exp.contains("optimal_return")
-                      ? "; dotted: this MDP's grid-DP optimum (" +
-                            Fixed(exp["optimal_return"].get<double>()) + ", " +
-                            Html(exp.value("optimal_return_method", std::string())) + ")"
-                      : std::string("; no grid-DP optimum (the state space is too large for one)"))
-              << (fewest < kMinSeedsForInterval
-                      ? ". With fewer than 5 seeds, panel (a) draws each seed as a thin line and "
-                        "the mean bold, without an interval"
-                      : std::string());
-    }
-    figures << ".</p>";
-    if (table)
-      figures << ReadFileText(FigureOutputs(reports_dir, id, "table").front());
-    else
-      figures << "<p><a href='" << id << ".svg'>SVG</a> · <a href='" << id
-              << ".png'>PNG</a></p><img src='" << id << ".png' alt='" << id << "'>\n";
-    figures << StageSecondsTable(dir, exp);
-  }
-  std::ostringstream across;
-  across << "<h2>Across tasks: IQM of final return ÷ thesis line</h2><p>Runs of the same name in "
-            "several experiments, seeds pooled, bootstrap stratified by experiment (rliable). 1 "
-            "means the thesis's line.</p><table><tr><th>run</th><th>tasks</th><th>runs</th><th>"
-            "IQM (95% CI)</th></tr>\n";
-  for (const auto& [name, tasks] : normalised) {
-    if (tasks.size() < 2) continue;
-    size_t runs = 0;
-    for (const auto& t : tasks) runs += t.size();
-    Rng rng(1);
-    const IqmInterval q = IqmWithStratifiedBootstrap(tasks, rng);
-    std::string ids;
-    for (const auto& id : normalised_tasks[name]) ids += (ids.empty() ? "" : ", ") + id;
-    across << "<tr><td>" << Html(name) << "</td><td>" << ids << "</td><td>" << runs
-           << "</td><td>" << Fixed(q.iqm, 3) << " [" << Fixed(q.lower, 3) << ", "
-           << Fixed(q.upper, 3) << "]</td></tr>\n";
+    if (!verdicts.empty()) figures << FigureSection(dir, exp, reports_dir, verdicts);
   }
   std::ostringstream html;
   html << "<!doctype html><html><head><meta charset='utf-8'><title>cmerl report</title>"
@@ -574,8 +605,9 @@ bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
           "#b00}img{max-width:100%}</style></head><body><h1>cmerl: reproduced figures</h1>\n"
        << "<p>Built from <code>" << Html(results_dir) << "</code>. Each figure's data are in "
           "<code>data/</code> (one CSV per run, the gnuplot script beside it).</p>\n"
-       << returns.str() << "</table>\n" << across.str() << "</table>\n" << figures.str()
-       << timings.str() << "</table>\n" << manifests.str() << "</table>\n</body></html>\n";
+       << returns.str() << "</table>\n" << AcrossTasksTable(normalised, normalised_tasks)
+       << figures.str() << timings.str() << "</table>\n" << manifests.str()
+       << "</table>\n</body></html>\n";
   return WriteFileAtomically((fs::path(reports_dir) / "index.html").string(), html.str(), error);
 }
 

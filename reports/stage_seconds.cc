@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "reports/csv_table.h"
+#include "reports/number_format.h"
 #include "reports/statistics.h"
 
 namespace cmerl {
@@ -17,6 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The table's stage order: the model's parts, then the planner's, then the loop's.
 const char* const kStages[] = {"cv_seconds",      "model_seconds",   "weights_seconds",
                                "solve_seconds",   "planning_seconds", "collect_seconds",
                                "evaluate_seconds", "iteration_seconds"};
@@ -29,11 +31,6 @@ struct RunRow {
   std::vector<double> final_returns, mean_returns;
 };
 
-std::string F(const char* format, double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, x);
-  return buf;
-}
 
 bool ReadRun(const fs::path& run_dir, int seeds, RunRow* row) {
   for (int s = 1; s <= seeds; ++s) {
@@ -111,11 +108,11 @@ std::string StageSecondsTable(const std::string& experiment_dir, const nlohmann:
     o << "<tr><td>" << r.label << "</td><td>" << r.algorithm << "</td><td>" << r.backend
       << "</td><td>" << r.seeds << "</td><td>" << r.samples << "</td><td>"
       << MeanAndSpreadText(r.final_returns) << "</td><td>" << MeanAndSpreadText(r.mean_returns) << "</td>";
-    for (const char* stage : kStages) o << "<td>" << F("%.1f", r.seconds.at(stage)) << "</td>";
+    for (const char* stage : kStages) o << "<td>" << Fixed(r.seconds.at(stage), 1) << "</td>";
     if (by_backend)
-      o << "<td>" << (eigen_total > 0 ? F("%.2f×", eigen_total / r.seconds.at("iteration_seconds")) : "")
-        << "</td><td>" << F("%.1f", linear_algebra(r)) << "</td><td>"
-        << (eigen_la > 0 ? F("%.2f×", eigen_la / linear_algebra(r)) : "") << "</td>";
+      o << "<td>" << (eigen_total > 0 ? Fixed(eigen_total / r.seconds.at("iteration_seconds")) + "×" : "")
+        << "</td><td>" << Fixed(linear_algebra(r), 1) << "</td><td>"
+        << (eigen_la > 0 ? Fixed(eigen_la / linear_algebra(r)) + "×" : "") << "</td>";
     o << "</tr>\n";
   }
   o << "</table><p>model includes cv; planning = weights (building the pseudo-MDP, where a "

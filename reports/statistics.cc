@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include "reports/number_format.h"
 
 namespace cmerl {
 
@@ -83,11 +84,7 @@ MeanInterval MeanWithTInterval(const std::vector<double>& x, double confidence) 
 }
 
 std::string MeanAndSpreadText(const std::vector<double>& x, int digits) {
-  auto f = [digits](double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-    return std::string(buf);
-  };
+  auto f = [digits](double v) { return Fixed(v, digits); };
   const MeanInterval m = MeanWithTInterval(x);
   if (x.size() < 2) return f(m.mean);
   if (m.n >= kMinSeedsForInterval) return f(m.mean) + " [" + f(m.lower) + ", " + f(m.upper) + "]";

@@ -252,25 +252,37 @@ TEST(KernelSystemNames, RoundTrip) {
 }
 
 TEST(KernelSystemOptions, OptionsByNameAndRange) {
-  KernelSystemOptions o;
-  o.type = KernelSystemType::kCholmod;
-  Params p;
+  // Each backend declares its own options: another's is an unknown key there.
+  Params p, effective;
   p.Set("taper_radius", 2.0);
   std::string error;
-  ASSERT_TRUE(ReadKernelSystemOptions(p, &o, &error)) << error;
+  const ParamSpecs cholmod = KernelSystemParamSpecs(KernelSystemType::kCholmod);
+  ASSERT_TRUE(ValidateParams(cholmod, p, "backend", "backend cholmod", &effective, &error)) << error;
+  KernelSystemOptions o;
+  o.type = KernelSystemType::kCholmod;
+  ASSERT_TRUE(ReadKernelSystemOptions(effective, &o, &error)) << error;
   EXPECT_EQ(o.taper_radius, 2.0);
   p.Set("taper_radius", -1.0);
-  EXPECT_FALSE(ReadKernelSystemOptions(p, &o, &error));
-  EXPECT_EQ(error, "backend option taper_radius must be a finite number > 0, got -1");
+  EXPECT_FALSE(ValidateParams(cholmod, p, "backend", "backend cholmod", &effective, &error));
+  EXPECT_EQ(error, "backend.taper_radius must be > 0, got -1");
   Params q;
   q.Set("rank_cap", 10.0);
-  EXPECT_FALSE(ReadKernelSystemOptions(q, &o, &error));
-  EXPECT_EQ(error, "backend option rank_cap applies to backend incomplete_cholesky, not cholmod");
+  EXPECT_FALSE(ValidateParams(cholmod, q, "backend", "backend cholmod", &effective, &error));
+  EXPECT_EQ(error, "unknown key 'backend.rank_cap' for backend cholmod (known: taper_radius)");
+  EXPECT_TRUE(KernelSystemParamSpecs(KernelSystemType::kLapack).empty());
+  // The defaults come from the declaration.
+  ASSERT_TRUE(ValidateParams(KernelSystemParamSpecs(KernelSystemType::kIncompleteCholesky), Params(),
+                             "backend", "backend incomplete_cholesky", &effective, &error));
   o = KernelSystemOptions{};
   o.type = KernelSystemType::kIncompleteCholesky;
-  q.Set("tolerance", 1.5);
+  ASSERT_TRUE(ReadKernelSystemOptions(effective, &o, &error)) << error;
+  EXPECT_EQ(o.rank_cap, 1000);
+  EXPECT_EQ(o.tolerance, 1e-6);
+  // A range the struct checks beyond the declaration: tolerance < 1.
+  q = Params();
+  q.Set("tolerance", 1.0);
   EXPECT_FALSE(ReadKernelSystemOptions(q, &o, &error));
-  EXPECT_EQ(error, "backend option tolerance must be in [0, 1), got 1.5");
+  EXPECT_EQ(error, "backend option tolerance must be in [0, 1), got 1");
 }
 
 }  // namespace

@@ -205,9 +205,12 @@ TEST_F(Cli, RunBadInputIsOneLineAndNoResults) {
                      WriteConfig("missing.yaml", "seed: 1\nmdp: {name: mountain_car}\n"),
                  "missing key 'algorithm'");
   ExpectBadInput("run --config " + WriteConfig("bw0.yaml", ok) + " --set model.bandwidth=0",
-                 "bandwidth must be > 0");
+                 "model.bandwidth must be > 0, got 0");
   ExpectBadInput("run --config " + WriteConfig("bwneg.yaml", ok) + " --set model.bandwidth=-0.5",
-                 "bandwidth must be > 0");
+                 "model.bandwidth must be > 0, got -0.5");
+  // Sections stay apart: a bandwidth under kernel: is not σ_SA.
+  ExpectBadInput("run --config " + WriteConfig("kbw.yaml", ok) + " --set kernel.bandwidth=0.2",
+                 "unknown key 'kernel.bandwidth' for ks");
   ExpectBadInput("run --config " + WriteConfig("gamma.yaml", ok) + " --set loop.gamma=1",
                  "loop.gamma must be in [0, 1)");
   ExpectBadInput("run --config " + WriteConfig("gamma2.yaml", ok) + " --set loop.gamma=-0.1",
@@ -221,19 +224,20 @@ TEST_F(Cli, RunBadInputIsOneLineAndNoResults) {
   ExpectBadInput("run --config /nonexistent.yaml", "cannot read config");
   // Backends and their options by name (a CME config: KS solves no system).
   const std::string cme = "algorithm: cme_schur_l1proj\nseed: 1\niterations: 1\n"
-                          "mdp: {name: cart_pole}\n";
+                          "mdp: {name: cart_pole}\nkernel: {state_scaling: [1, 0.25], "
+                          "state_action_scaling: [1, 0.25, 0.0001]}\n";
   ExpectBadInput("run --config " + WriteConfig("be.yaml", cme + "backend: cholmod9\n"),
                  "unknown backend 'cholmod9' for cme_schur_l1proj");
   ExpectBadInput("run --config " +
                      WriteConfig("be2.yaml", cme + "backend: {name: cholmod, rank_cap: 5}\n"),
-                 "backend option rank_cap applies to backend incomplete_cholesky, not cholmod");
+                 "unknown key 'backend.rank_cap' for backend cholmod (known: taper_radius)");
   ExpectBadInput("run --config " +
                      WriteConfig("be3.yaml", cme + "backend: {name: cholmod, taper_radius: 0}\n"),
-                 "backend option taper_radius must be a finite number > 0, got 0");
+                 "backend.taper_radius must be > 0, got 0");
   ExpectBadInput("run --config " + WriteConfig("be4.yaml", cme +
                                                    "backend: {name: incomplete_cholesky, "
                                                    "rank_cap: 0}\n"),
-                 "backend option rank_cap must be >= 1, got 0");
+                 "backend.rank_cap must be >= 1, got 0");
   ExpectBadInput("run --config " + WriteConfig("be5.yaml", cme + "backend: {taper_radius: 2}\n"),
                  "missing key 'backend.name'");
   ExpectBadInput("run --config " + WriteConfig("flag.yaml", ok) + " --frobnicate", "frobnicate");

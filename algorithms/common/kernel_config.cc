@@ -1,0 +1,55 @@
+#include "algorithms/common/kernel_config.h"
+
+#include "backends/kernel.h"
+
+namespace cmerl {
+
+bool KernelConfig::IsValid(int state_dim, int action_dim, std::string* error) const {
+  if (state_action_scaling.size() != state_dim + action_dim) {
+    *error = "state_action_scaling must have " + std::to_string(state_dim + action_dim) +
+             " entries (state then action)";
+    return false;
+  }
+  if (state_scaling.size() != state_dim) {
+    *error = "state_scaling must have " + std::to_string(state_dim) + " entries";
+    return false;
+  }
+  return GaussianKernel{state_scaling, state_bandwidth}.IsValid(error) &&
+         GaussianKernel{state_action_scaling, 1.0}.IsValid(error);
+}
+
+ParamSpecs KernelParamSpecs() {
+  return {{"state_action_scaling",
+           ParamKind::kList,
+           {},
+           0,
+           false,
+           kNoBound,
+           "diag(M_SA) of the state-action kernel: state dimensions, then action dimensions",
+           true},
+          {"state_scaling",
+           ParamKind::kList,
+           {},
+           0,
+           false,
+           kNoBound,
+           "diag(M_S) of the state kernel L that embeds successors in the CV loss",
+           true},
+          {"state_bandwidth", ParamKind::kNumber, {0.5}, 0, true, kNoBound, "σ_S of L"}};
+}
+
+bool ReadKernelConfig(const Params& p, int state_dim, int action_dim, KernelConfig* out,
+                      std::string* error) {
+  for (const char* key : {"state_action_scaling", "state_scaling"}) {
+    if (!p.Has(key)) {
+      *error = std::string("missing key kernel.") + key;
+      return false;
+    }
+  }
+  return p.Get("state_action_scaling", &out->state_action_scaling, error) &&
+         p.Get("state_scaling", &out->state_scaling, error) &&
+         p.Get("state_bandwidth", &out->state_bandwidth, error) &&
+         out->IsValid(state_dim, action_dim, error);
+}
+
+}  // namespace cmerl

@@ -1,0 +1,40 @@
+#pragma once
+// The unit the explorative loop drives (thesis Alg 8, DESIGN.md "Learner"). Each iteration it
+// receives all data collected so far and the run's engine, learns (fits a model and plans,
+// fits features and runs LSTD, or trains a network on a replay buffer), and hands back the
+// greedy policy that collects the next trajectories and is evaluated. The loop knows nothing
+// else about it, so pseudo-MDP learners (pseudo_mdp_learner.h), feature learners (PCME) and
+// model-free ones (DQN) plug in alike; tests/algorithms/learners/learner_test.cc runs an LSPI
+// learner, model-free and feature-based, through the unchanged loop.
+#include <string>
+
+#include "algorithms/models/transition_model.h"
+#include "algorithms/planning/pseudo_mdp.h"
+#include "data/dataset.h"
+#include "data/rollout.h"
+
+namespace cmerl {
+
+// What one update chose and cost: a row of the run's results (seconds go to timings.csv).
+struct LearnerRecord {
+  FitSummary fit;        // the model's or features' fit (zeros where there is none)
+  PlanSummary plan;      // the planner's statistics (zeros for learners without one)
+  int support_size = 0;  // states the weights range over (|S'| or |C|; 0 if none)
+  int basis_size = 0;    // |B| or the number of features (0 if none)
+  double model_seconds = 0.0, planning_seconds = 0.0;
+};
+
+class Learner {
+ public:
+  virtual ~Learner() = default;
+  virtual std::string Name() const = 0;
+  // Learns from all of `data` (D_k). Returns false with a one-line message on numerical
+  // failure. Invalidates the policy of the previous update.
+  virtual bool Update(const Dataset& data, Rng& rng, LearnerRecord* record, std::string* error) = 0;
+  // The greedy policy of the last successful Update, valid until the next.
+  virtual const Policy& GreedyPolicy() const = 0;
+  // The numerical backend in use, for manifests ("none" when it solves no system).
+  virtual std::string Backend() const { return "none"; }
+};
+
+}  // namespace cmerl

@@ -1,0 +1,22 @@
+#include "algorithms/learners/pseudo_mdp_learner.h"
+
+#include "backends/stopwatch.h"
+
+namespace cmerl {
+
+bool PseudoMdpLearner::Update(const Dataset& data, Rng& rng, LearnerRecord* record,
+                              std::string* error) {
+  policy_.reset();  // it reads the model about to be refitted
+  Stopwatch start;
+  if (!model_->Fit(data, rng, &record->fit, error)) return false;
+  record->model_seconds = start.Seconds();
+  record->support_size = static_cast<int>(model_->Support().rows());
+  start = Stopwatch();
+  PlanResult plan = PlanPseudoMdp(mdp_, *model_, gamma_, planner_);
+  record->planning_seconds = start.Seconds();
+  record->plan = plan.summary;
+  policy_ = std::move(plan.policy);
+  return true;
+}
+
+}  // namespace cmerl

@@ -1,0 +1,30 @@
+#pragma once
+// A transition model and the pseudo-MDP planner as one learner (thesis Alg 8 lines 6–17): fit
+// the model on D_k, build the finite pseudo-MDP over its support, solve it by policy iteration,
+// and act greedily through the model at continuous states.
+#include <memory>
+
+#include "algorithms/learners/learner.h"
+
+namespace cmerl {
+
+class PseudoMdpLearner final : public Learner {
+ public:
+  PseudoMdpLearner(const Mdp& mdp, std::unique_ptr<TransitionModel> model, double gamma,
+                   const PolicyIterationOptions& planner)
+      : mdp_(mdp), model_(std::move(model)), gamma_(gamma), planner_(planner) {}
+  std::string Name() const override { return model_->Name(); }
+  bool Update(const Dataset& data, Rng& rng, LearnerRecord* record, std::string* error) override;
+  const Policy& GreedyPolicy() const override { return *policy_; }
+  std::string Backend() const override { return model_->Backend(); }
+  const TransitionModel& model() const { return *model_; }
+
+ private:
+  const Mdp& mdp_;
+  std::unique_ptr<TransitionModel> model_;
+  double gamma_;
+  PolicyIterationOptions planner_;
+  std::unique_ptr<PseudoMdpGreedyPolicy> policy_;  // reads model_: reset before each fit
+};
+
+}  // namespace cmerl

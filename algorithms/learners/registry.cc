@@ -1,0 +1,84 @@
+#include "algorithms/learners/registry.h"
+
+#include "algorithms/common/kernel_config.h"
+#include "algorithms/learners/pseudo_mdp_learner.h"
+#include "algorithms/models/cme/cme.h"
+#include "algorithms/models/flam/flam_admm.h"
+#include "algorithms/models/kernel_smoothing/kernel_smoothing.h"
+
+namespace cmerl {
+
+namespace {
+
+// One line per learner: name, description, its model: parameters, its model.
+struct Entry {
+  const char* name;
+  const char* description;
+  ParamSpecs (*model_params)();
+  const char* backends;  // what `backend:` accepts, for `cmerl list algorithms --verbose`
+  ModelFactory make;     // defined in the model family's folder
+};
+const Entry kRegistry[] = {
+    {"ks", "kernel smoothing (Nadaraya-Watson on the state-action kernel, eq. 2.59)",
+     KernelSmoothingParamSpecs, "", MakeKernelSmoothingModel<false>},
+    {"kbrl", "KBRL (Ormoneit & Sen): KS with a per-action (delta) action kernel",
+     KernelSmoothingParamSpecs, "", MakeKernelSmoothingModel<true>},
+    {"cme", "CME (Grunewalder et al. 2012), full CV every iteration, L1-normalised (eq. 2.58)",
+     CmeParamSpecs, "kernel systems (default lapack)",
+     MakeCmeModel<false, Contraction::kNormalise, KernelSystemType::kLapack>},
+    {"cme_schur", "CME-Schur: CV at iterations 1,2,5, otherwise grown by the block inverse",
+     CmeParamSpecs, "kernel systems (default schur)",
+     MakeCmeModel<true, Contraction::kNormalise, KernelSystemType::kSchur>},
+    {"cme_schur_l1proj", "CME-Schur-L1ProjSparse: CME-Schur + L1-ball projection, sparse alpha",
+     CmeParamSpecs, "kernel systems (default schur)",
+     MakeCmeModel<true, Contraction::kL1Projection, KernelSystemType::kSchur>},
+    {"cme_schur_clip",
+     "CME-Schur with negative weights clipped and renormalised (mass-preserving; not in the "
+     "thesis)",
+     CmeParamSpecs, "kernel systems (default schur)",
+     MakeCmeModel<true, Contraction::kClip, KernelSystemType::kSchur>},
+    {"flam_admm", "FLAM-ADMM (Yao et al. 2014): L1-constrained factored linear action model",
+     FlamAdmmParamSpecs, "least squares (default eigen)", MakeFlamAdmmModel},
+};
+
+}  // namespace
+
+std::vector<AlgorithmInfo> Algorithms() {
+  std::vector<AlgorithmInfo> out;
+  for (const auto& e : kRegistry)
+    out.push_back({e.name, e.description, e.model_params(), e.backends});
+  return out;
+}
+
+std::vector<std::string> AlgorithmNames() {
+  std::vector<std::string> names;
+  for (const auto& e : kRegistry) names.push_back(e.name);
+  return names;
+}
+
+std::unique_ptr<Learner> MakeLearner(const std::string& name, const Mdp& mdp,
+                                     const LearnerSettings& settings,
+                                     EffectiveParameters* effective, std::string* error) {
+  for (const auto& e : kRegistry) {
+    if (name != e.name) continue;
+    EffectiveParameters local;
+    EffectiveParameters* eff = effective ? effective : &local;
+    *eff = EffectiveParameters();
+    eff->backend = "none";
+    if (!ValidateParams(KernelParamSpecs(), settings.kernel, "kernel", name, &eff->kernel, error) ||
+        !ValidateParams(e.model_params(), settings.model, "model", name, &eff->model, error))
+      return nullptr;
+    auto model = e.make({name, mdp, eff->kernel, eff->model, settings.backend,
+                         settings.backend_options, &eff->backend, &eff->backend_options},
+                        error);
+    if (!model) return nullptr;
+    return std::make_unique<PseudoMdpLearner>(mdp, std::move(model), settings.gamma,
+                                              settings.planner);
+  }
+  std::string known;
+  for (const auto& n : AlgorithmNames()) known += (known.empty() ? "" : ", ") + n;
+  *error = "unknown algorithm '" + name + "' (known: " + known + ")";
+  return nullptr;
+}
+
+}  // namespace cmerl

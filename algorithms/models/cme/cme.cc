@@ -1,0 +1,248 @@
+#include "algorithms/models/cme/cme.h"
+
+#include <lapacke.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "backends/kernel.h"
+#include "backends/l1_projection.h"
+#include "backends/stopwatch.h"
+
+namespace cmerl {
+
+bool CmeOptions::IsValid(int state_dim, int action_dim, std::string* error) const {
+  if (!kernel.IsValid(state_dim, action_dim, error)) return false;
+  if ((bandwidth > 0.0) != (regulariser > 0.0)) {
+    *error = "set both bandwidth and regulariser (> 0) to skip cross-validation, or neither";
+    return false;
+  }
+  if (bandwidth < 0.0 || regulariser < 0.0) {
+    *error = "bandwidth and regulariser must be > 0";
+    return false;
+  }
+  return cv.IsValid(error);
+}
+
+CmeModel::CmeModel(const Mdp& mdp, std::string name, const CmeOptions& options)
+    : mdp_(mdp), name_(std::move(name)), options_(options),
+      system_(CreateKernelSystem(options.system)) {}
+
+namespace {
+
+Eigen::MatrixXd Gram(const GaussianKernel& k, const RowMatrix& X, const RowMatrix& Y) {
+  RowMatrix g;
+  GramMatrix(k, X, Y, &g);
+  return g;  // column-major for the solvers
+}
+
+// Symmetric eigendecomposition by LAPACK's divide and conquer: A = U diag(w) Uᵀ.
+bool SymmetricEigen(Eigen::MatrixXd* A, Eigen::VectorXd* w) {
+  const int n = static_cast<int>(A->rows());
+  w->resize(n);
+  return LAPACKE_dsyevd(LAPACK_COL_MAJOR, 'V', 'L', n, A->data(), n, w->data()) == 0;
+}
+
+}  // namespace
+
+bool CmeModel::CrossValidate(const Dataset& data, const std::vector<int>& fold_of,
+                             CmeCvGrid* grid, std::string* error) const {
+  const int n = data.size();
+  const RowMatrix X = data.StateActions(mdp_);
+  const RowMatrix S1 = data.NextStates();
+  const GaussianKernel L{options_.kernel.state_scaling, options_.kernel.state_bandwidth};
+  grid->bandwidths = options_.cv.Bandwidths();
+  grid->lambdas = options_.cv.Lambdas();
+  grid->losses = Eigen::MatrixXd::Zero(grid->bandwidths.size(), grid->lambdas.size());
+  for (int f = 0; f < options_.cv.folds; ++f) {
+    std::vector<int> tr, te;
+    for (int i = 0; i < n; ++i) (fold_of[i] == f ? te : tr).push_back(i);
+    if (te.empty() || tr.empty()) continue;
+    const RowMatrix Xtr = X(tr, Eigen::all), Xte = X(te, Eigen::all);
+    const Eigen::MatrixXd Ltr = Gram(L, S1(tr, Eigen::all), S1(tr, Eigen::all));
+    const Eigen::MatrixXd Lte = Gram(L, S1(tr, Eigen::all), S1(te, Eigen::all));  // tr × te
+    const double ntr = static_cast<double>(tr.size());
+    for (Eigen::Index g = 0; g < grid->bandwidths.size(); ++g) {
+      const GaussianKernel k{options_.kernel.state_action_scaling, grid->bandwidths[g]};
+      Eigen::MatrixXd U = Gram(k, Xtr, Xtr);
+      Eigen::VectorXd eig;
+      if (!SymmetricEigen(&U, &eig)) {
+        *error = "cross-validation: eigendecomposition failed";
+        return false;
+      }
+      const Eigen::MatrixXd B = U.transpose() * Gram(k, Xtr, Xte);  // tr × te
+      const Eigen::MatrixXd C = U.transpose() * Lte;
+      const Eigen::MatrixXd M = U.transpose() * Ltr * U;
+      Eigen::MatrixXd H(B.rows(), B.rows());
+      H.setZero();
+      H.selfadjointView<Eigen::Lower>().rankUpdate(B);  // B Bᵀ
+      H = H.selfadjointView<Eigen::Lower>();
+      H = H.cwiseProduct(M);
+      const Eigen::VectorXd c = B.cwiseProduct(C).rowwise().sum();
+      for (Eigen::Index l = 0; l < grid->lambdas.size(); ++l) {
+        const Eigen::VectorXd d = (eig.array() + ntr * grid->lambdas[l]).inverse().matrix();
+        grid->losses(g, l) += static_cast<double>(te.size()) - 2.0 * d.dot(c) + d.dot(H * d);
+      }
+    }
+  }
+  grid->losses /= n;
+  return true;
+}
+
+bool CmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::string* error) {
+  const int n = data.size();
+  if (n < options_.cv.folds) {
+    *error = name_ + ": need at least " + std::to_string(options_.cv.folds) + " transitions";
+    return false;
+  }
+  ++fits_;
+  *summary = FitSummary{};
+  const int n_old = static_cast<int>(train_.rows());
+  const bool relearn = !options_.incremental || system_->size() == 0 || n < n_old ||
+                       options_.relearn.RelearnsAt(fits_);
+  const RowMatrix X = data.StateActions(mdp_);
+  if (relearn) {
+    if (options_.bandwidth > 0.0) {
+      bandwidth_ = options_.bandwidth;
+      lambda_ = options_.regulariser;
+    } else {
+      Stopwatch start;
+      CmeCvGrid grid;
+      if (!CrossValidate(data, AssignFolds(n, options_.cv.folds, rng), &grid, error)) return false;
+      Eigen::Index g, l;
+      summary->cv_loss = grid.losses.minCoeff(&g, &l);
+      bandwidth_ = grid.bandwidths[g];
+      lambda_ = grid.lambdas[l];
+      summary->cross_validated = true;
+      summary->cv_seconds = start.Seconds();
+    }
+    ridge_ = n * lambda_;
+    if (!system_->FactorKernel({options_.kernel.state_action_scaling, bandwidth_}, X, ridge_, error))
+      return false;
+  } else {
+    if (!system_->AppendKernel(X.bottomRows(n - n_old), error)) return false;
+  }
+  train_ = X;
+  support_ = data.NextStates();
+  summary->bandwidth = bandwidth_;
+  summary->ridge = ridge_;
+  return true;
+}
+
+Eigen::MatrixXd CmeModel::RawWeights(const RowMatrix& states, int a) const {
+  Eigen::MatrixXd alpha;
+  system_->SolveKernel(StateActionRows(mdp_, states, a), &alpha);
+  return alpha;
+}
+
+WeightMatrix CmeModel::ComputeWeights(const RowMatrix& states, int a, RowNorms* raw) const {
+  Eigen::MatrixXd alpha = RawWeights(states, a);  // n × q, one column per query
+  return Contract(alpha, raw);
+}
+
+std::vector<WeightMatrix> CmeModel::WeightsAllActions(const RowMatrix& states, int num_actions,
+                                                      RowNorms* raw) const {
+  // Several actions' kernel columns side by side: one solve reads the system once per chunk of
+  // actions, whose right-hand side (n × q per action) stays under options_.max_rhs_doubles.
+  const Eigen::Index q = states.rows(), n = std::max<Eigen::Index>(1, train_.rows());
+  const Eigen::Index max_rhs = options_.max_rhs_doubles;
+  const int per_chunk = static_cast<int>(std::clamp<Eigen::Index>(
+      max_rhs / std::max<Eigen::Index>(1, n * q), 1, num_actions));
+  std::vector<WeightMatrix> out;
+  for (int first = 0; first < num_actions; first += per_chunk) {
+    const int count = std::min(per_chunk, num_actions - first);
+    RowMatrix queries(q * count, train_.cols());
+    for (int c = 0; c < count; ++c)
+      queries.middleRows(c * q, q) = StateActionRows(mdp_, states, first + c);
+    Eigen::MatrixXd alpha;
+    system_->SolveKernel(queries, &alpha);
+    for (int c = 0; c < count; ++c) out.push_back(Contract(alpha.middleCols(c * q, q), raw));
+  }
+  return out;
+}
+
+WeightMatrix CmeModel::Contract(Eigen::Ref<Eigen::MatrixXd> alpha, RowNorms* raw) const {
+  const Eigen::Index q = alpha.cols();
+  RowNorms::Record(alpha, raw);
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index i = 0; i < q; ++i) {
+    auto col = alpha.col(i);
+    switch (options_.contraction) {
+      case Contraction::kNormalise: {
+        const double norm = col.lpNorm<1>();
+        if (norm > 0.0) col /= norm;
+        break;
+      }
+      case Contraction::kL1Projection:
+        ProjectOrNormaliseL1(col);
+        break;
+      case Contraction::kClip: {
+        col = col.cwiseMax(0.0);
+        const double mass = col.sum();
+        if (mass > 0.0) col /= mass;
+        break;
+      }
+    }
+    // Subnormal weights slow the planner's dense LU and products by an order of magnitude.
+    for (Eigen::Index j = 0; j < col.size(); ++j)
+      if (std::abs(col[j]) < std::numeric_limits<double>::min()) col[j] = 0.0;
+  }
+  if (options_.contraction != Contraction::kL1Projection) return WeightMatrix(RowMatrix(alpha.transpose()));
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (Eigen::Index i = 0; i < q; ++i)
+    for (Eigen::Index j = 0; j < alpha.rows(); ++j)
+      if (alpha(j, i) != 0.0) triplets.emplace_back(static_cast<int>(i), static_cast<int>(j), alpha(j, i));
+  SparseRowMatrix sparse(q, alpha.rows());
+  sparse.setFromTriplets(triplets.begin(), triplets.end());
+  return WeightMatrix(std::move(sparse));
+}
+
+ParamSpecs CmeParamSpecs() {
+  ParamSpecs s = {{"bandwidth", ParamKind::kNumber, {}, 0, true, kNoBound,
+                   "σ_SA; with regulariser, fixes both and skips cross-validation"},
+                  {"regulariser", ParamKind::kNumber, {}, 0, true, kNoBound,
+                   "λ (the ridge is κ = nλ); with bandwidth, fixes both"}};
+  for (auto& cv : CrossValidationParamSpecs(true)) s.push_back(cv);
+  s.push_back(RelearnParamSpec());
+  return s;
+}
+
+bool MakeCmeOptions(const Mdp& mdp, const Params& kernel, const Params& model, CmeOptions* o,
+                    std::string* error) {
+  const int action_dim = static_cast<int>(mdp.ActionValue(0).size());
+  return ReadKernelConfig(kernel, mdp.StateDim(), action_dim, &o->kernel, error) &&
+         model.Get("bandwidth", &o->bandwidth, error) &&
+         model.Get("regulariser", &o->regulariser, error) &&
+         ReadCrossValidationOptions(model, true, &o->cv, error) &&
+         ReadRelearnSchedule(model, &o->relearn, error) &&
+         o->IsValid(mdp.StateDim(), action_dim, error);
+}
+
+std::unique_ptr<TransitionModel> MakeCme(bool incremental, Contraction contraction,
+                                         KernelSystemType default_system, const ModelInputs& in,
+                                         std::string* error) {
+  CmeOptions o;
+  o.incremental = incremental;
+  o.contraction = contraction;
+  o.system.type = default_system;
+  if (!in.backend.empty() && !FromString(in.backend, &o.system.type)) {
+    std::string known;
+    for (const auto& n : KernelSystemNames()) known += (known.empty() ? "" : ", ") + n;
+    *error = "unknown backend '" + in.backend + "' for " + in.name + " (compiled in: " + known + ")";
+    return nullptr;
+  }
+  if (!IsCompiledIn(o.system.type)) {
+    *error = "backend '" + in.backend + "' is not compiled in (configure with -DWITH_CHOLMOD=ON)";
+    return nullptr;
+  }
+  *in.effective_backend = ToString(o.system.type);
+  if (!ValidateParams(KernelSystemParamSpecs(o.system.type), in.backend_options, "backend",
+                      "backend " + *in.effective_backend, in.effective_backend_options, error) ||
+      !ReadKernelSystemOptions(*in.effective_backend_options, &o.system, error) ||
+      !MakeCmeOptions(in.mdp, in.kernel, in.model, &o, error))
+    return nullptr;
+  return std::make_unique<CmeModel>(in.mdp, in.name, o);
+}
+
+}  // namespace cmerl

@@ -1,0 +1,57 @@
+#pragma once
+// The interface every non-parametric model of chapters 3–6 implements (DESIGN.md), so one
+// planner and one loop serve them all. A model, fitted on D = {(sᵢ, aᵢ, s'ᵢ)}, gives for any
+// state-action (s, a) weights α(s, a) over a finite support of successor states such that
+//   E[v(S') | s, a] ≈ Σⱼ αⱼ(s, a) v(support_j),   with ‖α(s, a)‖₁ ≤ 1 (Lemma 3).
+#include <string>
+#include <vector>
+
+#include "algorithms/common/row_norms.h"
+#include "algorithms/planning/weight_matrix.h"
+#include "backends/random.h"
+#include "data/dataset.h"
+
+namespace cmerl {
+
+// What a fit chose and cost; written per iteration into the run's results.
+struct FitSummary {
+  double bandwidth = 0.0;        // the state-action bandwidth σ_SA in use
+  double ridge = 0.0;            // κ on the system's diagonal: nλ for the CME family, the F-step
+                                 // ridge for FLAM-ADMM (0 for models that solve no system)
+  bool cross_validated = false;  // whether this fit ran cross-validation
+  double cv_loss = 0.0;          // held-out loss at the chosen hyperparameters
+  double cv_seconds = 0.0;
+  int solver_iterations = 0;     // iterative fits (FLAM-ADMM): iterations run
+  double solver_residual = 0.0;  // and the residual they stopped at
+};
+
+class TransitionModel {
+ public:
+  virtual ~TransitionModel() = default;
+  virtual std::string Name() const = 0;
+  // Fits on all of `data`. Returns false with a message on numerical failure.
+  virtual bool Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::string* error) = 0;
+  // The support states (m × d), in the order of the weights' columns.
+  virtual const RowMatrix& Support() const = 0;
+  // α(q_i, a) for every row q_i of `states`: a states.rows() × m weight matrix. When `raw` is
+  // non-null, appends each row's norms before contraction (models without one append nothing).
+  WeightMatrix Weights(const RowMatrix& states, int a, RowNorms* raw = nullptr) const {
+    return ComputeWeights(states, a, raw);
+  }
+  // α(q_i, a) for every action at once (index a of the result). Models whose weights come from
+  // one linear system answer all actions with one pass over it; the default asks per action.
+  virtual std::vector<WeightMatrix> WeightsAllActions(const RowMatrix& states, int num_actions,
+                                                      RowNorms* raw) const {
+    std::vector<WeightMatrix> out;
+    for (int a = 0; a < num_actions; ++a) out.push_back(Weights(states, a, raw));
+    return out;
+  }
+  // The numerical backend in use, for manifests ("none" when the model solves no system).
+  virtual std::string Backend() const { return "none"; }
+
+ private:
+  // What Weights returns; one name per model, so no overload hides another.
+  virtual WeightMatrix ComputeWeights(const RowMatrix& states, int a, RowNorms* raw) const = 0;
+};
+
+}  // namespace cmerl

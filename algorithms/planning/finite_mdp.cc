@@ -1,0 +1,247 @@
+#include "algorithms/planning/finite_mdp.h"
+
+#include <lapacke.h>
+
+#include <Eigen/SparseLU>
+#include <cmath>
+
+namespace cmerl {
+
+bool FiniteMdp::IsValid(std::string* error) const {
+  if (static_cast<int>(transitions.size()) != num_actions()) {
+    *error = "finite MDP: one transition matrix per action required";
+    return false;
+  }
+  for (const auto& p : transitions) {
+    if (p.rows() != num_states() || p.cols() != num_states()) {
+      *error = "finite MDP: transition matrices must be num_states × num_states";
+      return false;
+    }
+  }
+  if (!(gamma >= 0.0 && gamma < 1.0)) {
+    *error = "finite MDP: gamma must be in [0, 1)";
+    return false;
+  }
+  return true;
+}
+
+std::string ToString(EvaluationMode mode) {
+  switch (mode) {
+    case EvaluationMode::kSweeps: return "sweeps";
+    case EvaluationMode::kTolerance: return "tolerance";
+    case EvaluationMode::kDirect: return "direct";
+    case EvaluationMode::kAuto: return "auto";
+  }
+  return "?";
+}
+
+bool FromString(const std::string& s, EvaluationMode* mode) {
+  for (auto m : {EvaluationMode::kSweeps, EvaluationMode::kTolerance, EvaluationMode::kDirect,
+                 EvaluationMode::kAuto}) {
+    if (s == ToString(m)) {
+      *mode = m;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool EvaluationOptions::IsValid(std::string* error) const {
+  if (mode == EvaluationMode::kSweeps && sweeps < 1) {
+    *error = "planner: sweeps must be >= 1";
+    return false;
+  }
+  if ((mode == EvaluationMode::kTolerance || mode == EvaluationMode::kAuto) &&
+      (!(tolerance > 0.0) || max_sweeps < 1)) {
+    *error = "planner: tolerance must be > 0 and max_sweeps >= 1";
+    return false;
+  }
+  return true;
+}
+
+bool PolicyIterationOptions::IsValid(std::string* error) const {
+  if (max_improvements < 1) {
+    *error = "planner: improvements must be >= 1";
+    return false;
+  }
+  return evaluation.IsValid(error);
+}
+
+namespace {
+
+// out = T^π v. Each row is computed by one thread, so the result does not depend on threads.
+void ApplyBellman(const FiniteMdp& mdp, const FinitePolicy& policy, const Eigen::VectorXd& v,
+                  Eigen::VectorXd* out) {
+  const int n = mdp.num_states();
+  out->resize(n);
+#pragma omp parallel for schedule(static)
+  for (int s = 0; s < n; ++s) {
+    const int a = policy[s];
+    (*out)[s] = mdp.rewards(s, a) + mdp.gamma * mdp.transitions[a].RowDot(s, v);
+  }
+}
+
+Eigen::VectorXd PolicyRewards(const FiniteMdp& mdp, const FinitePolicy& policy) {
+  Eigen::VectorXd r(mdp.num_states());
+  for (int s = 0; s < mdp.num_states(); ++s) r[s] = mdp.rewards(s, policy[s]);
+  return r;
+}
+
+bool AllSparse(const FiniteMdp& mdp) {
+  for (const auto& p : mdp.transitions)
+    if (!p.is_sparse()) return false;
+  return true;
+}
+
+// Non-zeros of P^π: the multiply-adds of one sweep.
+double PolicyNonZeros(const FiniteMdp& mdp, const FinitePolicy& policy) {
+  double nnz = 0.0;
+  for (int s = 0; s < mdp.num_states(); ++s) nnz += mdp.transitions[policy[s]].RowNonZeros(s);
+  return nnz;
+}
+
+// Below this density of P^π the direct solve uses sparse LU, above it dense LAPACK LU: on
+// near-dense rows (a CME at large λ stored sparse) sparse LU fills in completely, dense work
+// with a sparse solver's overheads.
+constexpr double kSparseLuMaxDensity = 0.01;
+
+// Alg 2: v^π = (I − γP^π)⁻¹ r^π, by factorisation rather than an explicit inverse.
+Eigen::VectorXd SolveDirect(const FiniteMdp& mdp, const FinitePolicy& policy) {
+  const int n = mdp.num_states();
+  const Eigen::VectorXd r = PolicyRewards(mdp, policy);
+  if (AllSparse(mdp) && PolicyNonZeros(mdp, policy) <= kSparseLuMaxDensity * n * double(n)) {
+    std::vector<Eigen::Triplet<double>> t;
+    for (int s = 0; s < n; ++s) {
+      t.emplace_back(s, s, 1.0);
+      for (SparseRowMatrix::InnerIterator it(mdp.transitions[policy[s]].sparse(), s); it; ++it)
+        t.emplace_back(s, static_cast<int>(it.index()), -mdp.gamma * it.value());
+    }
+    Eigen::SparseMatrix<double> A(n, n);
+    A.setFromTriplets(t.begin(), t.end());
+    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
+    return lu.solve(r);
+  }
+  Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n);
+  for (int s = 0; s < n; ++s) {
+    const auto& p = mdp.transitions[policy[s]];
+    if (p.is_sparse()) {
+      for (SparseRowMatrix::InnerIterator it(p.sparse(), s); it; ++it)
+        A(s, it.index()) -= mdp.gamma * it.value();
+    } else {
+      A.row(s) -= mdp.gamma * p.dense().row(s);
+    }
+  }
+  // LAPACK's blocked, multithreaded LU (OpenBLAS) is several times faster than Eigen's here.
+  Eigen::VectorXd x = r;
+  std::vector<lapack_int> pivots(n);
+  LAPACKE_dgesv(LAPACK_COL_MAJOR, n, 1, A.data(), n, pivots.data(), x.data(), n);
+  return x;
+}
+
+}  // namespace
+
+double BellmanResidual(const FiniteMdp& mdp, const FinitePolicy& policy,
+                       const Eigen::VectorXd& v) {
+  Eigen::VectorXd tv;
+  ApplyBellman(mdp, policy, v, &tv);
+  return (tv - v).lpNorm<Eigen::Infinity>();
+}
+
+EvaluationSummary EvaluatePolicy(const FiniteMdp& mdp, const FinitePolicy& policy,
+                                 const EvaluationOptions& options, Eigen::VectorXd* v) {
+  EvaluationSummary summary;
+  if (v->size() != mdp.num_states()) *v = Eigen::VectorXd::Zero(mdp.num_states());
+  EvaluationMode mode = options.mode;
+  if (mode == EvaluationMode::kAuto)
+    mode = AllSparse(mdp) ? EvaluationMode::kTolerance : EvaluationMode::kDirect;
+  if (mode == EvaluationMode::kDirect) {
+    *v = SolveDirect(mdp, policy);
+    summary.residual = BellmanResidual(mdp, policy, *v);
+    return summary;
+  }
+  Eigen::VectorXd next;
+  const int limit = mode == EvaluationMode::kSweeps ? options.sweeps : options.max_sweeps;
+  for (int i = 0; i < limit; ++i) {
+    ApplyBellman(mdp, policy, *v, &next);
+    summary.residual = (next - *v).lpNorm<Eigen::Infinity>();
+    v->swap(next);
+    ++summary.sweeps;
+    if (mode == EvaluationMode::kTolerance && summary.residual <= options.tolerance) break;
+  }
+  return summary;
+}
+
+namespace {
+
+// The Bellman backup at state s: max_a R(s, a) + γ P_a(s)ᵀ v and the first action attaining it.
+struct Backup {
+  double value = -INFINITY;
+  int action = 0;
+};
+Backup BellmanBackup(const FiniteMdp& mdp, int s, const Eigen::VectorXd& v) {
+  Backup b;
+  for (int a = 0; a < mdp.num_actions(); ++a) {
+    const double q = mdp.rewards(s, a) + mdp.gamma * mdp.transitions[a].RowDot(s, v);
+    if (q > b.value) b = {q, a};
+  }
+  return b;
+}
+
+}  // namespace
+
+FinitePolicy GreedyPolicy(const FiniteMdp& mdp, const Eigen::VectorXd& v) {
+  const int n = mdp.num_states();
+  FinitePolicy policy(n);
+#pragma omp parallel for schedule(static)
+  for (int s = 0; s < n; ++s) policy[s] = BellmanBackup(mdp, s, v).action;
+  return policy;
+}
+
+ValueIterationResult ValueIteration(const FiniteMdp& mdp, double tolerance, int max_iterations) {
+  ValueIterationResult out;
+  const int n = mdp.num_states();
+  out.values = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd next(n);
+  for (int it = 0; it < max_iterations; ++it) {
+#pragma omp parallel for schedule(static)
+    for (int s = 0; s < n; ++s) next[s] = BellmanBackup(mdp, s, out.values).value;
+    out.residual = (next - out.values).lpNorm<Eigen::Infinity>();
+    out.values.swap(next);
+    ++out.iterations;
+    if (out.residual <= tolerance) break;
+  }
+  out.policy = GreedyPolicy(mdp, out.values);
+  return out;
+}
+
+PolicyIterationResult PolicyIteration(const FiniteMdp& mdp, const PolicyIterationOptions& options,
+                                      const FinitePolicy& initial_policy) {
+  PolicyIterationResult out;
+  out.policy = initial_policy;
+  out.values = Eigen::VectorXd::Zero(mdp.num_states());
+  for (int i = 0; i < options.max_improvements; ++i) {
+    if (!options.warm_start) out.values.setZero();
+    const EvaluationSummary e = EvaluatePolicy(mdp, out.policy, options.evaluation, &out.values);
+    out.total_sweeps += e.sweeps;
+    out.max_residual = std::max(out.max_residual, e.residual);
+    ++out.improvements;
+    FinitePolicy improved = GreedyPolicy(mdp, out.values);
+    out.stable = improved == out.policy;
+    out.policy = std::move(improved);
+    if (out.stable) break;
+  }
+  return out;
+}
+
+Eigen::VectorXd FiniteHorizonValues(const FiniteMdp& mdp, int horizon) {
+  const int n = mdp.num_states();
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(n), next(n);
+  for (int h = 0; h < horizon; ++h) {
+#pragma omp parallel for schedule(static)
+    for (int s = 0; s < n; ++s) next[s] = BellmanBackup(mdp, s, v).value;
+    v.swap(next);
+  }
+  return v;
+}
+
+}  // namespace cmerl

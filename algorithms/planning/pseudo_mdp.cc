@@ -1,0 +1,72 @@
+#include "algorithms/planning/pseudo_mdp.h"
+
+#include <cmath>
+
+#include "backends/stopwatch.h"
+
+namespace cmerl {
+
+FiniteMdp BuildPseudoMdp(const Mdp& mdp, const TransitionModel& model, double gamma,
+                         RowNorms* raw) {
+  const RowMatrix& support = model.Support();
+  FiniteMdp out;
+  out.gamma = gamma;
+  out.rewards.resize(support.rows(), mdp.NumActions());
+  for (Eigen::Index j = 0; j < support.rows(); ++j) {
+    const State s = support.row(j).transpose();
+    for (int a = 0; a < mdp.NumActions(); ++a) out.rewards(j, a) = mdp.Reward(s, a);
+  }
+  out.transitions = model.WeightsAllActions(support, mdp.NumActions(), raw);
+  return out;
+}
+
+int PseudoMdpGreedyPolicy::Act(const State& s) const { return ActMany(s.transpose()).front(); }
+
+std::vector<int> PseudoMdpGreedyPolicy::ActMany(const RowMatrix& states) const {
+  const Eigen::Index q = states.rows();
+  std::vector<int> best(q, 0);
+  std::vector<double> best_q(q, -INFINITY);
+  const std::vector<WeightMatrix> weights =
+      model_.WeightsAllActions(states, mdp_.NumActions(), nullptr);
+  for (int a = 0; a < mdp_.NumActions(); ++a) {
+    const WeightMatrix& w = weights[a];
+    for (Eigen::Index i = 0; i < q; ++i) {
+      const double value =
+          mdp_.Reward(states.row(i).transpose(), a) + gamma_ * w.RowDot(i, values_);
+      if (value > best_q[i]) {
+        best_q[i] = value;
+        best[i] = a;
+      }
+    }
+  }
+  return best;
+}
+
+PlanResult PlanPseudoMdp(const Mdp& mdp, const TransitionModel& model, double gamma,
+                         const PolicyIterationOptions& options) {
+  PlanResult out;
+  Stopwatch start;
+  RowNorms raw;
+  const FiniteMdp pseudo = BuildPseudoMdp(mdp, model, gamma, &raw);
+  out.summary.build_seconds = start.Seconds();
+
+  for (const auto& p : pseudo.transitions) out.summary.nonzeros += p.NonZeros();
+  out.summary.weights = ComputeWeightStats(pseudo.transitions);
+  // Models without a contraction step report nothing: their raw rows are the final ones.
+  out.summary.raw_weights = raw.mass.empty()
+                                ? out.summary.weights
+                                : ComputeWeightStats(std::move(raw.mass), std::move(raw.l1));
+
+  start = Stopwatch();
+  const FinitePolicy initial = GreedyPolicy(pseudo, Eigen::VectorXd::Zero(pseudo.num_states()));
+  PolicyIterationResult pi = PolicyIteration(pseudo, options, initial);
+  out.summary.solve_seconds = start.Seconds();
+  out.summary.improvements = pi.improvements;
+  out.summary.stable = pi.stable;
+  out.summary.total_sweeps = pi.total_sweeps;
+  out.summary.max_residual = pi.max_residual;
+  out.policy = std::make_unique<PseudoMdpGreedyPolicy>(mdp, model, std::move(pi.values), gamma);
+  return out;
+}
+
+}  // namespace cmerl
