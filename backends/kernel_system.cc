@@ -79,7 +79,8 @@ ParamSpecs KernelSystemParamSpecs(KernelSystemType type) {
       return {{"rank_cap", ParamKind::kInteger, {double(d.rank_cap)}, 1, false, kNoBound,
                "pivots at most (the rank of the approximation)"},
               {"tolerance", ParamKind::kNumber, {d.tolerance}, 0, false, 1,
-               "stop when the largest residual diagonal is <= tolerance * max diag K"}};
+               "stop when the largest residual diagonal is <= tolerance * max diag K", false,
+               true}};
     default:
       return {};
   }

@@ -30,9 +30,10 @@ std::string Values(const std::vector<double>& v) {
 std::string Range(const ParamSpec& s) {
   const bool lo = std::isfinite(s.lower), hi = std::isfinite(s.upper);
   if (lo && hi)
-    return (s.lower_open ? "(" : "[") + FormatNumber(s.lower) + ", " + FormatNumber(s.upper) + "]";
+    return (s.lower_open ? "(" : "[") + FormatNumber(s.lower) + ", " + FormatNumber(s.upper) +
+           (s.upper_open ? ")" : "]");
   if (lo) return (s.lower_open ? "> " : ">= ") + FormatNumber(s.lower);
-  if (hi) return "<= " + FormatNumber(s.upper);
+  if (hi) return (s.upper_open ? "< " : "<= ") + FormatNumber(s.upper);
   return "";
 }
 
@@ -44,8 +45,10 @@ bool CheckValue(const ParamSpec& s, double x, const std::string& key, std::strin
   if (s.kind == ParamKind::kInteger && (x != std::floor(x) || std::abs(x) > 1e9))
     return fail("an integer");
   if (s.kind == ParamKind::kFlag && x != 0.0 && x != 1.0) return fail("true or false");
-  if (s.lower_open ? !(x > s.lower) : !(x >= s.lower)) return fail(Range(s));
-  if (!(x <= s.upper)) return fail(Range(s));
+  const std::string range =
+      (std::isfinite(s.lower) && std::isfinite(s.upper) ? "in " : "") + Range(s);
+  if (s.lower_open ? !(x > s.lower) : !(x >= s.lower)) return fail(range);
+  if (s.upper_open ? !(x < s.upper) : !(x <= s.upper)) return fail(range);
   return true;
 }
 

@@ -23,9 +23,10 @@ struct ParamSpec {
   std::vector<double> fallback;
   double lower = -kNoBound;  // every value ≥ lower …
   bool lower_open = false;   // … or > lower
-  double upper = kNoBound;   // every value ≤ upper
+  double upper = kNoBound;   // every value ≤ upper (< upper with upper_open)
   std::string doc;
   bool required = false;
+  bool upper_open = false;
 };
 using ParamSpecs = std::vector<ParamSpec>;
 

@@ -1,6 +1,7 @@
 #include "pipelines/golden.h"
 
 #include <gnu/libc-version.h>
+#include <omp.h>
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
@@ -8,19 +9,20 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <set>
 #include <sstream>
 
 #include "data/atomic_file.h"
 #include "pipelines/run_loop.h"
 #include "pipelines/run_output.h"
 #include "reports/csv_table.h"
+#include "reports/number_format.h"
 #include "reports/statistics.h"
 #include "version.h"
 
 // OpenBLAS's own queries; weak, so a build against another BLAS links and records "none".
 extern "C" char* openblas_get_config(void) __attribute__((weak));
 extern "C" char* openblas_get_corename(void) __attribute__((weak));
+extern "C" int openblas_get_num_threads(void) __attribute__((weak));
 
 namespace cmerl {
 
@@ -38,8 +40,9 @@ bool LoadGoldenSpec(const std::string& dir, GoldenSpec* spec, std::string* error
       *error = file.string() + ": seeds must be >= 2 (the band needs a spread)";
       return false;
     }
-    spec->band_statistics = root["band_statistics"].as<std::vector<std::string>>();
-    spec->band_alpha = root["band_alpha"].as<double>();
+    spec->band_statistics =
+        root["band_statistics"].as<std::vector<std::string>>(spec->band_statistics);
+    spec->band_alpha = root["band_alpha"].as<double>(spec->band_alpha);
     for (const auto& base : root["bases"])
       for (const auto& algorithm : root["algorithms"]) {
         GoldenGroup group;
@@ -105,8 +108,10 @@ nlohmann::ordered_json NumericsFingerprint() {
   j["glibc"] = gnu_get_libc_version();
   j["openblas"] = openblas_get_config ? openblas_get_config() : "none";
   j["openblas_core"] = openblas_get_corename ? openblas_get_corename() : "none";
-  const char* threads = std::getenv("OMP_NUM_THREADS");
-  j["threads"] = threads ? threads : "unset";
+  // What the libraries run with, not what the environment asked for.
+  j["threads"] = std::to_string(omp_get_max_threads()) + " OpenMP, " +
+                 (openblas_get_num_threads ? std::to_string(openblas_get_num_threads()) : "?") +
+                 " OpenBLAS";
   j["cpu"] = CpuName();  // not compared: the point of the portable build
   return j;
 }
@@ -115,7 +120,11 @@ std::string FingerprintMismatch(const nlohmann::json& recorded, const nlohmann::
   std::string out;
   for (const char* key :
        {"compiler", "march", "eigen", "glibc", "openblas", "openblas_core", "threads"}) {
-    const std::string a = recorded.value(key, std::string("?")), b = now.value(key, "?");
+    auto text = [key](const nlohmann::json& j) {
+      return j.contains(key) ? (j[key].is_string() ? j[key].get<std::string>() : j[key].dump())
+                             : std::string("?");
+    };
+    const std::string a = text(recorded), b = text(now);
     if (a != b) out += std::string(out.empty() ? "" : "; ") + key + " '" + b + "', goldens '" + a + "'";
   }
   return out;
@@ -172,11 +181,7 @@ SeedMean SeedMeanOf(const CsvTable& t, const std::string& column) {
   return m;
 }
 
-std::string Num(double x, int digits = 4) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
-  return buf;
-}
+std::string Num(double x) { return Fixed(x, 4); }
 
 fs::path GroupFile(const std::string& dir, const std::string& group, const char* suffix) {
   return fs::path(dir) / (group + suffix);
@@ -210,8 +215,23 @@ bool SameText(const std::string& golden_text, const CsvTable& golden, const CsvT
 
 }  // namespace
 
-bool WriteGoldenGroup(const std::string& dir, const GoldenSpec& spec, const GoldenGroup& group,
+bool WriteGoldenGroup(const std::string& dir, const GoldenGroup& group, bool all_groups,
                       std::string* error) {
+  // machine.json speaks for every group: one group made on another build would leave the others
+  // compared against a fingerprint they were not made with.
+  try {
+    std::ifstream in(fs::path(dir) / "machine.json");
+    if (in) {
+      const std::string changed = FingerprintMismatch(nlohmann::json::parse(in), NumericsFingerprint());
+      if (!changed.empty() && !all_groups) {
+        *error = "the build differs from machine.json (" + changed +
+                 "): regenerate every group (make golden), not one";
+        return false;
+      }
+    }
+  } catch (const std::exception&) {
+    // an unreadable machine.json is rewritten below
+  }
   std::string csv;
   if (!RunGroup(group, &csv, error)) return false;
   nlohmann::ordered_json machine = NumericsFingerprint();
@@ -265,6 +285,9 @@ GoldenCheck CheckGoldenGroup(const std::string& dir, const GoldenSpec& spec,
     const double half = g.HalfWidth(spec.band_alpha);
     const bool inside = n.seeds == g.seeds && std::abs(n.mean - g.mean) <= half;
     check.band_ok = check.band_ok && inside;
+    if (n.seeds != g.seeds)
+      report << group.name << ": band: " << column << ": " << n.seeds << " seeds, golden "
+             << g.seeds << "\n";
     report << group.name << ": band: " << column << " (seed mean of per-seed means) "
            << Num(n.mean) << (inside ? " inside " : " OUTSIDE ") << "[" << Num(g.mean - half)
            << ", " << Num(g.mean + half) << "] (golden " << Num(g.mean) << ", sd " << Num(g.sd)

@@ -47,7 +47,8 @@ struct GoldenSpec {
 bool LoadGoldenSpec(const std::string& dir, GoldenSpec* spec, std::string* error);
 
 // What a run's bits depend on besides the code: compiler, -march, Eigen, glibc, OpenBLAS and
-// the kernels it chose, threads; and, for the reader only, the CPU.
+// the kernels it chose, the threads OpenMP and OpenBLAS run with; and, for the reader only, the
+// CPU.
 nlohmann::ordered_json NumericsFingerprint();
 // "" when `recorded` and `now` agree on everything but the CPU; else what differs.
 std::string FingerprintMismatch(const nlohmann::json& recorded, const nlohmann::json& now);
@@ -56,7 +57,9 @@ std::string FingerprintMismatch(const nlohmann::json& recorded, const nlohmann::
 void PinEigenCacheSizes();
 
 // Runs every seed of `group` and writes <group>.csv and machine.json.
-bool WriteGoldenGroup(const std::string& dir, const GoldenSpec& spec, const GoldenGroup& group,
+// Refuses a single group (all_groups false) when the build's fingerprint differs from
+// machine.json, which the other groups' CSVs were made with.
+bool WriteGoldenGroup(const std::string& dir, const GoldenGroup& group, bool all_groups,
                       std::string* error);
 
 struct GoldenCheck {

@@ -201,7 +201,9 @@ void ReexecForGoldens(char** argv, const std::string& openblas_core) {
   if (core.empty()) unsetenv("OPENBLAS_CORETYPE");
   else setenv("OPENBLAS_CORETYPE", core.c_str(), 1);
   execv("/proc/self/exe", argv);
-  std::fprintf(stderr, "cmerl: warning: could not re-execute for the goldens\n");
+  // OpenBLAS is loaded with the threads and kernels it chose: the bits would not be the goldens'.
+  std::fprintf(stderr, "cmerl: error: could not re-execute single-threaded for the goldens\n");
+  std::exit(2);
 }
 
 int Golden(const std::string& dir, const std::string& only, bool write) {
@@ -216,7 +218,7 @@ int Golden(const std::string& dir, const std::string& only, bool write) {
   int failed = 0;
   for (const auto& group : spec.groups) {
     if (write) {
-      if (!WriteGoldenGroup(dir, spec, group, &error)) return Fail(error);
+      if (!WriteGoldenGroup(dir, group, only.empty(), &error)) return Fail(error);
       std::printf("wrote %s/%s.csv (%zu seeds)\n", dir.c_str(), group.name.c_str(),
                   group.seeds.size());
       continue;

@@ -39,7 +39,7 @@ bool Build(const RunConfig& config, Parts* parts, std::string* error) {
     if (!Dataset::Load(path, parts->mdp->NumActions(), &parts->initial, error))
       return false;
     if (parts->initial.size() > 0 && parts->initial.state_dim() != parts->mdp->StateDim()) {
-      *error = config.initial_data + ": states have " +
+      *error = path + ": states have " +
                std::to_string(parts->initial.state_dim()) + " dimensions, " + config.mdp +
                " has " + std::to_string(parts->mdp->StateDim());
       return false;

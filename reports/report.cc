@@ -201,10 +201,10 @@ bool WriteRunTable(const nlohmann::json& exp, const std::string& experiment_dir,
   const std::string id = exp.at("id");
   const double line = exp.value("reference_return", NAN);
   std::ostringstream o;
-  o << "<table><tr><th>run</th><th>seeds</th><th>samples</th><th>σ_SA</th><th>κ = nλ</th>"
+  o << "<table><tr><th>run</th><th>seeds</th><th>samples</th><th>σ_SA</th><th>κ (ridge)</th>"
        "<th>raw mass Σα<br>median / p10</th><th>raw ‖α‖₁<br>median / p10</th><th>mass Σα after "
-       "contraction<br>median / p10</th><th>‖α‖₁ after<br>median / p10</th><th>return (sd over "
-       "evaluation episodes)</th><th>against the line of "
+       "contraction<br>median / p10</th><th>‖α‖₁ after<br>median / p10</th><th>return: seed mean "
+       "(and spread below 5 seeds), then (sd over evaluation episodes)</th><th>against the line of "
     << Fixed(line, 0) << "</th><th>the thesis's claim</th></tr>\n";
   int rows = 0;
   for (const auto& run : exp.at("runs")) {
@@ -280,29 +280,32 @@ bool WriteFigure(const std::string& experiment_dir, const std::string& reports_d
   // Panel (a): the mean with its t-band, or, below kMinSeedsForInterval seeds, every seed thin
   // and the mean bold (a t-band from 2 seeds spans ±12.7 standard errors).
   auto returns_plot = [&]() {
-    std::ostringstream o;
-    o << "plot ";
+    std::vector<std::string> items;
     for (size_t i = 0; i < curves.size(); ++i) {
       const Curve& c = curves[i];
-      const std::string f = GnuplotQuote(c.csv) + " skip 1";
-      if (c.seeds >= kMinSeedsForInterval) {
-        o << f << " using " << kColIteration << ':' << kColLower << ':' << kColUpper
-          << " with filledcurves lc " << i + 1 << " fs transparent solid 0.12 noborder notitle, ";
-      } else {
+      const std::string f = GnuplotQuote(c.csv) + " skip 1", colour = std::to_string(i + 1);
+      if (c.seeds >= kMinSeedsForInterval)
+        items.push_back(f + " using " + std::to_string(kColIteration) + ":" +
+                        std::to_string(kColLower) + ":" + std::to_string(kColUpper) +
+                        " with filledcurves lc " + colour +
+                        " fs transparent solid 0.12 noborder notitle");
+      else
         for (int s = 0; s < c.seeds; ++s)
-          o << GnuplotQuote(SeedReturnsPath(c.csv)) << " skip 1 using 1:" << s + 2
-            << " with lines lw 0.8 lc " << i + 1 << " notitle, ";
-      }
-      o << f << " using " << kColIteration << ':' << kColMean << " with linespoints lw 2.5 lc "
-        << i + 1 << " pt " << i + 5 << " title " << GnuplotQuote(c.label) << ", ";
+          items.push_back(GnuplotQuote(SeedReturnsPath(c.csv)) + " skip 1 using 1:" +
+                          std::to_string(s + 2) + " with lines lw 0.8 lc " + colour + " notitle");
+      items.push_back(f + " using " + std::to_string(kColIteration) + ":" +
+                      std::to_string(kColMean) + " with linespoints lw 2.5 lc " + colour + " pt " +
+                      std::to_string(i + 5) + " title " + GnuplotQuote(c.label));
     }
-    o << (std::isfinite(line) ? std::to_string(line) : std::string("NaN"))
-      << " with lines dt 2 lw 1.5 lc rgb 'black' title 'thesis near-optimal line ("
-      << (std::isfinite(line) ? Fixed(line, 0) : std::string("none")) << ")'";
+    if (std::isfinite(line))
+      items.push_back(Fixed(line, 6) + " with lines dt 2 lw 1.5 lc rgb 'black' title 'thesis "
+                      "near-optimal line (" + Fixed(line, 0) + ")'");
     if (std::isfinite(optimum))
-      o << ", " << optimum << " with lines dt 3 lw 1.5 lc rgb 'gray40' title 'grid-DP optimum ("
-        << Fixed(optimum, 1) << ")'";
-    return o.str();
+      items.push_back(Fixed(optimum, 6) + " with lines dt 3 lw 1.5 lc rgb 'gray40' title "
+                      "'grid-DP optimum (" + Fixed(optimum, 1) + ")'");
+    std::string out = "plot ";
+    for (size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
+    return out;
   };
   auto seconds_plot = [&](int column) {
     std::ostringstream o;
@@ -330,7 +333,8 @@ bool WriteFigure(const std::string& experiment_dir, const std::string& reports_d
     const double top = 1.15 * std::max(std::isfinite(line) ? line : 0.0,
                                        std::isfinite(optimum) ? optimum : 0.0);
     gp << "set title "
-       << GnuplotQuote(few_seeds ? "(a) Empirical discounted return (thin: each seed; bold: mean)"
+       << GnuplotQuote(few_seeds ? "(a) Empirical discounted return (mean bold; below 5 seeds each "
+                                   "seed thin, else the 95% t-interval)"
                                  : "(a) Empirical discounted return (mean, 95% t-interval over seeds)")
        << "\nset ylabel 'Return'\n";
     if (top > 0) gp << "set yrange [0:" << top << "]\n";
@@ -494,12 +498,13 @@ std::string FigureSection(const std::string& dir, const nlohmann::json& exp,
     << " " << Html(LineSentence(line, verdicts)) << "</p>";
   o << "<p>Profile <b>" << Html(exp.value("profile", std::string("?"))) << "</b>";
   if (!table) {
-    int fewest = 1 << 30;
-    for (const auto& run : exp.at("runs"))
-      fewest = std::min<int>(
-          fewest, CompletedSeeds(fs::path(dir) / run.at("name").get<std::string>(),
-                                 run.value("seeds", 20))
-                      .size());
+    int fewest = 1 << 30;  // over the runs drawn (those with a completed seed)
+    for (const auto& run : exp.at("runs")) {
+      const int done = static_cast<int>(
+          CompletedSeeds(fs::path(dir) / run.at("name").get<std::string>(), run.value("seeds", 20))
+              .size());
+      if (done > 0) fewest = std::min(fewest, done);
+    }
     o << "; dashed: the thesis's near-optimal line (" << line << ")"
       << (exp.contains("optimal_return")
               ? "; dotted: this MDP's grid-DP optimum (" +

@@ -16,7 +16,8 @@ namespace cmerl {
 // What a fit chose and cost; written per iteration into the run's results.
 struct FitSummary {
   double bandwidth = 0.0;        // the state-action bandwidth σ_SA in use
-  double ridge = 0.0;            // κ on the system's diagonal: nλ for the CME family, the F-step
+  double ridge = 0.0;            // κ on the system's diagonal: nλ at the CME's last full
+                                 // relearn (CME-Schur keeps it while it grows), the F-step
                                  // ridge for FLAM-ADMM (0 for models that solve no system)
   bool cross_validated = false;  // whether this fit ran cross-validation
   double cv_loss = 0.0;          // held-out loss at the chosen hyperparameters

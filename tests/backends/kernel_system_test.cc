@@ -278,11 +278,12 @@ TEST(KernelSystemOptions, OptionsByNameAndRange) {
   ASSERT_TRUE(ReadKernelSystemOptions(effective, &o, &error)) << error;
   EXPECT_EQ(o.rank_cap, 1000);
   EXPECT_EQ(o.tolerance, 1e-6);
-  // A range the struct checks beyond the declaration: tolerance < 1.
+  // An open upper bound: tolerance < 1.
   q = Params();
   q.Set("tolerance", 1.0);
-  EXPECT_FALSE(ReadKernelSystemOptions(q, &o, &error));
-  EXPECT_EQ(error, "backend option tolerance must be in [0, 1), got 1");
+  EXPECT_FALSE(ValidateParams(KernelSystemParamSpecs(KernelSystemType::kIncompleteCholesky), q,
+                              "backend", "backend incomplete_cholesky", &effective, &error));
+  EXPECT_EQ(error, "backend.tolerance must be in [0, 1), got 1");
 }
 
 }  // namespace

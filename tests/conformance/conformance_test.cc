@@ -15,6 +15,7 @@
 #include <fstream>
 
 #include "algorithms/learners/pseudo_mdp_learner.h"
+#include "algorithms/common/kernel_config.h"
 #include "algorithms/learners/registry.h"
 #include "data/atomic_file.h"
 #include "data/mdps/registry.h"
@@ -178,35 +179,53 @@ TEST_P(MdpConformance, AnUnknownParameterIsOneLine) {
 
 INSTANTIATE_TEST_SUITE_P(Registry, MdpConformance, ::testing::ValuesIn(MdpNames()));
 
-// Every declared bound of every algorithm's model: section, crossed on the command line.
+// Every declared bound of every algorithm's model: section and of the kernel: section, crossed
+// on the command line (lower bounds below, upper bounds above): one line, exit 2, no output.
 TEST(ParameterConformance, OutOfRangeIsOneLineAndExitTwo) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "cmerl_conformance_params";
   fs::create_directories(dir);
   const std::string config = (dir / "c.yaml").string();
+  const std::string kernel = "state_scaling: [1, 100], state_action_scaling: [1, 100, 0.04]";
+  int crossed = 0;
+  auto cross = [&](const std::string& algorithm, const std::string& section, const ParamSpec& spec,
+                   double bad) {
+    const std::string value = spec.kind == ParamKind::kList ? "[" + std::to_string(bad) + ", " +
+                                                                  std::to_string(bad) + ", " +
+                                                                  std::to_string(bad) + "]"
+                                                            : std::to_string(bad);
+    std::ofstream out(config);
+    out << "algorithm: " << algorithm << "\niterations: 50\nmdp: {name: mountain_car}\n";
+    if (section == "kernel")
+      out << "kernel: {" << kernel << ", " << spec.name << ": " << value << "}\n";
+    else
+      out << "kernel: {" << kernel << "}\nmodel: {" << spec.name << ": " << value << "}\n";
+    out.close();
+    const std::string err = (dir / "err").string();
+    const int status = std::system((std::string(CMERL_BINARY) + " run --config " + config +
+                                    " --out " + (dir / "out").string() + " 2>" + err)
+                                       .c_str());
+    const std::string text = ReadFileText(err);
+    EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 2) << algorithm << " " << spec.name;
+    EXPECT_NE(text.find(section + "." + spec.name + " must be"), std::string::npos)
+        << algorithm << ": " << text;
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+    EXPECT_FALSE(fs::exists(dir / "out"));  // checked before any output location is made
+    ++crossed;
+  };
+  auto bounds = [](const ParamSpec& spec) {
+    std::vector<double> bad;
+    if (std::isfinite(spec.lower)) bad.push_back(spec.lower - (spec.lower_open ? 0.0 : 1.0));
+    if (std::isfinite(spec.upper)) bad.push_back(spec.upper + (spec.upper_open ? 0.0 : 1.0));
+    return bad;
+  };
   for (const auto& info : Algorithms())
-    for (const auto& spec : info.model) {
-      const double bad =
-          std::isfinite(spec.lower) ? spec.lower - (spec.lower_open ? 0.0 : 1.0) : spec.upper + 1.0;
-      if (!std::isfinite(bad)) continue;
-      std::ofstream(config) << "algorithm: " << info.name << "\niterations: 50\n"
-                            << "mdp: {name: mountain_car}\n"
-                            << "kernel: {state_scaling: [1, 100], "
-                               "state_action_scaling: [1, 100, 0.04]}\n"
-                            << "model: {" << spec.name << ": "
-                            << (spec.kind == ParamKind::kList ? "[" : "") << bad
-                            << (spec.kind == ParamKind::kList ? "]" : "") << "}\n";
-      const std::string err = (dir / "err").string();
-      const int status = std::system((std::string(CMERL_BINARY) + " run --config " + config +
-                                      " --out " + (dir / "out").string() + " 2>" + err)
-                                         .c_str());
-      const std::string text = ReadFileText(err);
-      EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 2) << info.name << " " << spec.name;
-      EXPECT_NE(text.find("model." + spec.name + " must be"), std::string::npos)
-          << info.name << ": " << text;
-      EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
-      EXPECT_FALSE(fs::exists(dir / "out" / "results.csv"));
-    }
+    for (const auto& spec : info.model)
+      for (double bad : bounds(spec)) cross(info.name, "model", spec, bad);
+  for (const auto& spec : KernelParamSpecs())
+    if (spec.name == "state_bandwidth")  // the scalings' lengths are checked against the MDP
+      for (double bad : bounds(spec)) cross("ks", "kernel", spec, bad);
+  EXPECT_GT(crossed, 40);
   fs::remove_all(dir);
 }
 
