@@ -333,8 +333,7 @@ bool WriteFigure(const std::string& experiment_dir, const std::string& reports_d
     const double top = 1.15 * std::max(std::isfinite(line) ? line : 0.0,
                                        std::isfinite(optimum) ? optimum : 0.0);
     gp << "set title "
-       << GnuplotQuote(few_seeds ? "(a) Empirical discounted return (mean bold; below 5 seeds each "
-                                   "seed thin, else the 95% t-interval)"
+       << GnuplotQuote(few_seeds ? "(a) Discounted return: mean bold, each seed thin (< 5 seeds)"
                                  : "(a) Empirical discounted return (mean, 95% t-interval over seeds)")
        << "\nset ylabel 'Return'\n";
     if (top > 0) gp << "set yrange [0:" << top << "]\n";
