@@ -23,19 +23,19 @@ test: build
 PROFILE ?= quick
 REPRODUCE_JOBS ?= 1
 reproduce: build
-	$(BUILD)/cmerl reproduce --profile $(PROFILE) --jobs $(REPRODUCE_JOBS) --results results --reports reports
+	$(BUILD)/cmerl reproduce --profile $(PROFILE) --jobs $(REPRODUCE_JOBS) --results results --reports out/reports
 
 # Regenerates data/reference/golden/*.csv from the current code (single-threaded: the command
 # re-executes itself so). Only after a deliberate change of returns; README says when.
 golden: build
 	$(BUILD)/cmerl golden --write
 
-# The JSON and the page (reports/bench/index.html): each time beside its floor from this run's
+# The JSON and the page (out/bench/index.html): each time beside its floor from this run's
 # GEMM peak and stream bandwidth. OpenBLAS's own core detection, as the tests use it.
 bench: build
-	@mkdir -p reports/bench
-	$(BUILD)/cmerl_bench --benchmark_out=reports/bench/bench.json --benchmark_out_format=json
-	$(BUILD)/cmerl_bench_report reports/bench/bench.json reports/bench
+	@mkdir -p out/bench
+	$(BUILD)/cmerl_bench --benchmark_out=out/bench/bench.json --benchmark_out_format=json
+	$(BUILD)/cmerl_bench_report out/bench/bench.json out/bench
 
 clean:
 	rm -rf $(BUILD) $(BUILD).configure.log

@@ -330,7 +330,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
 
   auto* report = app.add_subcommand("report", "figures and tables from saved results");
-  std::string results_dir = "results/quick", reports_dir = "reports";
+  std::string results_dir = "results/quick", reports_dir = "out/reports";
   report->add_option("--results", results_dir, "results directory")->capture_default_str();
   report->add_option("--out", reports_dir, "report directory")->capture_default_str();
 

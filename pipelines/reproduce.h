@@ -54,7 +54,7 @@ struct ReproduceOptions {
   std::vector<std::string> only;  // experiment ids; empty = all
   int jobs = 1;                   // runs in parallel (OpenMP threads are divided among them)
   std::string results_dir = "results";
-  std::string reports_dir = "reports";
+  std::string reports_dir = "out/reports";  // DESIGN: outputs under out/, never in reports/
 };
 
 bool Reproduce(const ReproduceOptions& options, std::string* error);
