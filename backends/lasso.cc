@@ -1,0 +1,84 @@
+#include "backends/lasso.h"
+
+#include <cmath>
+
+namespace cmerl {
+
+std::unique_ptr<ConstrainedLasso> MakeCoordinateDescentLasso(const LassoOptions& options);
+std::unique_ptr<ConstrainedLasso> MakeAdmmLasso(const LassoOptions& options, std::string* error);
+
+std::string ToString(LassoType type) {
+  switch (type) {
+    case LassoType::kCoordinateDescent: return "coordinate_descent";
+    case LassoType::kAdmm: return "admm";
+    case LassoType::kAdmmCeres: return "admm_ceres";
+  }
+  return "";
+}
+
+bool FromString(const std::string& name, LassoType* type) {
+  for (LassoType t : {LassoType::kCoordinateDescent, LassoType::kAdmm, LassoType::kAdmmCeres})
+    if (name == ToString(t)) {
+      *type = t;
+      return true;
+    }
+  return false;
+}
+
+std::vector<std::string> LassoNames() {
+  std::vector<std::string> names = {"coordinate_descent", "admm"};
+  for (const auto& ls : LeastSquaresNames())
+    if (ls == "ceres") names.push_back("admm_ceres");
+  return names;
+}
+
+bool LassoOptions::IsValid(std::string* error) const {
+  if (!(tolerance > 0.0 && tolerance < 1.0) || max_iterations < 1 ||
+      !(path_ratio > 0.0 && path_ratio < 1.0) || !(path_min_ratio > 0.0 && path_min_ratio < 1.0) ||
+      !(admm_rho > 0.0)) {
+    *error = "lasso: tolerance and path ratios must lie in (0, 1), max_iterations >= 1, rho > 0";
+    return false;
+  }
+  return true;
+}
+
+ParamSpecs LassoParamSpecs(LassoType type) {
+  const LassoOptions d;
+  if (type == LassoType::kCoordinateDescent)
+    return {{"tolerance", ParamKind::kNumber, {d.tolerance}, 0, true, 1,
+             "a penalised solve stops when no coordinate moves the objective by more than this "
+             "times 1/2 |y|^2",
+             false, true},
+            {"max_iterations", ParamKind::kInteger, {double(d.max_iterations)}, 1, false, kNoBound,
+             "coordinate sweeps per column at most"},
+            {"path_ratio", ParamKind::kNumber, {d.path_ratio}, 0, true, 1,
+             "lambda_{k+1} = path_ratio * lambda_k down the penalised path", false, true},
+            {"path_min_ratio", ParamKind::kNumber, {d.path_min_ratio}, 0, true, 1,
+             "the path ends at lambda_max * this (the constraint does not bind there)", false,
+             true}};
+  return {{"tolerance", ParamKind::kNumber, {1e-6}, 0, true, 1,
+           "primal and dual residuals at most this (relative, Boyd et al. 2011 §3.3.1)", false,
+           true},
+          {"max_iterations", ParamKind::kInteger, {double(d.max_iterations)}, 1, false, kNoBound,
+           "ADMM iterations at most"},
+          {"rho", ParamKind::kNumber, {d.admm_rho}, 0, true, kNoBound,
+           "ADMM penalty, in units of the mean squared column norm of X"}};
+}
+
+bool ReadLassoOptions(const Params& p, LassoOptions* o, std::string* error) {
+  if (!p.Get("tolerance", &o->tolerance, error) ||
+      !p.Get("max_iterations", &o->max_iterations, error) ||
+      !p.Get("path_ratio", &o->path_ratio, error) ||
+      !p.Get("path_min_ratio", &o->path_min_ratio, error) || !p.Get("rho", &o->admm_rho, error))
+    return false;
+  return o->IsValid(error);
+}
+
+std::unique_ptr<ConstrainedLasso> CreateConstrainedLasso(const LassoOptions& options,
+                                                         std::string* error) {
+  if (!options.IsValid(error)) return nullptr;
+  if (options.type == LassoType::kCoordinateDescent) return MakeCoordinateDescentLasso(options);
+  return MakeAdmmLasso(options, error);
+}
+
+}  // namespace cmerl

@@ -1,0 +1,182 @@
+// The `coordinate_descent` lasso (backends/lasso.h): glmnet's cyclic coordinate descent on the
+// penalised problem (Friedman, Hastie & Tibshirani 2010, §2.1–2.6, "naive updates" with the
+// residual kept), and the constrained problem by the penalised path: ‖b(λ)‖₁ is non-increasing
+// in λ and piecewise linear, so walking λ down from λ_max brackets the radius, regula falsi
+// narrows the bracket until both ends share a support and signs, and there b(λ) is exactly
+// linear in λ: the solution is the interpolation meeting ‖b‖₁ = radius.
+#include <algorithm>
+#include <cmath>
+
+#include "backends/lasso.h"
+
+namespace cmerl {
+
+namespace {
+
+double SoftThreshold(double x, double t) {
+  return x > t ? x - t : (x < -t ? x + t : 0.0);
+}
+
+// One cyclic pass over `coords` (all, or the active set); returns the largest objective
+// decrease of one coordinate update, ½‖x_j‖²Δ² (glmnet's convergence measure).
+double Sweep(const Eigen::MatrixXd& X, const Eigen::VectorXd& col_sq, double lambda,
+             const std::vector<int>& coords, Eigen::VectorXd* b, Eigen::VectorXd* r) {
+  double largest = 0.0;
+  for (int j : coords) {
+    if (col_sq[j] <= 0.0) continue;
+    const double old = (*b)[j];
+    const double rho = X.col(j).dot(*r) + col_sq[j] * old;
+    const double now = SoftThreshold(rho, lambda) / col_sq[j];
+    if (now == old) continue;
+    *r -= (now - old) * X.col(j);
+    (*b)[j] = now;
+    largest = std::max(largest, 0.5 * col_sq[j] * (now - old) * (now - old));
+  }
+  return largest;
+}
+
+// Penalised solve from *b with r = y − Xb kept in step. Returns the sweeps run.
+int Penalised(const Eigen::MatrixXd& X, const Eigen::VectorXd& col_sq, double y_sq, double lambda,
+              double tolerance, int max_sweeps, Eigen::VectorXd* b, Eigen::VectorXd* r) {
+  const double stop = tolerance * 0.5 * y_sq;
+  std::vector<int> all(X.cols()), active;
+  for (int j = 0; j < X.cols(); ++j) all[j] = j;
+  int sweeps = 0;
+  while (sweeps < max_sweeps) {
+    ++sweeps;
+    if (Sweep(X, col_sq, lambda, all, b, r) <= stop) break;  // a full pass changed nothing
+    // Iterate on the active set until it settles, then check everything again (glmnet §2.6).
+    active.clear();
+    for (int j = 0; j < X.cols(); ++j)
+      if ((*b)[j] != 0.0) active.push_back(j);
+    while (sweeps < max_sweeps) {
+      ++sweeps;
+      if (Sweep(X, col_sq, lambda, active, b, r) <= stop) break;
+    }
+  }
+  return sweeps;
+}
+
+bool SameSigns(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  for (Eigen::Index j = 0; j < a.size(); ++j)
+    if ((a[j] > 0) != (b[j] > 0) || (a[j] < 0) != (b[j] < 0)) return false;
+  return true;
+}
+
+class CoordinateDescentLasso final : public ConstrainedLasso {
+ public:
+  explicit CoordinateDescentLasso(const LassoOptions& options) : options_(options) {}
+  LassoType type() const override { return LassoType::kCoordinateDescent; }
+
+  bool Setup(const Eigen::MatrixXd& X, std::string* error) override {
+    if (!X.allFinite()) {
+      *error = "lasso: the design matrix holds NaN or infinite entries";
+      return false;
+    }
+    X_ = X;
+    col_sq_ = X.colwise().squaredNorm().transpose();
+    return true;
+  }
+
+  bool Solve(const Eigen::MatrixXd& Y, double radius, Eigen::MatrixXd* B, LassoStats* stats,
+             std::string* error) const override {
+    if (Y.rows() != X_.rows() || !Y.allFinite() || !(radius >= 0.0)) {
+      *error = "lasso: targets must be finite with " + std::to_string(X_.rows()) +
+               " rows, and the radius >= 0";
+      return false;
+    }
+    B->setZero(X_.cols(), Y.cols());
+    long long iterations = 0;
+    int not_converged = 0;
+#pragma omp parallel for schedule(dynamic) reduction(+ : iterations, not_converged)
+    for (Eigen::Index i = 0; i < Y.cols(); ++i) {
+      Eigen::VectorXd b(X_.cols());
+      const int sweeps = SolveOne(Y.col(i), radius, &b);
+      iterations += std::abs(sweeps);
+      not_converged += sweeps < 0;
+      B->col(i) = b;
+    }
+    if (stats) {
+      stats->iterations += iterations;
+      stats->not_converged += not_converged;
+    }
+    return true;
+  }
+
+ private:
+  // Returns the sweeps run, negated when a solve hit max_iterations.
+  int SolveOne(const Eigen::VectorXd& y, double radius, Eigen::VectorXd* b) const {
+    b->setZero();
+    const double lambda_max = (X_.transpose() * y).cwiseAbs().maxCoeff();
+    if (!(lambda_max > 0.0) || radius == 0.0) return 0;
+    const double y_sq = y.squaredNorm();
+    const int cap = options_.max_iterations;
+    Eigen::VectorXd r = y;
+    int sweeps = 0;
+    bool capped = false;
+    auto solve_at = [&](double lambda) {
+      const int s = Penalised(X_, col_sq_, y_sq, lambda, options_.tolerance, cap, b, &r);
+      sweeps += s;
+      capped |= s >= cap;
+      return b->lpNorm<1>();
+    };
+    // Down the path until ‖b(λ)‖₁ ≥ radius: hi = inside the ball, lo = on or outside.
+    double lambda_hi = lambda_max, norm_hi = 0.0;
+    Eigen::VectorXd b_hi = *b;
+    double lambda_lo = lambda_max, norm_lo = 0.0;
+    for (;;) {
+      lambda_lo = lambda_hi * options_.path_ratio;
+      norm_lo = solve_at(lambda_lo);
+      if (norm_lo >= radius) break;
+      if (lambda_lo < lambda_max * options_.path_min_ratio) return capped ? -sweeps : sweeps;
+      lambda_hi = lambda_lo;
+      norm_hi = norm_lo;
+      b_hi = *b;
+    }
+    Eigen::VectorXd b_lo = *b;
+    // Regula falsi (Illinois) on f(λ) = ‖b(λ)‖₁ − radius until one linear piece holds both ends:
+    // the secant's root, halving the f of an end kept twice in a row.
+    double f_lo = norm_lo - radius, f_hi = norm_hi - radius;
+    int kept = 0;  // +1: lo was kept last time, −1: hi was
+    for (int it = 0; it < 100 && !SameSigns(b_lo, b_hi); ++it) {
+      const double lambda = lambda_lo + (lambda_hi - lambda_lo) * f_lo / (f_lo - f_hi);
+      if (!(lambda > lambda_lo && lambda < lambda_hi)) break;
+      const double norm = solve_at(lambda);
+      if (norm >= radius) {
+        lambda_lo = lambda, norm_lo = norm, f_lo = norm - radius, b_lo = *b;
+        if (kept == -1) f_hi *= 0.5;
+        kept = -1;
+      } else {
+        lambda_hi = lambda, norm_hi = norm, f_hi = norm - radius, b_hi = *b;
+        if (kept == 1) f_lo *= 0.5;
+        kept = 1;
+      }
+    }
+    // b(λ) is linear between two solutions with the same support and signs, and so is ‖b‖₁.
+    const double t = norm_lo > norm_hi ? (radius - norm_hi) / (norm_lo - norm_hi) : 1.0;
+    *b = b_hi + t * (b_lo - b_hi);
+    const double norm = b->lpNorm<1>();
+    if (norm > radius) *b *= radius / norm;  // different pieces (a bracket that never settled)
+    return capped ? -sweeps : sweeps;
+  }
+
+  LassoOptions options_;
+  Eigen::MatrixXd X_;
+  Eigen::VectorXd col_sq_;
+};
+
+}  // namespace
+
+std::unique_ptr<ConstrainedLasso> MakeCoordinateDescentLasso(const LassoOptions& options) {
+  return std::make_unique<CoordinateDescentLasso>(options);
+}
+
+int PenalisedLassoCoordinateDescent(const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
+                                    double lambda, double tolerance, int max_sweeps,
+                                    Eigen::VectorXd* b) {
+  const Eigen::VectorXd col_sq = X.colwise().squaredNorm().transpose();
+  Eigen::VectorXd r = y - X * *b;
+  return Penalised(X, col_sq, y.squaredNorm(), lambda, tolerance, max_sweeps, b, &r);
+}
+
+}  // namespace cmerl
