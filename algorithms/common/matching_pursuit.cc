@@ -1,0 +1,99 @@
+#include "algorithms/common/matching_pursuit.h"
+
+#include <limits>
+
+namespace cmerl {
+
+namespace {
+
+// W = (ΨᵀΨ + λI)⁻¹ΨᵀY on the chosen columns (eq. 4.8).
+Eigen::MatrixXd Backfit(const Eigen::MatrixXd& G, const std::vector<int>& basis,
+                        const Eigen::MatrixXd& Y, double ridge) {
+  const Eigen::MatrixXd psi = G(Eigen::all, basis);
+  Eigen::MatrixXd normal = psi.transpose() * psi;
+  normal.diagonal().array() += ridge;
+  return normal.ldlt().solve(psi.transpose() * Y);
+}
+
+}  // namespace
+
+MatchingPursuitFit VectorMatchingPursuit(const Eigen::MatrixXd& G, const Eigen::MatrixXd& Y,
+                                         const MatchingPursuitOptions& options) {
+  MatchingPursuitFit fit;
+  const Eigen::Index size = G.cols();
+  const Eigen::VectorXd g_sq = G.colwise().squaredNorm().transpose();
+  std::vector<bool> taken(size, false);
+  std::vector<Eigen::RowVectorXd> weights;
+  Eigen::MatrixXd R = Y;
+  Eigen::MatrixXd corr = G.transpose() * R;  // |G| × p: row j is g_jᵀR
+  double loss = 0.5 * R.squaredNorm();
+  const double initial = loss;
+  while (static_cast<int>(fit.basis.size()) < options.max_basis && loss > options.tolerance) {
+    // eq. 4.7: the largest ‖Rᵀg‖² / ‖g‖²; ties go to the lowest index.
+    Eigen::Index best = -1;
+    double best_score = 0.0;
+    for (Eigen::Index j = 0; j < size; ++j) {
+      if (taken[j] || !(g_sq[j] > 0.0)) continue;
+      const double score = corr.row(j).squaredNorm() / g_sq[j];
+      if (score > best_score) best = j, best_score = score;
+    }
+    // Nothing left, or no element reduces the loss beyond rounding.
+    if (best < 0 || best_score <= 1e-14 * initial) break;
+    taken[best] = true;
+    fit.basis.push_back(static_cast<int>(best));
+    const Eigen::RowVectorXd w = corr.row(best) / g_sq[best];  // eq. 4.3
+    weights.push_back(w);
+    R.noalias() -= G.col(best) * w;
+    corr.noalias() -= (G.transpose() * G.col(best)) * w;  // Gᵀ(R − g wᵀ)
+    loss = 0.5 * R.squaredNorm();
+    const int d = static_cast<int>(fit.basis.size());
+    if (options.backfit_every > 0 && d % options.backfit_every == 0) {
+      const Eigen::MatrixXd W = Backfit(G, fit.basis, Y, options.backfit_ridge);
+      for (int l = 0; l < d; ++l) weights[l] = W.row(l);
+      R = Y - G(Eigen::all, fit.basis) * W;
+      corr = G.transpose() * R;
+      loss = 0.5 * R.squaredNorm();
+    }
+  }
+  const int d = static_cast<int>(fit.basis.size());
+  if (options.backfit_every > 0 && d > 0 && d % options.backfit_every != 0) {
+    fit.weights = Backfit(G, fit.basis, Y, options.backfit_ridge);
+    loss = 0.5 * (Y - G(Eigen::all, fit.basis) * fit.weights).squaredNorm();
+  } else {
+    fit.weights.resize(d, Y.cols());
+    for (int l = 0; l < d; ++l) fit.weights.row(l) = weights[l];
+  }
+  fit.loss = loss;
+  return fit;
+}
+
+Eigen::MatrixXd PredictMatchingPursuit(const MatchingPursuitFit& fit, const Eigen::MatrixXd& G) {
+  if (fit.basis.empty()) return Eigen::MatrixXd::Zero(G.rows(), fit.weights.cols());
+  return G(Eigen::all, fit.basis) * fit.weights;
+}
+
+Eigen::VectorXd CrossValidateDictionaries(const std::vector<Eigen::MatrixXd>& dictionaries,
+                                          const Eigen::MatrixXd& Y, const std::vector<int>& fold_of,
+                                          int folds, const MatchingPursuitOptions& options) {
+  Eigen::VectorXd errors = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(dictionaries.size()));
+  std::vector<std::vector<int>> train(folds), test(folds);
+  for (int i = 0; i < static_cast<int>(fold_of.size()); ++i)
+    for (int f = 0; f < folds; ++f) (fold_of[i] == f ? test : train)[f].push_back(i);
+  for (size_t k = 0; k < dictionaries.size(); ++k) {
+    const Eigen::MatrixXd& G = dictionaries[k];
+    int used = 0;
+    for (int f = 0; f < folds; ++f) {
+      if (train[f].empty() || test[f].empty()) continue;
+      const MatchingPursuitFit fit =
+          VectorMatchingPursuit(G(train[f], Eigen::all), Y(train[f], Eigen::all), options);
+      const Eigen::MatrixXd miss =
+          PredictMatchingPursuit(fit, G(test[f], Eigen::all)) - Y(test[f], Eigen::all);
+      errors[k] += 0.5 * miss.squaredNorm() / static_cast<double>(test[f].size());
+      ++used;
+    }
+    errors[k] = used > 0 ? errors[k] / used : std::numeric_limits<double>::infinity();
+  }
+  return errors;
+}
+
+}  // namespace cmerl
