@@ -36,11 +36,11 @@ std::vector<std::string> LassoNames();  // what is compiled in
 struct LassoOptions {
   LassoType type = LassoType::kCoordinateDescent;
   // Coordinate descent: a penalised solve stops when no coordinate moves the objective by more
-  // than tolerance·½‖y‖² (glmnet's criterion; its default 1e-7 left the objective 1e-6
-  // relative above the optimum on correlated kernel atoms, 1e-12 left 1e-11).
+  // than tolerance·½‖y‖² (glmnet's criterion, whose default is 1e-7; on correlated kernel atoms
+  // 1e-8 left the objective 1e-6 relative above the optimum, 1e-12 left 1e-11 at 4x the sweeps).
   // ADMM: primal and dual residuals ≤ tolerance (relative, Boyd et al. §3.3.1).
-  double tolerance = 1e-12;
-  int max_iterations = 100000;  // sweeps (coordinate descent) or ADMM iterations per column
+  double tolerance = 1e-8;
+  int max_iterations = 10000;   // sweeps (coordinate descent) or ADMM iterations per column
   double path_ratio = 0.7;      // coordinate descent: λ_{k+1} = ratio · λ_k down the path
   double path_min_ratio = 1e-6;  // ... to λ_max · this; below it the constraint does not bind
   double admm_rho = 1.0;        // ADMM penalty ρ, relative to the mean ‖x_j‖²

@@ -11,6 +11,7 @@ bool PseudoMdpLearner::Update(const Dataset& data, Rng& rng, LearnerRecord* reco
   if (!model_->Fit(data, rng, &record->fit, error)) return false;
   record->model_seconds = start.Seconds();
   record->support_size = static_cast<int>(model_->Support().rows());
+  record->basis_size = model_->BasisSize();
   start = Stopwatch();
   PlanResult plan = PlanPseudoMdp(mdp_, *model_, gamma_, planner_);
   record->planning_seconds = start.Seconds();

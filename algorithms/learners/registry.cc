@@ -2,6 +2,7 @@
 
 #include "algorithms/common/kernel_config.h"
 #include "algorithms/learners/pseudo_mdp_learner.h"
+#include "algorithms/models/ccme/ccme.h"
 #include "algorithms/models/cme/cme.h"
 #include "algorithms/models/flam/flam_admm.h"
 #include "algorithms/models/kernel_smoothing/kernel_smoothing.h"
@@ -39,6 +40,12 @@ const Entry kRegistry[] = {
      MakeCmeModel<true, Contraction::kClip, KernelSystemType::kSchur>},
     {"flam_admm", "FLAM-ADMM (Yao et al. 2014): L1-constrained factored linear action model",
      FlamAdmmParamSpecs, "least squares (default eigen)", MakeFlamAdmmModel},
+    {"ccme", "CCME-LassoSparse (ch. 5): compressed CME, lasso contraction (eq. C.5)",
+     CcmeParamSpecs, "lassos (default coordinate_descent)",
+     MakeCcmeModel<CcmeContraction::kLassoSparse>},
+    {"ccme_l1proj", "CCME with the chapter-3 L1-ball projection as its contraction (Fig 5.1-5.4)",
+     CcmeParamSpecs, "lassos (default coordinate_descent; C's compression only)",
+     MakeCcmeModel<CcmeContraction::kL1Projection>},
 };
 
 }  // namespace

@@ -49,6 +49,8 @@ class TransitionModel {
   }
   // The numerical backend in use, for manifests ("none" when the model solves no system).
   virtual std::string Backend() const { return "none"; }
+  // Basis functions of the weights' features (|B| for CCME; 0 for models with none).
+  virtual int BasisSize() const { return 0; }
 
  private:
   // What Weights returns; one name per model, so no overload hides another.

@@ -1,0 +1,264 @@
+#include "algorithms/models/ccme/ccme.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "algorithms/common/matching_pursuit.h"
+#include "algorithms/models/ccme/primal_weights.h"
+#include "backends/incomplete_cholesky.h"
+#include "backends/l1_projection.h"
+#include "backends/stopwatch.h"
+
+namespace cmerl {
+
+namespace {
+
+Eigen::MatrixXd Gram(const GaussianKernel& k, const RowMatrix& X, const RowMatrix& Y) {
+  RowMatrix g;
+  GramMatrix(k, X, Y, &g);
+  return g;
+}
+
+// Rows G (n × r) of a pivoted incomplete Cholesky L ≈ G Gᵀ over the rows of `points`.
+bool CholeskyFeatures(const GaussianKernel& L, const RowMatrix& points, int rank,
+                      Eigen::MatrixXd* G, std::string* error) {
+  KernelSystemOptions o;
+  o.type = KernelSystemType::kIncompleteCholesky;
+  o.rank_cap = rank;
+  o.tolerance = 1e-10;
+  IncompleteCholeskySystem system(o);
+  if (!system.FactorKernel(L, points, 1.0, error)) return false;  // the ridge is not used here
+  *G = system.factor();
+  return true;
+}
+
+}  // namespace
+
+bool CcmeOptions::IsValid(int state_dim, int action_dim, std::string* error) const {
+  if (!kernel.IsValid(state_dim, action_dim, error) || !cv.IsValid(error) ||
+      !lasso.IsValid(error))
+    return false;
+  if (!(delta > 0.0) || max_basis < 1 || cholesky_rank < 1 || eval_samples < cv.folds) {
+    *error = "ccme: delta must be > 0, max_basis and cholesky_rank >= 1, eval_samples >= folds";
+    return false;
+  }
+  return true;
+}
+
+CcmeModel::CcmeModel(const Mdp& mdp, std::string name, const CcmeOptions& options)
+    : mdp_(mdp), name_(std::move(name)), options_(options),
+      compression_({options.kernel.state_scaling, options.kernel.state_bandwidth}, options.delta,
+                   options.lasso) {}
+
+bool CcmeModel::LearnBasis(const Dataset& data, const RowMatrix& X, int n_old, bool full,
+                           Rng& rng, std::string* error) {
+  const int n = data.size();
+  RowMatrix candidates(basis_.rows() + (n - n_old), X.cols());
+  if (basis_.rows() > 0) candidates.topRows(basis_.rows()) = basis_;
+  candidates.bottomRows(n - n_old) = X.bottomRows(n - n_old);
+  // D_eval: a seeded subset of all data (Alg 20 line 17).
+  std::vector<int> eval(n);
+  std::iota(eval.begin(), eval.end(), 0);
+  if (n > options_.eval_samples) {
+    std::shuffle(eval.begin(), eval.end(), rng);
+    eval.resize(options_.eval_samples);
+    std::sort(eval.begin(), eval.end());
+  }
+  const RowMatrix X_eval = X(eval, Eigen::all);
+  Eigen::MatrixXd targets;
+  if (W_.size() == 0) {  // Alg 20 lines 19–20: the reward is the first fit's proxy residual
+    targets.resize(static_cast<Eigen::Index>(eval.size()), 1);
+    for (size_t i = 0; i < eval.size(); ++i) targets(i, 0) = data.rewards()[eval[i]];
+  } else if (!CholeskyFeatures({options_.kernel.state_scaling, options_.kernel.state_bandwidth},
+                               data.NextStates()(eval, Eigen::all), options_.cholesky_rank,
+                               &targets, error)) {
+    return false;
+  }
+  MatchingPursuitOptions mp;
+  mp.max_basis = options_.max_basis;
+  const Eigen::VectorXd sigmas =
+      full ? options_.cv.Bandwidths() : Eigen::VectorXd::Constant(1, bandwidth_);
+  std::vector<Eigen::MatrixXd> dictionaries;
+  for (double s : sigmas)
+    dictionaries.push_back(Gram({options_.kernel.state_action_scaling, s}, X_eval, candidates));
+  Eigen::Index best = 0;
+  if (dictionaries.size() > 1) {
+    const int n_eval = static_cast<int>(eval.size());
+    CrossValidateDictionaries(dictionaries, targets, AssignFolds(n_eval, options_.cv.folds, rng),
+                              options_.cv.folds, mp)
+        .minCoeff(&best);
+  }
+  bandwidth_ = sigmas[best];
+  const MatchingPursuitFit fit = VectorMatchingPursuit(dictionaries[best], targets, mp);
+  if (fit.basis.empty()) {
+    *error = name_ + ": matching pursuit found no basis (targets are all zero?)";
+    return false;
+  }
+  basis_ = candidates(fit.basis, Eigen::all);
+  return true;
+}
+
+bool CcmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::string* error) {
+  const int n = data.size();
+  if (n < options_.cv.folds) {
+    *error = name_ + ": need at least " + std::to_string(options_.cv.folds) + " transitions";
+    return false;
+  }
+  if (n < n_seen_) {  // a different dataset: start over
+    compression_ = CompressionSet({options_.kernel.state_scaling, options_.kernel.state_bandwidth},
+                                  options_.delta, options_.lasso);
+    basis_.resize(0, 0);
+    W_.resize(0, 0);
+    fits_ = n_seen_ = 0;
+  }
+  ++fits_;
+  *summary = FitSummary{};
+  const RowMatrix S1 = data.NextStates();
+  const RowMatrix X = data.StateActions(mdp_);
+  int added = 0;
+  if (!compression_.Augment(S1.bottomRows(n - n_seen_), &added, error)) return false;
+  const bool full = fits_ == 1 || options_.full_updates.RelearnsAt(fits_);
+  Stopwatch cv_clock;
+  if (!LearnBasis(data, X, n_seen_, full, rng, error)) return false;
+  // Lemma 6 with λ by Alg 21's cross-validation.
+  const GaussianKernel L{options_.kernel.state_scaling, options_.kernel.state_bandwidth};
+  const GaussianKernel K{options_.kernel.state_action_scaling, bandwidth_};
+  PrimalProblem p;
+  p.factor = compression_.factor();
+  p.cross = Gram(L, compression_.states(), S1);
+  p.projected = p.factor.triangularView<Eigen::Lower>().solve(p.cross);
+  p.factor.triangularView<Eigen::Lower>().transpose().solveInPlace(p.projected);
+  p.features = Gram(K, X, basis_);
+  p.basis_gram = Gram(K, basis_, basis_);
+  // Near-duplicate centres (consecutive states of one trajectory) leave K_BB numerically
+  // singular: the ridge Lemma 6 puts on L_CC goes on K_BB too.
+  p.basis_gram.diagonal().array() += CompressionSet::kRidge;
+  Eigen::VectorXd losses;
+  const Eigen::VectorXd lambdas = options_.cv.Lambdas();
+  if (!CrossValidatePrimalLambda(p, lambdas, AssignFolds(n, options_.cv.folds, rng),
+                                 options_.cv.folds, &losses, error))
+    return false;
+  Eigen::Index l;
+  summary->cv_loss = losses.minCoeff(&l);
+  lambda_ = lambdas[l];
+  summary->cv_seconds = cv_clock.Seconds();
+  if (!SolvePrimalWeights(p, lambda_, {}, &W_, error)) return false;
+  if (!W_.allFinite()) {
+    *error = name_ + ": the primal weights are not finite";
+    return false;
+  }
+  if (!SetUpContraction(error)) return false;
+  n_seen_ = n;
+  summary->bandwidth = bandwidth_;
+  summary->ridge = n * lambda_;
+  summary->cross_validated = full;
+  return true;
+}
+
+bool CcmeModel::SetUpContraction(std::string* error) {
+  if (options_.contraction != CcmeContraction::kLassoSparse) return true;
+  Eigen::MatrixXd P;
+  if (!CholeskyFeatures({options_.kernel.state_scaling, options_.kernel.state_bandwidth},
+                        compression_.states(), options_.cholesky_rank, &P, error))
+    return false;
+  contraction_design_ = P.transpose();  // column j: the features of c_j
+  if (!contraction_lasso_) contraction_lasso_ = CreateConstrainedLasso(options_.lasso, error);
+  return contraction_lasso_ && contraction_lasso_->Setup(contraction_design_, error);
+}
+
+Eigen::MatrixXd CcmeModel::RawWeights(const RowMatrix& states, int a) const {
+  const GaussianKernel K{options_.kernel.state_action_scaling, bandwidth_};
+  return W_ * Gram(K, StateActionRows(mdp_, states, a), basis_).transpose();
+}
+
+WeightMatrix CcmeModel::ComputeWeights(const RowMatrix& states, int a, RowNorms* raw) const {
+  Eigen::MatrixXd alpha = RawWeights(states, a);  // m × q
+  const Eigen::Index q = alpha.cols(), m = alpha.rows();
+  RowNorms::Record(alpha, raw);
+  if (options_.contraction == CcmeContraction::kL1Projection) {
+#pragma omp parallel for schedule(static)
+    for (Eigen::Index i = 0; i < q; ++i) ProjectOrNormaliseL1(alpha.col(i));
+  } else {
+    // eq. C.5 where ‖α‖₁ > 1 (inside the ball α is its own projection), then normalise.
+    std::vector<int> outside;
+    for (Eigen::Index i = 0; i < q; ++i)
+      if (alpha.col(i).lpNorm<1>() > 1.0) outside.push_back(static_cast<int>(i));
+    if (!outside.empty()) {
+      const Eigen::MatrixXd targets = contraction_design_ * alpha(Eigen::all, outside);
+      Eigen::MatrixXd beta;
+      std::string error;
+      // Setup checked the design and α is finite (W is), so the solve cannot fail.
+      contraction_lasso_->Solve(targets, 1.0, &beta, nullptr, &error);
+      alpha(Eigen::all, outside) = beta;
+    }
+    for (Eigen::Index i = 0; i < q; ++i) {
+      const double norm = alpha.col(i).lpNorm<1>();
+      if (norm > 0.0) alpha.col(i) /= norm;
+    }
+  }
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (Eigen::Index i = 0; i < q; ++i)
+    for (Eigen::Index j = 0; j < m; ++j)
+      if (std::abs(alpha(j, i)) >= std::numeric_limits<double>::min())  // no subnormals
+        triplets.emplace_back(static_cast<int>(i), static_cast<int>(j), alpha(j, i));
+  SparseRowMatrix sparse(q, m);
+  sparse.setFromTriplets(triplets.begin(), triplets.end());
+  return WeightMatrix(std::move(sparse));
+}
+
+ParamSpecs CcmeParamSpecs() {
+  const CcmeOptions d;
+  ParamSpecs s = {
+      {"delta", ParamKind::kNumber, {d.delta}, 0, true, kNoBound,
+       "delta_lossy: a successor joins C when its best |b|_1 <= 1 combination of C misses it by "
+       "more than this (RKHS distance, Alg 26)"},
+      {"max_basis", ParamKind::kInteger, {double(d.max_basis)}, 1, false, kNoBound,
+       "d_max: state-action basis functions |B| at most"},
+      {"cholesky_rank", ParamKind::kInteger, {double(d.cholesky_rank)}, 1, false, kNoBound,
+       "m_chol: rank of the incomplete Cholesky features (matching pursuit targets, LassoSparse)"},
+      {"eval_samples", ParamKind::kInteger, {double(d.eval_samples)}, 2, false, kNoBound,
+       "|D_eval|: transitions matching pursuit fits (a seeded subset when there are more)"}};
+  // Alg 20's bandwidths {0.01, ..., 5} (8 log-spaced: the thesis gives no count) and Alg 21's
+  // λ ∈ {1e-7, ..., 1} (one per decade).
+  for (auto cv : CrossValidationParamSpecs(true)) {
+    if (cv.name == "cv_bandwidth_max") cv.fallback = {5.0};
+    if (cv.name == "cv_bandwidth_count") cv.fallback = {8};
+    if (cv.name == "cv_lambda_max") cv.fallback = {1.0};
+    if (cv.name == "cv_lambda_count") cv.fallback = {8};
+    s.push_back(cv);
+  }
+  ParamSpec full = RelearnParamSpec();
+  full.doc = "fits (from 1) that cross-validate the basis bandwidth (Alg 19's full updates)";
+  s.push_back(full);
+  return s;
+}
+
+std::unique_ptr<TransitionModel> MakeCcme(CcmeContraction contraction, const ModelInputs& in,
+                                          std::string* error) {
+  CcmeOptions o;
+  o.contraction = contraction;
+  if (!in.backend.empty() && !FromString(in.backend, &o.lasso.type)) {
+    std::string known;
+    for (const auto& n : LassoNames()) known += (known.empty() ? "" : ", ") + n;
+    *error = "unknown backend '" + in.backend + "' for " + in.name + " (lassos: " + known + ")";
+    return nullptr;
+  }
+  *in.effective_backend = ToString(o.lasso.type);
+  const int action_dim = static_cast<int>(in.mdp.ActionValue(0).size());
+  if (!ValidateParams(LassoParamSpecs(o.lasso.type), in.backend_options, "backend",
+                      "backend " + *in.effective_backend, in.effective_backend_options, error) ||
+      !ReadLassoOptions(*in.effective_backend_options, &o.lasso, error) ||
+      !ReadKernelConfig(in.kernel, in.mdp.StateDim(), action_dim, &o.kernel, error) ||
+      !in.model.Get("delta", &o.delta, error) || !in.model.Get("max_basis", &o.max_basis, error) ||
+      !in.model.Get("cholesky_rank", &o.cholesky_rank, error) ||
+      !in.model.Get("eval_samples", &o.eval_samples, error) ||
+      !ReadCrossValidationOptions(in.model, true, &o.cv, error) ||
+      !ReadRelearnSchedule(in.model, &o.full_updates, error) ||
+      !o.IsValid(in.mdp.StateDim(), action_dim, error))
+    return nullptr;
+  return std::make_unique<CcmeModel>(in.mdp, in.name, o);
+}
+
+}  // namespace cmerl
