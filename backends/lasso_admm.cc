@@ -40,37 +40,45 @@ class AdmmLasso final : public ConstrainedLasso {
                " rows, and the radius >= 0";
       return false;
     }
-    const Eigen::Index m = X_.cols(), q = Y.cols();
-    Eigen::MatrixXd z = Eigen::MatrixXd::Zero(m, q), u = z, b = z, z_prev;
-    std::vector<int> done_at(q, 0);
-    int remaining = static_cast<int>(q), it = 0;
+    const Eigen::Index m = X_.cols();
     const double eps = options_.tolerance, root_m = std::sqrt(static_cast<double>(m));
-    Eigen::MatrixXd F;
-    while (remaining > 0 && it < options_.max_iterations) {
-      ++it;
+    B->setZero(m, Y.cols());
+    // Converged columns leave the batch, so the work follows each column's own iterations.
+    std::vector<int> active(Y.cols());
+    for (int i = 0; i < static_cast<int>(Y.cols()); ++i) active[i] = i;
+    Eigen::MatrixXd y = Y, z = Eigen::MatrixXd::Zero(m, Y.cols()), u = z, b, z_prev, F;
+    for (int it = 1; !active.empty() && it <= options_.max_iterations; ++it) {
       const Eigen::MatrixXd v = z - u;
-      if (!ls_->Solve((Y - X_ * v).transpose(), &F, error)) return false;
+      if (!ls_->Solve((y - X_ * v).transpose(), &F, error)) return false;
       b = v + F.transpose();
       z_prev = z;
       z = b + u;
-#pragma omp parallel for schedule(static)
-      for (Eigen::Index i = 0; i < q; ++i) ProjectOntoL1Ball(radius, z.col(i));
+      for (Eigen::Index i = 0; i < z.cols(); ++i) ProjectOntoL1Ball(radius, z.col(i));
       u += b - z;
-      for (Eigen::Index i = 0; i < q; ++i) {
-        if (done_at[i]) continue;
+      std::vector<int> keep;
+      for (Eigen::Index i = 0; i < z.cols(); ++i) {
         const double primal = (b.col(i) - z.col(i)).norm();
         const double dual = rho_ * (z.col(i) - z_prev.col(i)).norm();
         if (primal <= eps * (root_m + std::max(b.col(i).norm(), z.col(i).norm())) &&
             dual <= eps * (root_m + rho_ * u.col(i).norm())) {
-          done_at[i] = it;
-          --remaining;
+          B->col(active[i]) = z.col(i);
+          if (stats) stats->iterations += it;
+        } else {
+          keep.push_back(static_cast<int>(i));
         }
       }
+      if (keep.size() == active.size()) continue;
+      std::vector<int> still;
+      for (int i : keep) still.push_back(active[i]);
+      active = std::move(still);
+      y = y(Eigen::all, keep).eval();
+      z = z(Eigen::all, keep).eval();
+      u = u(Eigen::all, keep).eval();
     }
-    *B = z;
+    for (size_t i = 0; i < active.size(); ++i) B->col(active[i]) = z.col(i);  // unconverged
     if (stats) {
-      for (int d : done_at) stats->iterations += d ? d : it;
-      stats->not_converged += remaining;
+      stats->iterations += static_cast<long long>(active.size()) * options_.max_iterations;
+      stats->not_converged += static_cast<int>(active.size());
     }
     return true;
   }

@@ -54,6 +54,12 @@ bool ParseExperiment(const fs::path& path, Experiment* e, std::string* error) {
       *error = path.string() + ": layout must be figure or table, got '" + e->layout + "'";
       return false;
     }
+    e->panel_c = root["panel_c"].as<std::string>("model_seconds");
+    if (e->panel_c != "model_seconds" && e->panel_c != "support_size") {
+      *error = path.string() + ": panel_c must be model_seconds or support_size, got '" +
+               e->panel_c + "'";
+      return false;
+    }
     e->base = root["base"];
     for (const auto& r : root["runs"]) {
       ExperimentRun run;
@@ -138,6 +144,7 @@ bool WriteExperimentJson(const Experiment& e, const std::string& profile, const 
   j["thesis_figure"] = e.thesis_figure;
   j["caption"] = e.caption;
   j["layout"] = e.layout;
+  j["panel_c"] = e.panel_c;
   j["profile"] = profile;
   j["mdp"] = probe.mdp;
   j["reference_return"] = e.reference_return;

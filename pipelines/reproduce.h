@@ -31,6 +31,7 @@ struct ExperimentRun {
 struct Experiment {
   std::string id, title, thesis_figure, caption;
   std::string layout = "figure";  // "figure" (return and seconds per iteration) or "table"
+  std::string panel_c = "model_seconds";  // a figure's panel (c): model_seconds or support_size
   double reference_return = 0.0;  // the thesis's near-optimal line
   int reference_grid_points = 401;  // 0: no grid-DP optimum (MDPs beyond 3 state dimensions)
   std::string source;  // the file's text: part of the cache key of everything it defines

@@ -85,7 +85,7 @@ bool AggregateRun(const std::string& run_dir, int seeds_wanted, std::vector<Seri
     *error = "no completed runs under " + run_dir;
     return false;
   }
-  std::map<int, std::vector<double>> returns, samples, it_s, model_s, plan_s;
+  std::map<int, std::vector<double>> returns, samples, it_s, model_s, plan_s, support;
   for (const auto& dir : seeds) {
     CsvTable results, timings;
     if (!CsvTable::Read((dir / "results.csv").string(), &results, error) ||
@@ -95,6 +95,7 @@ bool AggregateRun(const std::string& run_dir, int seeds_wanted, std::vector<Seri
       const int k = static_cast<int>(results.Number("iteration", r));
       returns[k].push_back(results.Number("return", r));
       samples[k].push_back(results.Number("samples", r));
+      support[k].push_back(results.Number("support_size", r));
     }
     for (int r = 0; r < timings.rows(); ++r) {
       const int k = static_cast<int>(timings.Number("iteration", r));
@@ -120,6 +121,7 @@ bool AggregateRun(const std::string& run_dir, int seeds_wanted, std::vector<Seri
     p.planning_seconds = Mean(plan_s[k]);
     cumulative += p.iteration_seconds;
     p.cumulative_seconds = cumulative;
+    p.support_size = Mean(support[k]);
     series->push_back(p);
   }
   return true;
@@ -165,7 +167,8 @@ bool WriteSeedReturns(const std::string& run_dir, int seeds_wanted, const std::s
 
 // Column numbers (1-based) that the figure script reads.
 constexpr int kColIteration = 1, kColMean = 4, kColLower = 5, kColUpper = 6,
-              kColIterationSeconds = 10, kColModelSeconds = 11, kColPlanningSeconds = 12;
+              kColIterationSeconds = 10, kColModelSeconds = 11, kColPlanningSeconds = 12,
+              kColSupportSize = 14;
 
 bool WriteRunAggregate(const std::string& run_dir, int seeds, const std::string& csv_path,
                        std::string* error) {
@@ -174,12 +177,13 @@ bool WriteRunAggregate(const std::string& run_dir, int seeds, const std::string&
   const auto g = [](double x) { return Significant(x, 10); };
   std::ostringstream o;
   o << "iteration,samples,seeds,mean,t_lower,t_upper,iqm,iqm_lower,iqm_upper,"
-       "iteration_seconds,model_seconds,planning_seconds,cumulative_seconds\n";
+       "iteration_seconds,model_seconds,planning_seconds,cumulative_seconds,support_size\n";
   for (const auto& p : series)
     o << p.iteration << ',' << g(p.samples) << ',' << p.seeds << ',' << g(p.mean) << ','
       << g(p.lower) << ',' << g(p.upper) << ',' << g(p.iqm) << ',' << g(p.iqm_lower) << ','
       << g(p.iqm_upper) << ',' << g(p.iteration_seconds) << ',' << g(p.model_seconds) << ','
-      << g(p.planning_seconds) << ',' << g(p.cumulative_seconds) << '\n';
+      << g(p.planning_seconds) << ',' << g(p.cumulative_seconds) << ',' << g(p.support_size)
+      << '\n';
   std::error_code ec;
   fs::create_directories(fs::path(csv_path).parent_path(), ec);
   return WriteSeedReturns(run_dir, seeds, SeedReturnsPath(csv_path), error) &&
@@ -340,7 +344,12 @@ bool WriteFigure(const std::string& experiment_dir, const std::string& reports_d
     gp << returns_plot() << "\n";
     gp << "unset key\nset autoscale y\nset title '(b) Iteration time (colours as in (a))'\n"
        << "set ylabel 'Seconds'\n" << seconds_plot(kColIterationSeconds) << "\n";
-    gp << "set title '(c) Model construction time'\n" << seconds_plot(kColModelSeconds) << "\n";
+    // panel_c: support_size draws |C| instead (figures 5.5–5.8 vary δ_lossy, which sets it).
+    if (exp.value("panel_c", std::string("model_seconds")) == "support_size")
+      gp << "set title '(c) Support size (|C| for CCME)'\nset ylabel 'States'\n"
+         << seconds_plot(kColSupportSize) << "\nset ylabel 'Seconds'\n";
+    else
+      gp << "set title '(c) Model construction time'\n" << seconds_plot(kColModelSeconds) << "\n";
     gp << "set title '(d) Planning time'\n" << seconds_plot(kColPlanningSeconds) << "\n";
     gp << "unset multiplot\n";
   }

@@ -28,6 +28,7 @@ struct SeriesPoint {
   double iqm = 0.0, iqm_lower = 0.0, iqm_upper = 0.0;   // return, stratified bootstrap
   double iteration_seconds = 0.0, model_seconds = 0.0, planning_seconds = 0.0;  // seed means
   double cumulative_seconds = 0.0;  // seed mean of the run's seconds up to this iteration
+  double support_size = 0.0;        // seed mean of the model's support (|S'| or |C|)
 };
 
 // Aggregates run_dir/seed_1 … seed_<seeds> (the profile's seeds; other seed directories, left

@@ -77,6 +77,7 @@ Eigen::MatrixXd SolveWith(LassoType type, const Eigen::MatrixXd& X, const Eigen:
   LassoOptions o;
   o.type = type;
   o.tolerance = type == LassoType::kCoordinateDescent ? 1e-14 : 1e-8;
+  o.max_iterations = 1000000;
   std::string error;
   auto lasso = CreateConstrainedLasso(o, &error);
   EXPECT_TRUE(lasso) << error;

@@ -1,0 +1,37 @@
+# Thesis figure 5.8 (§5.2, §5.3.4): the compression tolerance delta_lossy sets |C| and the planning cost.
+id: fig5_8
+title: "Quadrocopter holding pattern: varying delta_lossy"
+thesis_figure: "5.8"
+panel_c: support_size
+caption: >-
+  CCME (Alg 19) in explorative PI, 200 new transitions per iteration: C by the delta-lossy rule
+  (Alg 26), B by approximate matching pursuit (Alg 20; m_chol = 200, |D_eval| <= 1000, sigma_SA
+  CV over 8 log-spaced bandwidths in [0.01, 5] at fits 1, 2, 5), W by Lemma 6 with lambda CV
+  over 1e-7..1 (one per decade) every fit. Choices where the thesis is silent: the matching-
+  pursuit targets are an incomplete Cholesky of L over D_eval's successors; K_BB carries the
+  1e-8 ridge the thesis puts on L_CC; the lasso is coordinate descent (glmnet-style). CCME-
+  LassoSparse with delta_lossy in {0.1, 0.17, 0.28, 0.46, 0.77, 1} (the thesis's legend), |B| <=
+  500. The distance is the RKHS norm (not squared), at most 1 for a Gaussian kernel, so delta =
+  1 keeps C at its first state: the thesis's legend includes it; read literally it is
+  degenerate, and is run so.
+reference_return: 60
+reference_grid_points: 0   # 13-d state
+base:
+  mdp: {name: quad_holding, noise: true}
+  kernel:
+    state_scaling: [0.2, 0.2, 0.2, 0.01, 0.01, 0.01, 1, 1, 1, 0.01, 0.01, 0.01, 0]
+    state_action_scaling: [0.2, 0.2, 0.2, 0.01, 0.01, 0.01, 1, 1, 1, 0.01, 0.01, 0.01, 0,
+                           0.01, 0.01]
+    state_bandwidth: 1.25                    # σ_S for CCME (Table 5.1)
+  loop: {horizon: 100, gamma: 0.99, epsilon: 0.3, eval_episodes: 20}
+  planner: {evaluation: auto, tolerance: 1.0e-6, improvements: 10}
+runs:
+  - {name: delta_0_1, label: "delta = 0.1", config: {algorithm: ccme, model: {delta: 0.1, max_basis: 500}}}
+  - {name: delta_0_17, label: "delta = 0.17", config: {algorithm: ccme, model: {delta: 0.17, max_basis: 500}}}
+  - {name: delta_0_28, label: "delta = 0.28", config: {algorithm: ccme, model: {delta: 0.28, max_basis: 500}}}
+  - {name: delta_0_46, label: "delta = 0.46", config: {algorithm: ccme, model: {delta: 0.46, max_basis: 500}}}
+  - {name: delta_0_77, label: "delta = 0.77", config: {algorithm: ccme, model: {delta: 0.77, max_basis: 500}}}
+  - {name: delta_1, label: "delta = 1", config: {algorithm: ccme, model: {delta: 1, max_basis: 500}}}
+profiles:
+  quick: {seeds: 1, iterations: 3}    # 600 samples
+  full: {seeds: 20, iterations: 35}
