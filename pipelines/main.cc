@@ -11,6 +11,7 @@
 #include "algorithms/common/kernel_config.h"
 #include "algorithms/learners/registry.h"
 #include "backends/kernel_system.h"
+#include "backends/lasso.h"
 #include "backends/least_squares.h"
 #include "data/atomic_file.h"
 #include "data/mdps/registry.h"
@@ -51,7 +52,7 @@ int List(const std::string& what, bool verbose) {
     if (!LoadExperiments(ExperimentsDir(), &experiments, &error)) return Fail(error);
     for (const auto& e : experiments) names.push_back(e.id + "\t" + e.title);
   } else if (what == "backends") {
-    // By capability: the CME family's kernel systems and FLAM-ADMM's least-squares step.
+    // By capability: the CME family's kernel systems, FLAM-ADMM's least-squares step, CCME's lasso.
     for (const auto& n : KernelSystemNames()) {
       KernelSystemType t;
       FromString(n, &t);
@@ -60,6 +61,15 @@ int List(const std::string& what, bool verbose) {
       if (verbose) names.push_back(options.empty() ? "    (no options)" : options.substr(0, options.size() - 1));
     }
     for (const auto& n : LeastSquaresNames()) names.push_back(n + "\tleast squares (flam_admm)");
+    for (const auto& n : LassoNames()) {
+      LassoType t;
+      FromString(n, &t);
+      names.push_back(n + "\tlasso (ccme*: the compression set and LassoSparse)");
+      if (verbose) {
+        const std::string options = DescribeParams(LassoParamSpecs(t), "    ");
+        names.push_back(options.substr(0, options.size() - 1));
+      }
+    }
   }
   else return Fail("list: expected mdps, algorithms, experiments or backends, got '" + what + "'");
   for (const auto& n : names) std::printf("%s\n", n.c_str());

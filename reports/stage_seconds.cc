@@ -1,5 +1,6 @@
 #include "reports/stage_seconds.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -29,7 +30,28 @@ struct RunRow {
   double samples = 0.0;
   std::map<std::string, double> seconds;  // stage → mean over seeds of the sum over iterations
   std::vector<double> final_returns, mean_returns;
+  std::vector<double> growth;  // per seed: slope of log(model + planning seconds) on log n
 };
+
+// Least-squares slope of log(model + planning seconds) against log(samples) over the iterations
+// with at least kGrowthFrom samples: the cost's growth exponent in n (2 for a cost ∝ n²).
+// NaN with fewer than three such iterations.
+constexpr double kGrowthFrom = 1000;
+double GrowthExponent(const CsvTable& timings) {
+  std::vector<double> x, y;
+  if (!timings.Has("samples")) return std::nan("");
+  for (int r = 0; r < timings.rows(); ++r) {
+    const double n = timings.Number("samples", r);
+    const double sec = timings.Number("model_seconds", r) + timings.Number("planning_seconds", r);
+    if (n >= kGrowthFrom && sec > 0) x.push_back(std::log(n)), y.push_back(std::log(sec));
+  }
+  if (x.size() < 3) return std::nan("");
+  double mx = 0, my = 0;
+  for (size_t i = 0; i < x.size(); ++i) mx += x[i] / x.size(), my += y[i] / x.size();
+  double sxy = 0, sxx = 0;
+  for (size_t i = 0; i < x.size(); ++i) sxy += (x[i] - mx) * (y[i] - my), sxx += (x[i] - mx) * (x[i] - mx);
+  return sxx > 0 ? sxy / sxx : std::nan("");
+}
 
 
 bool ReadRun(const fs::path& run_dir, int seeds, RunRow* row) {
@@ -55,6 +77,8 @@ bool ReadRun(const fs::path& run_dir, int seeds, RunRow* row) {
       if (timings.Has(stage))  // older timings.csv files have only the three main stages
         for (int r = 0; r < timings.rows(); ++r) sum += timings.Number(stage, r);
     }
+    const double growth = GrowthExponent(timings);
+    if (std::isfinite(growth)) row->growth.push_back(growth);
     double total = 0.0;
     for (int r = 0; r < results.rows(); ++r) total += results.Number("return", r);
     row->mean_returns.push_back(total / results.rows());
@@ -100,6 +124,8 @@ std::string StageSecondsTable(const std::string& experiment_dir, const nlohmann:
        "</th><th>backend</th><th>seeds</th><th>samples</th><th>final return</th><th>mean return "
        "over iterations</th>";
   for (const char* stage : kStages) o << "<th>" << std::string(stage).substr(0, std::string(stage).size() - 8) << "</th>";
+  o << "<th>growth of model + planning seconds in n (log-log slope, n ≥ " << kGrowthFrom
+    << ")</th>";
   if (by_backend)
     o << "<th>speed-up over eigen (iteration total)</th><th>kernel system (model − cv + "
          "weights)</th><th>its speed-up over eigen</th>";
@@ -109,6 +135,7 @@ std::string StageSecondsTable(const std::string& experiment_dir, const nlohmann:
       << "</td><td>" << r.seeds << "</td><td>" << r.samples << "</td><td>"
       << MeanAndSpreadText(r.final_returns) << "</td><td>" << MeanAndSpreadText(r.mean_returns) << "</td>";
     for (const char* stage : kStages) o << "<td>" << Fixed(r.seconds.at(stage), 1) << "</td>";
+    o << "<td>" << (r.growth.empty() ? "" : MeanAndSpreadText(r.growth)) << "</td>";
     if (by_backend)
       o << "<td>" << (eigen_total > 0 ? Fixed(eigen_total / r.seconds.at("iteration_seconds")) + "×" : "")
         << "</td><td>" << Fixed(linear_algebra(r), 1) << "</td><td>"

@@ -46,6 +46,10 @@ const Entry kRegistry[] = {
     {"ccme_l1proj", "CCME with the chapter-3 L1-ball projection as its contraction (Fig 5.1-5.4)",
      CcmeParamSpecs, "lassos (default coordinate_descent; C's compression only)",
      MakeCcmeModel<CcmeContraction::kL1Projection>},
+    {"ccme_clip",
+     "CCME with negative weights clipped and renormalised (mass-preserving; not in the thesis)",
+     CcmeParamSpecs, "lassos (default coordinate_descent; C's compression only)",
+     MakeCcmeModel<CcmeContraction::kClip>},
 };
 
 }  // namespace

@@ -61,3 +61,15 @@ runs:
 profiles:
   quick: {seeds: 1, iterations: 1}
   full: {seeds: 5, iterations: 1}   # seeds change the 200 π₀ transitions and the evaluation
+  - name: ccme_lasso_sparse
+    label: "CCME-LassoSparse (ch. 5; its CV, delta 0.1, |B| <= 500)"
+    claim: "Fig. 5.2: near-optimal (>= 50) by 4000 samples; §5.3.3: beats the L1 projection"
+    config: {algorithm: ccme, model: {delta: 0.1, max_basis: 500}}
+  - name: ccme_l1proj
+    label: "CCME with the L1-ball projection (ch. 5's comparison), same settings"
+    claim: "Fig. 5.2: below CCME-LassoSparse"
+    config: {algorithm: ccme_l1proj, model: {delta: 0.1, max_basis: 500}}
+  - name: ccme_clip
+    label: "CCME, clip and renormalise (addition, not in the thesis), same settings"
+    claim: "none (not in the thesis)"
+    config: {algorithm: ccme_clip, model: {delta: 0.1, max_basis: 500}}

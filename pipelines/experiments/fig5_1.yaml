@@ -22,6 +22,7 @@ base:
 runs:
   - {name: ccme, label: "CCME-LassoSparse", config: {algorithm: ccme, model: {delta: 0.01, max_basis: 200}}}
   - {name: ccme_l1proj, label: "CCME-L1-Projection", config: {algorithm: ccme_l1proj, model: {delta: 0.01, max_basis: 200}}}
+  - {name: cme_schur_l1proj, label: "*CME-Schur-L1ProjSparse (ch. 3, for its seconds and returns)", config: {algorithm: cme_schur_l1proj}}
 profiles:
   quick: {seeds: 2, iterations: 10}   # 2000 samples
   full: {seeds: 20, iterations: 35}

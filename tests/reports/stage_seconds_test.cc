@@ -62,5 +62,30 @@ TEST(StageSecondsTable, NoSpeedUpAcrossAlgorithms) {
   fs::remove_all(root);
 }
 
+// Model + planning seconds ∝ n² from n = 1000 on (and anything below it, which is left out):
+// the growth column reads 2.00.
+TEST(StageSecondsTable, GrowthInNIsTheLogLogSlope) {
+  const fs::path root = fs::temp_directory_path() / "cmerl_stage_seconds_growth";
+  fs::remove_all(root);
+  const fs::path dir = root / "a" / "seed_1";
+  fs::create_directories(dir);
+  std::ofstream r(dir / "results.csv"), t(dir / "timings.csv");
+  r << "iteration,samples,return\n";
+  t << "iteration,samples,cv_seconds,model_seconds,weights_seconds,solve_seconds,"
+       "planning_seconds,collect_seconds,evaluate_seconds,iteration_seconds\n";
+  for (int k = 1; k <= 20; ++k) {
+    const double n = 200.0 * k, sec = k < 5 ? 7.0 : 1e-6 * n * n;
+    r << k << ',' << n << ",1\n";
+    t << k << ',' << n << ",0," << sec / 2 << ",0,0," << sec / 2 << ",0,0," << sec << '\n';
+  }
+  r.close(), t.close();
+  std::ofstream(dir / "manifest.json") << R"({"algorithm": "cme", "backend": "lapack"})";
+  const nlohmann::json one = nlohmann::json::parse(R"({"runs": [{"name": "a", "seeds": 1}]})");
+  const std::string html = StageSecondsTable(root.string(), one);
+  EXPECT_NE(html.find("log-log slope"), std::string::npos) << html;
+  EXPECT_NE(html.find("<td>2.00</td>"), std::string::npos) << html;
+  fs::remove_all(root);
+}
+
 }  // namespace
 }  // namespace cmerl

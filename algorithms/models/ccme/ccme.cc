@@ -7,6 +7,7 @@
 
 #include "algorithms/common/matching_pursuit.h"
 #include "algorithms/models/ccme/primal_weights.h"
+#include "backends/blas_threads.h"
 #include "backends/incomplete_cholesky.h"
 #include "backends/l1_projection.h"
 #include "backends/stopwatch.h"
@@ -113,6 +114,7 @@ bool CcmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::str
     W_.resize(0, 0);
     fits_ = n_seen_ = 0;
   }
+  const ScopedSingleBlasThread blas;  // OpenMP parallelises the lassos and Gram tiles
   ++fits_;
   *summary = FitSummary{};
   const RowMatrix S1 = data.NextStates();
@@ -174,12 +176,20 @@ Eigen::MatrixXd CcmeModel::RawWeights(const RowMatrix& states, int a) const {
 }
 
 WeightMatrix CcmeModel::ComputeWeights(const RowMatrix& states, int a, RowNorms* raw) const {
+  const ScopedSingleBlasThread blas;  // the lassos run under OpenMP
   Eigen::MatrixXd alpha = RawWeights(states, a);  // m × q
   const Eigen::Index q = alpha.cols(), m = alpha.rows();
   RowNorms::Record(alpha, raw);
   if (options_.contraction == CcmeContraction::kL1Projection) {
 #pragma omp parallel for schedule(static)
     for (Eigen::Index i = 0; i < q; ++i) ProjectOrNormaliseL1(alpha.col(i));
+  } else if (options_.contraction == CcmeContraction::kClip) {
+    for (Eigen::Index i = 0; i < q; ++i) {
+      auto col = alpha.col(i);
+      col = col.cwiseMax(0.0);
+      const double mass = col.sum();
+      if (mass > 0.0) col /= mass;
+    }
   } else {
     // eq. C.5 where ‖α‖₁ > 1 (inside the ball α is its own projection), then normalise.
     std::vector<int> outside;

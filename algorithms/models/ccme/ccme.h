@@ -19,7 +19,9 @@
 //                  ball in the RKHS metric instead of the Euclidean one; α with ‖α‖₁ ≤ 1 is its
 //                  own solution. Then normalised, β/‖β‖₁ (§5.1.1 "normalised after each
 //                  constraint");
-//   l1_projection  the chapter-3 Euclidean projection onto the L1 ball, normalised inside it.
+//   l1_projection  the chapter-3 Euclidean projection onto the L1 ball, normalised inside it;
+//   clip           max(α, 0)/Σ max(α, 0), mass 1 (not in the thesis: chapter 3's diagnostic
+//                  addition, for separating the mass a contraction loses from the model).
 // The lasso (both the compression set's and LassoSparse's) is the backend: chosen by name.
 #include <memory>
 
@@ -33,7 +35,7 @@
 
 namespace cmerl {
 
-enum class CcmeContraction { kLassoSparse, kL1Projection };
+enum class CcmeContraction { kLassoSparse, kL1Projection, kClip };
 
 struct CcmeOptions {
   KernelConfig kernel;          // M_SA for ψ; (M_S, σ_S) the state kernel L of C
