@@ -1,6 +1,8 @@
 // The `coordinate_descent` lasso (backends/lasso.h): glmnet's cyclic coordinate descent on the
-// penalised problem (Friedman, Hastie & Tibshirani 2010, §2.1–2.6, "naive updates" with the
-// residual kept), and the constrained problem by the penalised path: ‖b(λ)‖₁ is non-increasing
+// penalised problem (Friedman, Hastie & Tibshirani 2010, §2.1–2.6) by "covariance updates":
+// the gradient g = Xᵀy − Gb with G = XᵀX formed once in Setup, so reading a coordinate is O(1)
+// and only a changed one costs O(m) (glmnet's choice when the columns are few; the residual form
+// cost O(p) per coordinate read and ran 337 sweeps of 200 × |C| per LassoSparse solve), and the constrained problem by the penalised path: ‖b(λ)‖₁ is non-increasing
 // in λ and piecewise linear, so walking λ down from λ_max brackets the radius, regula falsi
 // narrows the bracket until both ends share a support and signs, and there b(λ) is exactly
 // linear in λ: the solution is the interpolation meeting ‖b‖₁ = radius.
@@ -18,40 +20,40 @@ double SoftThreshold(double x, double t) {
 }
 
 // One cyclic pass over `coords` (all, or the active set); returns the largest objective
-// decrease of one coordinate update, ½‖x_j‖²Δ² (glmnet's convergence measure).
-double Sweep(const Eigen::MatrixXd& X, const Eigen::VectorXd& col_sq, double lambda,
-             const std::vector<int>& coords, Eigen::VectorXd* b, Eigen::VectorXd* r) {
+// decrease of one coordinate update, ½G_jjΔ² (glmnet's convergence measure).
+double Sweep(const Eigen::MatrixXd& G, double lambda, const std::vector<int>& coords,
+             Eigen::VectorXd* b, Eigen::VectorXd* g) {
   double largest = 0.0;
   for (int j : coords) {
-    if (col_sq[j] <= 0.0) continue;
+    const double diag = G(j, j);
+    if (diag <= 0.0) continue;
     const double old = (*b)[j];
-    const double rho = X.col(j).dot(*r) + col_sq[j] * old;
-    const double now = SoftThreshold(rho, lambda) / col_sq[j];
+    const double now = SoftThreshold((*g)[j] + diag * old, lambda) / diag;
     if (now == old) continue;
-    *r -= (now - old) * X.col(j);
+    g->noalias() -= (now - old) * G.col(j);
     (*b)[j] = now;
-    largest = std::max(largest, 0.5 * col_sq[j] * (now - old) * (now - old));
+    largest = std::max(largest, 0.5 * diag * (now - old) * (now - old));
   }
   return largest;
 }
 
-// Penalised solve from *b with r = y − Xb kept in step. Returns the sweeps run.
-int Penalised(const Eigen::MatrixXd& X, const Eigen::VectorXd& col_sq, double y_sq, double lambda,
-              double tolerance, int max_sweeps, Eigen::VectorXd* b, Eigen::VectorXd* r) {
+// Penalised solve from *b with g = Xᵀy − Gb kept in step. Returns the sweeps run.
+int Penalised(const Eigen::MatrixXd& G, double y_sq, double lambda, double tolerance,
+              int max_sweeps, Eigen::VectorXd* b, Eigen::VectorXd* g) {
   const double stop = tolerance * 0.5 * y_sq;
-  std::vector<int> all(X.cols()), active;
-  for (int j = 0; j < X.cols(); ++j) all[j] = j;
+  std::vector<int> all(G.cols()), active;
+  for (int j = 0; j < G.cols(); ++j) all[j] = j;
   int sweeps = 0;
   while (sweeps < max_sweeps) {
     ++sweeps;
-    if (Sweep(X, col_sq, lambda, all, b, r) <= stop) break;  // a full pass changed nothing
+    if (Sweep(G, lambda, all, b, g) <= stop) break;  // a full pass changed nothing
     // Iterate on the active set until it settles, then check everything again (glmnet §2.6).
     active.clear();
-    for (int j = 0; j < X.cols(); ++j)
+    for (int j = 0; j < G.cols(); ++j)
       if ((*b)[j] != 0.0) active.push_back(j);
     while (sweeps < max_sweeps) {
       ++sweeps;
-      if (Sweep(X, col_sq, lambda, active, b, r) <= stop) break;
+      if (Sweep(G, lambda, active, b, g) <= stop) break;
     }
   }
   return sweeps;
@@ -74,7 +76,9 @@ class CoordinateDescentLasso final : public ConstrainedLasso {
       return false;
     }
     X_ = X;
-    col_sq_ = X.colwise().squaredNorm().transpose();
+    gram_ = Eigen::MatrixXd::Zero(X.cols(), X.cols());
+    gram_.selfadjointView<Eigen::Lower>().rankUpdate(X.transpose());
+    gram_ = gram_.selfadjointView<Eigen::Lower>();
     return true;
   }
 
@@ -86,12 +90,13 @@ class CoordinateDescentLasso final : public ConstrainedLasso {
       return false;
     }
     B->setZero(X_.cols(), Y.cols());
+    const Eigen::MatrixXd C = X_.transpose() * Y;
     long long iterations = 0;
     int not_converged = 0;
 #pragma omp parallel for schedule(dynamic) reduction(+ : iterations, not_converged)
     for (Eigen::Index i = 0; i < Y.cols(); ++i) {
       Eigen::VectorXd b(X_.cols());
-      const int sweeps = SolveOne(Y.col(i), radius, &b);
+      const int sweeps = SolveOne(C.col(i), Y.col(i).squaredNorm(), radius, &b);
       iterations += std::abs(sweeps);
       not_converged += sweeps < 0;
       B->col(i) = b;
@@ -105,17 +110,17 @@ class CoordinateDescentLasso final : public ConstrainedLasso {
 
  private:
   // Returns the sweeps run, negated when a solve hit max_iterations.
-  int SolveOne(const Eigen::VectorXd& y, double radius, Eigen::VectorXd* b) const {
+  // c = Xᵀy.
+  int SolveOne(const Eigen::VectorXd& c, double y_sq, double radius, Eigen::VectorXd* b) const {
     b->setZero();
-    const double lambda_max = (X_.transpose() * y).cwiseAbs().maxCoeff();
+    const double lambda_max = c.cwiseAbs().maxCoeff();
     if (!(lambda_max > 0.0) || radius == 0.0) return 0;
-    const double y_sq = y.squaredNorm();
     const int cap = options_.max_iterations;
-    Eigen::VectorXd r = y;
+    Eigen::VectorXd g = c;
     int sweeps = 0;
     bool capped = false;
     auto solve_at = [&](double lambda) {
-      const int s = Penalised(X_, col_sq_, y_sq, lambda, options_.tolerance, cap, b, &r);
+      const int s = Penalised(gram_, y_sq, lambda, options_.tolerance, cap, b, &g);
       sweeps += s;
       capped |= s >= cap;
       return b->lpNorm<1>();
@@ -162,7 +167,7 @@ class CoordinateDescentLasso final : public ConstrainedLasso {
 
   LassoOptions options_;
   Eigen::MatrixXd X_;
-  Eigen::VectorXd col_sq_;
+  Eigen::MatrixXd gram_;  // XᵀX
 };
 
 }  // namespace
@@ -174,9 +179,9 @@ std::unique_ptr<ConstrainedLasso> MakeCoordinateDescentLasso(const LassoOptions&
 int PenalisedLassoCoordinateDescent(const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
                                     double lambda, double tolerance, int max_sweeps,
                                     Eigen::VectorXd* b) {
-  const Eigen::VectorXd col_sq = X.colwise().squaredNorm().transpose();
-  Eigen::VectorXd r = y - X * *b;
-  return Penalised(X, col_sq, y.squaredNorm(), lambda, tolerance, max_sweeps, b, &r);
+  const Eigen::MatrixXd G = X.transpose() * X;
+  Eigen::VectorXd g = X.transpose() * (y - X * *b);
+  return Penalised(G, y.squaredNorm(), lambda, tolerance, max_sweeps, b, &g);
 }
 
 }  // namespace cmerl

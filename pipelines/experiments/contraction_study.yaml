@@ -58,18 +58,34 @@ runs:
     label: "CME, L1-ball projection, σ_SA = 0.136, λ = 1000 (the grid's corner: rows inside the ball, normalised kernel smoothing; direct solve)"
     claim: "the CV never picks this corner"
     config: {algorithm: cme_schur_l1proj, model: {bandwidth: 0.13572088082974532, regulariser: 1000}, planner: {evaluation: direct}}
-profiles:
-  quick: {seeds: 1, iterations: 1}
-  full: {seeds: 5, iterations: 1}   # seeds change the 200 π₀ transitions and the evaluation
+  # CCME fits twice (profiles: 2 iterations): its first fit learns B on the reward (Alg 20's
+  # proxy while W = 0), the second on the successors' features, as in the loop; the second fit
+  # adds the 200 transitions the first policy collected.
   - name: ccme_lasso_sparse
-    label: "CCME-LassoSparse (ch. 5; its CV, delta 0.1, |B| <= 500)"
+    label: "CCME-LassoSparse (ch. 5; its CV, delta 0.1, |B| <= 500; second fit)"
     claim: "Fig. 5.2: near-optimal (>= 50) by 4000 samples; §5.3.3: beats the L1 projection"
     config: {algorithm: ccme, model: {delta: 0.1, max_basis: 500}}
+    profiles: {quick: {seeds: 1, iterations: 2}, full: {seeds: 5, iterations: 2}}
   - name: ccme_l1proj
     label: "CCME with the L1-ball projection (ch. 5's comparison), same settings"
     claim: "Fig. 5.2: below CCME-LassoSparse"
     config: {algorithm: ccme_l1proj, model: {delta: 0.1, max_basis: 500}}
+    profiles: {quick: {seeds: 1, iterations: 2}, full: {seeds: 5, iterations: 2}}
   - name: ccme_clip
     label: "CCME, clip and renormalise (addition, not in the thesis), same settings"
     claim: "none (not in the thesis)"
     config: {algorithm: ccme_clip, model: {delta: 0.1, max_basis: 500}}
+    profiles: {quick: {seeds: 1, iterations: 2}, full: {seeds: 5, iterations: 2}}
+  - name: ccme_lasso_sparse_cme_bandwidth
+    label: "CCME-LassoSparse with sigma_SA fixed at the CME's CV point 0.324 (one-point grid)"
+    claim: "as CCME-LassoSparse"
+    config: {algorithm: ccme, model: {delta: 0.1, max_basis: 500, cv_bandwidth_min: 0.3237394014347626, cv_bandwidth_max: 0.3237394014347626, cv_bandwidth_count: 1}}
+    profiles: {quick: {seeds: 1, iterations: 2}, full: {seeds: 5, iterations: 2}}
+  - name: ccme_clip_cme_bandwidth
+    label: "CCME, clip (addition), sigma_SA fixed at 0.324"
+    claim: "none (not in the thesis)"
+    config: {algorithm: ccme_clip, model: {delta: 0.1, max_basis: 500, cv_bandwidth_min: 0.3237394014347626, cv_bandwidth_max: 0.3237394014347626, cv_bandwidth_count: 1}}
+    profiles: {quick: {seeds: 1, iterations: 2}, full: {seeds: 5, iterations: 2}}
+profiles:
+  quick: {seeds: 1, iterations: 1}
+  full: {seeds: 5, iterations: 1}   # seeds change the 200 π₀ transitions and the evaluation

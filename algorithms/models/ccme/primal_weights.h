@@ -24,7 +24,8 @@ struct PrimalProblem {
 bool SolvePrimalWeights(const PrimalProblem& p, double lambda, const std::vector<int>& rows,
                         Eigen::MatrixXd* W, std::string* error);
 
-// Mean held-out RKHS loss per λ (L(s′, s′) = 1 for the Gaussian kernel); +∞ where the system
+// Mean held-out RKHS loss per λ (L(s′, s′) = 1 for the Gaussian kernel), its n-dependent
+// products formed once per fold so that each λ costs O(d³ + m²d); +∞ where the system
 // is numerically singular in some fold (fails only when every λ is).
 bool CrossValidatePrimalLambda(const PrimalProblem& p, const Eigen::VectorXd& lambdas,
                                const std::vector<int>& fold_of, int folds,
