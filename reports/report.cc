@@ -95,7 +95,7 @@ bool AggregateRun(const std::string& run_dir, int seeds_wanted, std::vector<Seri
       const int k = static_cast<int>(results.Number("iteration", r));
       returns[k].push_back(results.Number("return", r));
       samples[k].push_back(results.Number("samples", r));
-      support[k].push_back(results.Number("support_size", r));
+      if (results.Has("support_size")) support[k].push_back(results.Number("support_size", r));
     }
     for (int r = 0; r < timings.rows(); ++r) {
       const int k = static_cast<int>(timings.Number("iteration", r));
@@ -121,7 +121,7 @@ bool AggregateRun(const std::string& run_dir, int seeds_wanted, std::vector<Seri
     p.planning_seconds = Mean(plan_s[k]);
     cumulative += p.iteration_seconds;
     p.cumulative_seconds = cumulative;
-    p.support_size = Mean(support[k]);
+    p.support_size = support[k].empty() ? 0.0 : Mean(support[k]);
     series->push_back(p);
   }
   return true;

@@ -86,7 +86,10 @@ TEST_F(Cli, HelpAndVersionAndList) {
   EXPECT_EQ(Run("list backends").out,
             "eigen\tkernel system (cme*)\nlapack\tkernel system (cme*)\nschur\tkernel system "
             "(cme*)\ncholmod\tkernel system (cme*), approximate\nincomplete_cholesky\tkernel "
-            "system (cme*), approximate\neigen\tleast squares (flam_admm)\nceres\tleast squares (flam_admm)\n");
+            "system (cme*), approximate\neigen\tleast squares (flam_admm)\nceres\tleast squares "
+            "(flam_admm)\ncoordinate_descent\tlasso (ccme*: the compression set and LassoSparse)\n"
+            "admm\tlasso (ccme*: the compression set and LassoSparse)\nadmm_ceres\tlasso (ccme*: the "
+            "compression set and LassoSparse)\n");
   const Output exps = Run("list experiments");
   EXPECT_NE(exps.out.find("fig3_1"), std::string::npos);
   EXPECT_NE(Run("list nonsense").exit_code, 0);
