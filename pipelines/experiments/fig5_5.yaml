@@ -1,6 +1,6 @@
 # Thesis figure 5.5 (§5.2, §5.3.4): the compression tolerance delta_lossy sets |C| and the planning cost.
 id: fig5_5
-title: "Mountain car: varying delta_lossy"
+title: "Mountain car: varying delta-lossy"
 thesis_figure: "5.5"
 panel_c: support_size
 caption: >-

@@ -1,6 +1,6 @@
 # Thesis figure 5.6 (§5.2, §5.3.4): the compression tolerance delta_lossy sets |C| and the planning cost.
 id: fig5_6
-title: "Cart-pole: varying delta_lossy"
+title: "Cart-pole: varying delta-lossy"
 thesis_figure: "5.6"
 panel_c: support_size
 caption: >-

@@ -1,6 +1,6 @@
 # Thesis figure 5.7 (§5.2, §5.3.4): the compression tolerance delta_lossy sets |C| and the planning cost.
 id: fig5_7
-title: "Quadrocopter navigation: varying delta_lossy"
+title: "Quadrocopter navigation: varying delta-lossy"
 thesis_figure: "5.7"
 panel_c: support_size
 caption: >-

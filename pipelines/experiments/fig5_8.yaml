@@ -1,6 +1,6 @@
 # Thesis figure 5.8 (§5.2, §5.3.4): the compression tolerance delta_lossy sets |C| and the planning cost.
 id: fig5_8
-title: "Quadrocopter holding pattern: varying delta_lossy"
+title: "Quadrocopter holding pattern: varying delta-lossy"
 thesis_figure: "5.8"
 panel_c: support_size
 caption: >-
