@@ -1,7 +1,7 @@
 #pragma once
 // One BLAS thread for a scope. Models that parallelise many small solves with OpenMP (CCME's
 // lassos, one per state-action) make many small BLAS calls in between; OpenBLAS's own threads
-// then busy-wait (sched_yield) after each call, and on two cores they took 35–40% of the CPU
+// then busy-wait (sched_yield) after each call, and on two cores they took about 40% of the CPU
 // from the OpenMP threads (perf, CCME on mountain car). Looked up at run time, so a build
 // against another BLAS links and this does nothing.
 #include <dlfcn.h>

@@ -97,7 +97,11 @@ TEST_P(LearnerConformance, WeightsContractAndAllActionsEqualPerAction) {
     const Eigen::MatrixXd y =
         all[a].is_sparse() ? Eigen::MatrixXd(all[a].sparse()) : Eigen::MatrixXd(all[a].dense());
     EXPECT_TRUE(x.allFinite()) << "action " << a;
-    EXPECT_LE((x - y).cwiseAbs().maxCoeff(), 1e-12) << "action " << a;
+    // The same solve with a different number of right-hand sides: BLAS blocks it differently
+    // and rounds differently: by up to 4.8e-12 on the quadrocopter's ill-conditioned systems on
+    // an AVX-512 machine (earlier machines stayed within 1e-12); a wrong action or column order
+    // differs by O(0.1).
+    EXPECT_LE((x - y).cwiseAbs().maxCoeff(), 1e-9) << "action " << a;
     for (Eigen::Index i = 0; i < x.rows(); ++i)
       ASSERT_LE(x.row(i).lpNorm<1>(), 1.0 + 1e-9) << "action " << a << " row " << i;
   }

@@ -103,20 +103,28 @@ TEST(CompressionSetTest, AdmitsExactlyTheCandidatesFartherThanDelta) {
   EXPECT_GT(finer.size(), set.size());
 }
 
+// Lemma 6's inputs for m compression states, n transitions and d basis centres (seeded points),
+// with L_CC + εI as the Cholesky factor's matrix in *Lcc.
+PrimalProblem RandomProblem(int m, int n, int d, unsigned seed, Eigen::MatrixXd* Lcc) {
+  const GaussianKernel L{Eigen::VectorXd::Ones(2), 0.6}, K{Eigen::VectorXd::Ones(3), 0.8};
+  const RowMatrix C = Points(m, 2, seed), S1 = Points(n, 2, seed + 1),
+                  Z = Points(n, 3, seed + 2), B = Points(d, 3, seed + 3);
+  PrimalProblem p;
+  *Lcc = Gram(L, C, C);
+  Lcc->diagonal().array() += CompressionSet::kRidge;
+  p.factor = Lcc->llt().matrixL();
+  p.cross = Gram(L, C, S1);
+  p.projected = Lcc->llt().solve(p.cross);
+  p.features = Gram(K, Z, B);
+  p.basis_gram = Gram(K, B, B);
+  return p;
+}
+
 // Lemma 6 against problem 5.2's stationarity condition solved densely:
 //   L_CC W (ΥᵀΥ + nλK_BB) = L_CS′ Υ   ⇔   (ΥᵀΥ + nλK_BB) ⊗ L_CC vec(W) = vec(L_CS′ Υ).
 TEST(PrimalWeightsTest, MatchesTheDenseNormalEquations) {
-  const GaussianKernel L{Eigen::VectorXd::Ones(2), 0.6}, K{Eigen::VectorXd::Ones(3), 0.8};
-  const RowMatrix C = Points(6, 2, 4), S1 = Points(25, 2, 5), Z = Points(25, 3, 6),
-                  B = Points(5, 3, 7);
-  PrimalProblem p;
-  Eigen::MatrixXd Lcc = Gram(L, C, C);
-  Lcc.diagonal().array() += CompressionSet::kRidge;
-  p.factor = Lcc.llt().matrixL();
-  p.cross = Gram(L, C, S1);
-  p.projected = Lcc.llt().solve(p.cross);
-  p.features = Gram(K, Z, B);
-  p.basis_gram = Gram(K, B, B);
+  Eigen::MatrixXd Lcc;
+  const PrimalProblem p = RandomProblem(6, 25, 5, 4, &Lcc);
   const double lambda = 0.01;
   Eigen::MatrixXd W;
   std::string error;
@@ -132,17 +140,8 @@ TEST(PrimalWeightsTest, MatchesTheDenseNormalEquations) {
 
 // The cross-validated loss at one λ equals the held-out RKHS loss computed point by point.
 TEST(PrimalWeightsTest, CrossValidationLossIsTheHeldOutRkhsLoss) {
-  const GaussianKernel L{Eigen::VectorXd::Ones(2), 0.6}, K{Eigen::VectorXd::Ones(3), 0.8};
-  const RowMatrix C = Points(8, 2, 8), S1 = Points(30, 2, 9), Z = Points(30, 3, 10),
-                  B = Points(6, 3, 11);
-  PrimalProblem p;
-  Eigen::MatrixXd Lcc = Gram(L, C, C);
-  Lcc.diagonal().array() += CompressionSet::kRidge;
-  p.factor = Lcc.llt().matrixL();
-  p.cross = Gram(L, C, S1);
-  p.projected = Lcc.llt().solve(p.cross);
-  p.features = Gram(K, Z, B);
-  p.basis_gram = Gram(K, B, B);
+  Eigen::MatrixXd Lcc;
+  const PrimalProblem p = RandomProblem(8, 30, 6, 8, &Lcc);
   std::vector<int> fold_of(30);
   for (int i = 0; i < 30; ++i) fold_of[i] = i % 3;
   Eigen::VectorXd losses;
