@@ -1,6 +1,7 @@
 #include "algorithms/learners/registry.h"
 
 #include "algorithms/common/kernel_config.h"
+#include "algorithms/learners/pcme/pcme.h"
 #include "algorithms/learners/pseudo_mdp_learner.h"
 #include "algorithms/models/ccme/ccme.h"
 #include "algorithms/models/cme/cme.h"
@@ -11,13 +12,15 @@ namespace cmerl {
 
 namespace {
 
-// One line per learner: name, description, its model: parameters, its model.
+// One line per learner: name, description, its model: parameters, and either its transition
+// model (planned as a pseudo-MDP) or, for learners of another shape, the learner itself.
 struct Entry {
   const char* name;
   const char* description;
   ParamSpecs (*model_params)();
-  const char* backends;  // what `backend:` accepts, for `cmerl list algorithms --verbose`
-  ModelFactory make;     // defined in the model family's folder
+  const char* backends;            // what `backend:` accepts, for `cmerl list algorithms --verbose`
+  ModelFactory make;               // defined in the model family's folder
+  LearnerFactory learner = nullptr;  // used when make is null
 };
 const Entry kRegistry[] = {
     {"ks", "kernel smoothing (Nadaraya-Watson on the state-action kernel, eq. 2.59)",
@@ -50,6 +53,10 @@ const Entry kRegistry[] = {
      "CCME with negative weights clipped and renormalised (mass-preserving; not in the thesis)",
      CcmeParamSpecs, "lassos (default coordinate_descent; C's compression only)",
      MakeCcmeModel<CcmeContraction::kClip>},
+    {"pcme",
+     "PCME (ch. 4): parametric CME on matching-pursuit features, planned by LSTD or BRM with "
+     "conservative policy updates",
+     PcmeParamSpecs, "", nullptr, MakePcmeLearner},
 };
 
 }  // namespace
@@ -79,6 +86,14 @@ std::unique_ptr<Learner> MakeLearner(const std::string& name, const Mdp& mdp,
     if (!ValidateParams(KernelParamSpecs(), settings.kernel, "kernel", name, &eff->kernel, error) ||
         !ValidateParams(e.model_params(), settings.model, "model", name, &eff->model, error))
       return nullptr;
+    if (!e.make && !settings.backend_options.values().empty()) {
+      *error = name + " has no backend: remove the backend: options";
+      return nullptr;
+    }
+    if (!e.make)
+      return e.learner({name, mdp, eff->kernel, eff->model, settings.backend, settings.gamma,
+                        settings.planner},
+                       error);
     auto model = e.make({name, mdp, eff->kernel, eff->model, settings.backend,
                          settings.backend_options, &eff->backend, &eff->backend_options},
                         error);

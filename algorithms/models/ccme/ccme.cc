@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
-#include "algorithms/common/matching_pursuit.h"
+#include "algorithms/common/kernel_basis.h"
 #include "algorithms/models/ccme/primal_weights.h"
 #include "backends/blas_threads.h"
 #include "backends/incomplete_cholesky.h"
@@ -56,48 +55,31 @@ CcmeModel::CcmeModel(const Mdp& mdp, std::string name, const CcmeOptions& option
 bool CcmeModel::LearnBasis(const Dataset& data, const RowMatrix& X, int n_old, bool full,
                            Rng& rng, std::string* error) {
   const int n = data.size();
-  RowMatrix candidates(basis_.rows() + (n - n_old), X.cols());
-  if (basis_.rows() > 0) candidates.topRows(basis_.rows()) = basis_;
-  candidates.bottomRows(n - n_old) = X.bottomRows(n - n_old);
-  // D_eval: a seeded subset of all data (Alg 20 line 17).
-  std::vector<int> eval(n);
-  std::iota(eval.begin(), eval.end(), 0);
-  if (n > options_.eval_samples) {
-    std::shuffle(eval.begin(), eval.end(), rng);
-    eval.resize(options_.eval_samples);
-    std::sort(eval.begin(), eval.end());
-  }
-  const RowMatrix X_eval = X(eval, Eigen::all);
-  Eigen::MatrixXd targets;
+  const std::vector<int> eval = EvaluationSubset(n, options_.eval_samples, rng);
+  KernelBasisProblem p;
+  p.previous = basis_;
+  p.fresh = X.bottomRows(n - n_old);
+  p.points = X(eval, Eigen::all);
   if (W_.size() == 0) {  // Alg 20 lines 19–20: the reward is the first fit's proxy residual
-    targets.resize(static_cast<Eigen::Index>(eval.size()), 1);
-    for (size_t i = 0; i < eval.size(); ++i) targets(i, 0) = data.rewards()[eval[i]];
+    p.targets.resize(static_cast<Eigen::Index>(eval.size()), 1);
+    for (size_t i = 0; i < eval.size(); ++i) p.targets(i, 0) = data.rewards()[eval[i]];
   } else if (!CholeskyFeatures({options_.kernel.state_scaling, options_.kernel.state_bandwidth},
                                data.NextStates()(eval, Eigen::all), options_.cholesky_rank,
-                               &targets, error)) {
+                               &p.targets, error)) {
     return false;
   }
+  p.scaling = options_.kernel.state_action_scaling;
+  p.bandwidths = full ? options_.cv.Bandwidths() : Eigen::VectorXd::Constant(1, bandwidth_);
+  p.folds = options_.cv.folds;
   MatchingPursuitOptions mp;
   mp.max_basis = options_.max_basis;
-  const Eigen::VectorXd sigmas =
-      full ? options_.cv.Bandwidths() : Eigen::VectorXd::Constant(1, bandwidth_);
-  std::vector<Eigen::MatrixXd> dictionaries;
-  for (double s : sigmas)
-    dictionaries.push_back(Gram({options_.kernel.state_action_scaling, s}, X_eval, candidates));
-  Eigen::Index best = 0;
-  if (dictionaries.size() > 1) {
-    const int n_eval = static_cast<int>(eval.size());
-    CrossValidateDictionaries(dictionaries, targets, AssignFolds(n_eval, options_.cv.folds, rng),
-                              options_.cv.folds, mp)
-        .minCoeff(&best);
-  }
-  bandwidth_ = sigmas[best];
-  const MatchingPursuitFit fit = VectorMatchingPursuit(dictionaries[best], targets, mp);
-  if (fit.basis.empty()) {
-    *error = name_ + ": matching pursuit found no basis (targets are all zero?)";
+  KernelBasis basis;
+  if (!LearnKernelBasis(p, mp, rng, &basis, error)) {
+    *error = name_ + ": " + *error;
     return false;
   }
-  basis_ = candidates(fit.basis, Eigen::all);
+  basis_ = std::move(basis.centres);
+  bandwidth_ = basis.bandwidth;
   return true;
 }
 
