@@ -50,10 +50,12 @@ bool ParseExperiment(const fs::path& path, Experiment* e, std::string* error) {
     e->reference_return = root["reference_return"].as<double>();
     if (root["reference_grid_points"]) e->reference_grid_points = root["reference_grid_points"].as<int>();
     e->layout = root["layout"].as<std::string>("figure");
-    if (e->layout != "figure" && e->layout != "table") {
-      *error = path.string() + ": layout must be figure or table, got '" + e->layout + "'";
+    if (e->layout != "figure" && e->layout != "table" && e->layout != "grid") {
+      *error = path.string() + ": layout must be figure, table or grid, got '" + e->layout + "'";
       return false;
     }
+    for (const auto& t : root["grid_rows"]) e->grid_rows.push_back(t.as<std::string>());
+    for (const auto& t : root["grid_columns"]) e->grid_columns.push_back(t.as<std::string>());
     e->panel_c = root["panel_c"].as<std::string>("model_seconds");
     if (e->panel_c != "model_seconds" && e->panel_c != "support_size") {
       *error = path.string() + ": panel_c must be model_seconds or support_size, got '" +
@@ -67,6 +69,21 @@ bool ParseExperiment(const fs::path& path, Experiment* e, std::string* error) {
       run.label = r["label"].as<std::string>(run.name);
       run.claim = r["claim"].as<std::string>("");
       run.config = r["config"];
+      if (r["panel"]) {
+        run.panel_row = r["panel"][0].as<int>();
+        run.panel_column = r["panel"][1].as<int>();
+      }
+      run.colour = r["colour"].as<int>(0);
+      run.dashed = r["dashed"].as<bool>(false);
+      if (e->layout == "grid" &&
+          (e->grid_rows.empty() || e->grid_columns.empty() || run.panel_row < 0 ||
+           run.panel_column < 0 || run.panel_row >= static_cast<int>(e->grid_rows.size()) ||
+           run.panel_column >= static_cast<int>(e->grid_columns.size()))) {
+        *error = path.string() + ": run " + run.name +
+                 ": a grid layout needs grid_rows, grid_columns and a panel [row, column] "
+                 "inside them";
+        return false;
+      }
       for (const auto& p : r["profiles"])
         run.profiles[p.first.as<std::string>()] = {p.second["seeds"].as<int>(),
                                                    p.second["iterations"].as<int>()};
@@ -145,6 +162,10 @@ bool WriteExperimentJson(const Experiment& e, const std::string& profile, const 
   j["caption"] = e.caption;
   j["layout"] = e.layout;
   j["panel_c"] = e.panel_c;
+  if (e.layout == "grid") {
+    j["grid_rows"] = e.grid_rows;
+    j["grid_columns"] = e.grid_columns;
+  }
   j["profile"] = profile;
   j["mdp"] = probe.mdp;
   j["reference_return"] = e.reference_return;
@@ -158,6 +179,11 @@ bool WriteExperimentJson(const Experiment& e, const std::string& profile, const 
     const Profile& p = RunProfile(e, r, profile);
     j["runs"].push_back({{"name", r.name}, {"label", r.label}, {"claim", r.claim},
                          {"seeds", p.seeds}, {"iterations", p.iterations}});
+    if (e.layout == "grid") {
+      j["runs"].back()["panel"] = {r.panel_row, r.panel_column};
+      j["runs"].back()["colour"] = r.colour;
+      j["runs"].back()["dashed"] = r.dashed;
+    }
   }
   fs::create_directories(dir);
   *summary = has_optimum ? "grid-DP optimum of " + probe.mdp + " from the start state " +

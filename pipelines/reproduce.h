@@ -23,6 +23,9 @@ struct ExperimentRun {
   std::string name;       // directory name and key, e.g. "ks"
   std::string label;      // legend text, e.g. "Kernel Smoothing"
   std::string claim;      // what the thesis claims of it, for a table-layout experiment
+  // Grid layout: the panel (row, column) it is drawn in, its colour index and line style.
+  int panel_row = 0, panel_column = 0, colour = 0;
+  bool dashed = false;
   YAML::Node config;      // merged over the experiment's base: at least `algorithm`
   // Per-profile exceptions for this run (e.g. fewer seeds for a method whose cost is cubic).
   std::map<std::string, Profile> profiles;
@@ -30,7 +33,10 @@ struct ExperimentRun {
 
 struct Experiment {
   std::string id, title, thesis_figure, caption;
-  std::string layout = "figure";  // "figure" (return and seconds per iteration) or "table"
+  // "figure" (return and seconds per iteration), "table" (one row per run), or "grid" (small
+  // multiples of the return, runs placed by panel: the thesis's figures 4.3–4.7)
+  std::string layout = "figure";
+  std::vector<std::string> grid_rows, grid_columns;  // the grid's panel titles
   std::string panel_c = "model_seconds";  // a figure's panel (c): model_seconds or support_size
   double reference_return = 0.0;  // the thesis's near-optimal line
   int reference_grid_points = 401;  // 0: no grid-DP optimum (MDPs beyond 3 state dimensions)

@@ -255,6 +255,88 @@ bool WriteRunTable(const nlohmann::json& exp, const std::string& experiment_dir,
 
 }  // namespace
 
+namespace {
+
+bool RunGnuplot(const std::string& script, const std::string& text, std::string* error) {
+  if (!WriteFileAtomically(script, text, error)) return false;
+  const std::string cmd = "gnuplot " + GnuplotQuote(script) + " 2>&1";
+  std::FILE* p = popen(cmd.c_str(), "r");
+  if (!p) {
+    *error = "cannot start gnuplot";
+    return false;
+  }
+  std::string output;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, p)) output += buf;
+  if (pclose(p) != 0) {
+    *error = "gnuplot failed on " + script + ": " + output.substr(0, 300);
+    return false;
+  }
+  return true;
+}
+
+// The grid layout (thesis figs 4.3–4.7): small multiples of the return (seed mean) against the
+// iteration, one panel per (row, column), each run in its panel with its colour, dashed or not.
+bool WriteGridFigure(const nlohmann::json& exp, const std::string& reports_dir,
+                     std::string* error) {
+  const std::string id = exp.at("id");
+  const auto rows = exp.at("grid_rows").get<std::vector<std::string>>();
+  const auto columns = exp.at("grid_columns").get<std::vector<std::string>>();
+  std::vector<std::vector<std::string>> items(rows.size() * columns.size());
+  int drawn = 0;
+  for (const auto& run : exp.at("runs")) {
+    const std::string csv = AggregatePath(reports_dir, id, run.at("name"));
+    CsvTable t;
+    std::string ignored;
+    if (!fs::exists(csv) || !CsvTable::Read(csv, &t, &ignored) || t.rows() == 0) continue;
+    const auto panel = run.at("panel").get<std::vector<int>>();
+    auto& list = items[panel[0] * columns.size() + panel[1]];
+    list.push_back(GnuplotQuote(csv) + " skip 1 using " + std::to_string(kColIteration) + ":" +
+                   std::to_string(kColMean) + " with linespoints lw 2 pt 7 ps 0.5 lc " +
+                   std::to_string(run.value("colour", 0) + 1) + " dt " +
+                   (run.value("dashed", false) ? "2" : "1") + " title " +
+                   GnuplotQuote(run.at("label").get<std::string>()));
+    ++drawn;
+  }
+  if (drawn == 0) {
+    *error = "no aggregated runs for " + id;
+    return false;
+  }
+  const double line = exp.value("reference_return", NAN);
+  const fs::path reports(reports_dir);
+  std::ostringstream gp;
+  gp << "set datafile separator ','\n";
+  const int height = 120 + 330 * static_cast<int>(rows.size());
+  for (const std::string term : {"pngcairo size 1400," + std::to_string(height) +
+                                     " font 'Sans,10'",
+                                 "svg size 1400," + std::to_string(height)}) {
+    const std::string ext = term.rfind("png", 0) == 0 ? ".png" : ".svg";
+    gp << "set terminal " << term << "\nset output "
+       << GnuplotQuote((reports / (id + ext)).string()) << "\nset multiplot layout "
+       << rows.size() << "," << columns.size() << " title "
+       << GnuplotQuote("Thesis fig. " + exp.value("thesis_figure", std::string("?")) + ": " +
+                       exp.value("title", id) + " (return, seed mean)")
+       << "\nset grid\nset xlabel 'Iteration'\nset ylabel 'Return'\n"
+       << "set key top left font ',8' samplen 2\n";
+    if (std::isfinite(line)) gp << "set yrange [0:" << 1.2 * line << "]\n";
+    for (size_t r = 0; r < rows.size(); ++r)
+      for (size_t c = 0; c < columns.size(); ++c) {
+        gp << "set title " << GnuplotQuote(columns[c] + ", " + rows[r]) << "\n";
+        std::vector<std::string> list = items[r * columns.size() + c];
+        if (std::isfinite(line))
+          list.push_back(Fixed(line, 6) + " with lines dt 3 lc rgb 'black' notitle");
+        if (r + c > 0) gp << "unset key\n";
+        gp << "plot ";
+        for (size_t i = 0; i < list.size(); ++i) gp << (i ? ", " : "") << list[i];
+        gp << "\n";
+      }
+    gp << "unset multiplot\n";
+  }
+  return RunGnuplot((reports / "data" / (id + ".gp")).string(), gp.str(), error);
+}
+
+}  // namespace
+
 bool WriteFigure(const std::string& experiment_dir, const std::string& reports_dir,
                  std::string* error) {
   nlohmann::json exp;
@@ -262,6 +344,8 @@ bool WriteFigure(const std::string& experiment_dir, const std::string& reports_d
   const std::string id = exp.at("id");
   if (exp.value("layout", std::string("figure")) == "table")
     return WriteRunTable(exp, experiment_dir, reports_dir, error);
+  if (exp.value("layout", std::string("figure")) == "grid")
+    return WriteGridFigure(exp, reports_dir, error);
   struct Curve {
     std::string label, csv;
     int seeds = 0;
@@ -353,22 +437,9 @@ bool WriteFigure(const std::string& experiment_dir, const std::string& reports_d
     gp << "set title '(d) Planning time'\n" << seconds_plot(kColPlanningSeconds) << "\n";
     gp << "unset multiplot\n";
   }
-  if (!WriteFileAtomically(script.string(), gp.str(), error)) return false;
-  const std::string cmd = "gnuplot " + GnuplotQuote(script.string()) + " 2>&1";
-  std::FILE* p = popen(cmd.c_str(), "r");
-  if (!p) {
-    *error = "cannot start gnuplot";
-    return false;
-  }
-  std::string output;
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, p)) output += buf;
-  if (pclose(p) != 0) {
-    *error = "gnuplot failed on " + script.string() + ": " + output.substr(0, 300);
-    return false;
-  }
-  return true;
+  return RunGnuplot(script.string(), gp.str(), error);
 }
+
 
 bool ListExperiments(const std::string& results_dir, std::vector<std::string>* dirs,
                      std::string* error) {

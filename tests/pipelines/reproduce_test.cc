@@ -121,4 +121,47 @@ TEST_F(Reproduce, KilledAndRestartedEqualsUninterruptedAndARerunIsCached) {
       << Log("rerun");
 }
 
+// The grid layout (figures 4.3–4.7): runs drawn in the panels they name; a panel outside the
+// grid is one line and nothing runs.
+TEST_F(Reproduce, AGridLayoutDrawsItsPanelsAndAPanelOutsideIsOneLine) {
+  const std::string experiment = R"(id: tiny
+title: "Tiny grid"
+thesis_figure: "0"
+caption: "a test experiment"
+reference_return: 40
+reference_grid_points: 51
+layout: grid
+grid_rows: ["row A"]
+grid_columns: ["left", "right"]
+base:
+  mdp: {name: mountain_car, noise: true}
+  kernel: {state_scaling: [1, 100], state_action_scaling: [1, 100, 0.04], state_bandwidth: 0.5}
+  loop: {horizon: 100, gamma: 0.99, epsilon: 0.3, eval_episodes: 3}
+  planner: {evaluation: direct}
+runs:
+  - {name: ks, label: "KS", panel: [0, 0], colour: 1, config: {algorithm: ks}}
+  - {name: kbrl, label: "KBRL", panel: [0, PANEL], dashed: true, config: {algorithm: kbrl}}
+profiles:
+  quick: {seeds: 1, iterations: 1}
+)";
+  auto write = [&](const std::string& panel) {
+    std::string text = experiment;
+    text.replace(text.find("PANEL"), 5, panel);
+    std::ofstream(dir_ / "experiments" / "tiny.yaml") << text;
+  };
+  write("1");
+  ASSERT_EQ(Wait(Start("grid")), 0) << Log("grid");
+  EXPECT_TRUE(fs::exists(dir_ / "grid" / "reports" / "tiny.png"));
+  const std::string gp = cmerl::ReadFileText(dir_ / "grid" / "reports" / "data" / "tiny.gp");
+  EXPECT_NE(gp.find("set multiplot layout 1,2"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("\"right, row A\""), std::string::npos) << gp;
+  EXPECT_NE(gp.find("dt 2 title \"KBRL\""), std::string::npos) << gp;
+
+  write("2");
+  EXPECT_NE(Wait(Start("bad")), 0);
+  const std::string log = Log("bad");
+  EXPECT_NE(log.find("run kbrl: a grid layout needs"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(dir_ / "bad" / "results" / "quick" / "tiny"));
+}
+
 }  // namespace
