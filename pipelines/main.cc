@@ -18,6 +18,7 @@
 #include "data/rollout.h"
 #include "pipelines/config.h"
 #include "pipelines/golden.h"
+#include "pipelines/regression_demo.h"
 #include "pipelines/reproduce.h"
 #include "pipelines/run_loop.h"
 #include "pipelines/run_output.h"
@@ -339,6 +340,18 @@ int main(int argc, char** argv) {
                      "per CPU: the bits then differ and only the band compares")
       ->capture_default_str();
 
+  auto* regression = app.add_subcommand(
+      "regression",
+      "thesis figures 4.1 and 4.2: matching pursuit (with and without backfitting) against "
+      "kernel regression on supervised targets; writes OUT/fig4_1.png|svg|csv and fig4_2.*");
+  RegressionDemoOptions rd;
+  std::string regression_out = "out/reports";
+  regression->add_option("--out", regression_out, "report directory")->capture_default_str();
+  regression->add_option("--runs", rd.runs, "repetitions (fresh samples each)")
+      ->capture_default_str();
+  regression->add_option("--train", rd.train, "training points per run")->capture_default_str();
+  regression->add_option("--seed", rd.seed, "random seed")->capture_default_str();
+
   auto* report = app.add_subcommand("report", "figures and tables from saved results");
   std::string results_dir = "results/quick", reports_dir = "out/reports";
   report->add_option("--results", results_dir, "results directory")->capture_default_str();
@@ -374,6 +387,12 @@ int main(int argc, char** argv) {
     if (*golden) {
       ReexecForGoldens(argv, golden_core);
       return Golden(golden_dir, golden_only, golden_write);
+    }
+    if (*regression) {
+      std::string error;
+      if (!WriteRegressionDemo(rd, regression_out, &error)) return Fail(error);
+      std::printf("wrote %s/fig4_1.png and fig4_2.png\n", regression_out.c_str());
+      return 0;
     }
     if (*report) {
       std::string error;

@@ -255,9 +255,7 @@ bool WriteRunTable(const nlohmann::json& exp, const std::string& experiment_dir,
 
 }  // namespace
 
-namespace {
-
-bool RunGnuplot(const std::string& script, const std::string& text, std::string* error) {
+bool RunGnuplotScript(const std::string& script, const std::string& text, std::string* error) {
   if (!WriteFileAtomically(script, text, error)) return false;
   const std::string cmd = "gnuplot " + GnuplotQuote(script) + " 2>&1";
   std::FILE* p = popen(cmd.c_str(), "r");
@@ -269,11 +267,16 @@ bool RunGnuplot(const std::string& script, const std::string& text, std::string*
   char buf[512];
   while (std::fgets(buf, sizeof buf, p)) output += buf;
   if (pclose(p) != 0) {
-    *error = "gnuplot failed on " + script + ": " + output.substr(0, 300);
+    std::string first = output.substr(0, 300);  // one line: gnuplot's message folded
+    for (char& c : first)
+      if (c == '\n') c = ' ';
+    *error = "gnuplot failed on " + script + ": " + first;
     return false;
   }
   return true;
 }
+
+namespace {
 
 // The grid layout (thesis figs 4.3–4.7): small multiples of the return (seed mean) against the
 // iteration, one panel per (row, column), each run in its panel with its colour, dashed or not.
@@ -332,7 +335,7 @@ bool WriteGridFigure(const nlohmann::json& exp, const std::string& reports_dir,
       }
     gp << "unset multiplot\n";
   }
-  return RunGnuplot((reports / "data" / (id + ".gp")).string(), gp.str(), error);
+  return RunGnuplotScript((reports / "data" / (id + ".gp")).string(), gp.str(), error);
 }
 
 }  // namespace
@@ -437,7 +440,7 @@ bool WriteFigure(const std::string& experiment_dir, const std::string& reports_d
     gp << "set title '(d) Planning time'\n" << seconds_plot(kColPlanningSeconds) << "\n";
     gp << "unset multiplot\n";
   }
-  return RunGnuplot(script.string(), gp.str(), error);
+  return RunGnuplotScript(script.string(), gp.str(), error);
 }
 
 

@@ -55,6 +55,9 @@ std::vector<std::string> FigureOutputs(const std::string& reports_dir, const std
 bool WriteFigure(const std::string& experiment_dir, const std::string& reports_dir,
                  std::string* error);
 
+// Writes `text` to `script` and runs gnuplot on it; fails with gnuplot's first words.
+bool RunGnuplotScript(const std::string& script, const std::string& text, std::string* error);
+
 bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
                 std::string* error);
 
