@@ -21,7 +21,7 @@ std::vector<int> EvaluationSubset(int n, int max, Rng& rng) {
 bool LearnKernelBasis(const KernelBasisProblem& p, const MatchingPursuitOptions& options, Rng& rng,
                       KernelBasis* out, std::string* error) {
   RowMatrix candidates(p.previous.rows() + p.fresh.rows(), p.points.cols());
-  candidates.topRows(p.previous.rows()) = p.previous;
+  if (p.previous.rows() > 0) candidates.topRows(p.previous.rows()) = p.previous;
   candidates.bottomRows(p.fresh.rows()) = p.fresh;
   std::vector<Eigen::MatrixXd> dictionaries;
   for (double s : p.bandwidths) {

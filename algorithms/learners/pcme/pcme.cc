@@ -170,7 +170,8 @@ bool PcmeLearner::LearnPhi(const Dataset& data, const std::vector<int>& eval,
   const RowMatrix S = data.States(), S_eval = S(eval, Eigen::all);
   KernelBasisProblem p;
   p.previous = phi_centres_;
-  p.fresh = data.NextStates().bottomRows(n - n_seen_);
+  // Every successor since φ's last relearn (φ changes at full updates only).
+  p.fresh = data.NextStates().bottomRows(n - n_phi_seen_);
   p.points = S_eval;
   p.targets.resize(static_cast<Eigen::Index>(eval.size()), 1);
   for (size_t i = 0; i < eval.size(); ++i)
@@ -197,6 +198,7 @@ bool PcmeLearner::LearnPhi(const Dataset& data, const std::vector<int>& eval,
   }
   phi_centres_ = std::move(basis.centres);
   phi_bandwidth_ = basis.bandwidth;
+  n_phi_seen_ = n;
   value_.resize(0);  // the previous weights refer to the previous features
   return true;
 }

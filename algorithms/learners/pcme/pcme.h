@@ -61,6 +61,7 @@ class PcmeLearner final : public Learner {
   Eigen::MatrixXd ExpectedNextFeatures(const RowMatrix& states, const std::vector<int>& a) const;
   const Eigen::VectorXd& value_weights() const { return value_; }
   const RowMatrix& basis() const { return psi_centres_; }
+  const RowMatrix& state_feature_centres() const { return phi_centres_; }
   double basis_bandwidth() const { return psi_bandwidth_; }
 
  private:
@@ -90,6 +91,7 @@ class PcmeLearner final : public Learner {
   Eigen::MatrixXd model_;      // W as d × m: E[φ(s′)] = Ψ model_ (+ Φ for the delta model)
   Eigen::VectorXd value_;      // w_π over φ (empty before the first fit or after φ changed)
   int fits_ = 0, n_seen_ = 0;
+  int n_phi_seen_ = 0;         // transitions whose successors a learnt φ's dictionary has had
   Greedy policy_;
 };
 

@@ -134,20 +134,25 @@ TEST(Pcme, LearntStateFeaturesChangeOnlyAtFullUpdatesAndStayWithinMmax) {
   s.model.Set("learn_state_features", 1.0);
   s.model.Set("max_state_features", 40);
   s.model.Set("max_basis", 50);
-  LoopOptions loop;
-  loop.iterations = 3;
-  loop.eval_episodes = 2;
-  RunResult r;
-  std::string error;
   auto pcme = Make(mdp, s);
-  ASSERT_TRUE(RunLearnerLoop(mdp, *pcme, loop, Dataset(2), 2, nullptr, &r, &error)) << error;
-  for (const auto& it : r.iterations) {
-    EXPECT_GT(it.support_size, 0);
-    EXPECT_LE(it.support_size, 40);
-    EXPECT_LE(it.basis_size, 50);
+  // Three fits on growing random data; full updates at fits 1, 3, 5.
+  Dataset all = RandomData(mdp, 7);
+  std::vector<RowMatrix> centres;
+  Rng rng(8);
+  for (int k = 1; k <= 3; ++k) {
+    Dataset data(2);
+    for (int i = 0; i < 100 * (k + 1); ++i)
+      data.Append(all.state(i), all.actions()[i], all.rewards()[i], all.next_state(i));
+    LearnerRecord record;
+    std::string error;
+    ASSERT_TRUE(pcme->Update(data, rng, &record, &error)) << error;
+    EXPECT_GT(record.support_size, 0);
+    EXPECT_LE(record.support_size, 40);
+    EXPECT_LE(record.basis_size, 50);
+    centres.push_back(pcme->state_feature_centres());
   }
-  // Full updates at fits 1, 3, 5: φ is kept at fit 2.
-  EXPECT_EQ(r.iterations[1].support_size, r.iterations[0].support_size);
+  EXPECT_TRUE(centres[1] == centres[0]) << "phi changed at a quick update";
+  EXPECT_FALSE(centres[2] == centres[1]) << "phi kept at a full update";
 }
 
 TEST(Pcme, BadConfigurationsAreOneLine) {
@@ -170,7 +175,10 @@ TEST(Pcme, BadConfigurationsAreOneLine) {
   s.model.Set("fit_gamma", 1.5);
   cases.push_back({&mc, s, "fit_gamma"});
   s = MountainCarSettings();
-  s.model.Set("conservatism", 0.1);
+  s.model.Set("conservative", 1.5);
+  cases.push_back({&mc, s, "conservative"});
+  s = MountainCarSettings();
+  s.model.Set("conservatism", 0.1);  // an unknown key
   cases.push_back({&mc, s, "conservatism"});
   s = MountainCarSettings();
   s.backend = "lapack";

@@ -1,0 +1,87 @@
+#!/usr/bin/env python3
+"""The thesis's §4.4 claims, checked on PCME's grid results (fig4_3 ... fig4_7).
+
+usage: python3 scripts/pcme_claims.py [RESULTS_DIR=results/quick] [EXPERIMENT ...]
+
+Per experiment it compares matched pairs of runs (same other settings) by their seed-mean
+return averaged over iterations (the area under the curve, which counts speed and stability)
+and prints how many pairs favour each side, the best setting's return at the sample count the
+thesis names, and each gamma_fit row's mean.
+"""
+import csv
+import os
+import sys
+from collections import defaultdict
+
+results = sys.argv[1] if len(sys.argv) > 1 else "results/quick"
+experiments = sys.argv[2:] or ["fig4_3", "fig4_4", "fig4_5", "fig4_6", "fig4_7"]
+LINES = {"fig4_3": 40, "fig4_4": 50, "fig4_5": 40, "fig4_6": 50, "fig4_7": 45}
+LINE_SAMPLES = {"fig4_3": 1000, "fig4_4": 2000, "fig4_5": 1000, "fig4_6": 2000, "fig4_7": 1600}
+
+
+def runs_of(exp_dir):
+    out = {}
+    for name in sorted(os.listdir(exp_dir)):
+        seeds = [os.path.join(exp_dir, name, s) for s in sorted(os.listdir(os.path.join(exp_dir, name)))
+                 if s.startswith("seed_")] if os.path.isdir(os.path.join(exp_dir, name)) else []
+        curves = []
+        for s in seeds:
+            path = os.path.join(s, "results.csv")
+            if os.path.exists(os.path.join(s, "manifest.json")):
+                with open(path) as f:
+                    curves.append([(int(r["samples"]), float(r["return"])) for r in csv.DictReader(f)])
+        if curves:
+            n = min(len(c) for c in curves)
+            out[name] = [(curves[0][i][0], sum(c[i][1] for c in curves) / len(curves)) for i in range(n)]
+    return out
+
+
+def key(name):  # brm_g96_w01_delta -> dict
+    fit, g, w, model = name.split("_")
+    return {"fit": fit, "gamma": g, "omega": w, "model": model}
+
+
+for exp in experiments:
+    d = os.path.join(results, exp)
+    if not os.path.isdir(d):
+        continue
+    runs = runs_of(d)
+    if not runs:
+        continue
+    auc = {n: sum(r for _, r in c) / len(c) for n, c in runs.items()}
+    print("%s: %d runs, %d iterations" % (exp, len(runs), min(len(c) for c in runs.values())))
+
+    def pairs(field, a, b):
+        wins = ties = total = 0
+        diff = 0.0
+        for n in runs:
+            k = key(n)
+            if k[field] != a:
+                continue
+            other = "_".join(b if k[f] == a and f == field else k[f] for f in ("fit", "gamma", "omega", "model"))
+            if other in auc:
+                total += 1
+                wins += auc[n] > auc[other]
+                ties += auc[n] == auc[other]
+                diff += auc[n] - auc[other]
+        return "%s > %s in %d of %d pairs (%d ties), mean difference %+.2f" % (a, b, wins, total, ties, diff / max(total, 1))
+
+    print("  " + pairs("fit", "lstd", "brm"))
+    print("  " + pairs("model", "delta", "vanilla"))
+    print("  " + pairs("omega", "w01", "w10"))
+    rows = defaultdict(list)
+    for n, v in auc.items():
+        rows[key(n)["gamma"]].append(v)
+    print("  gamma_fit rows (mean over iterations, averaged over the row's 12 runs): " +
+          ", ".join("0.%s: %.2f" % (g[1:], sum(v) / len(v)) for g, v in sorted(rows.items())))
+    target = LINE_SAMPLES.get(exp, 0)
+    at = {n: next((r for s, r in c if s == target), float("-inf")) for n, c in runs.items()}
+    best = max(at, key=at.get)
+    line = float(LINES.get(exp, "nan"))
+    print("  at %d samples: best run %s %.2f; the thesis's best setting lstd_g96_w01_delta %.2f; "
+          "%d of %d runs at or above the line of %g" % (
+              target, best, at[best], at.get("lstd_g96_w01_delta", float("nan")),
+              sum(v >= line for v in at.values()), len(at), line))
+    final = {n: c[-1][1] for n, c in runs.items()}
+    print("  final: best %s %.2f, median %.2f" % (max(final, key=final.get), max(final.values()),
+                                                 sorted(final.values())[len(final) // 2]))
