@@ -320,7 +320,7 @@ bool WriteGridFigure(const nlohmann::json& exp, const std::string& reports_dir,
        << GnuplotQuote("Thesis fig. " + exp.value("thesis_figure", std::string("?")) + ": " +
                        exp.value("title", id) + " (return, seed mean)")
        << "\nset grid\nset xlabel 'Iteration'\nset ylabel 'Return'\n"
-       << "set key top left font ',8' samplen 2\n";
+       << "set key bottom right font ',8' samplen 2\n";
     if (std::isfinite(line)) gp << "set yrange [0:" << 1.2 * line << "]\n";
     for (size_t r = 0; r < rows.size(); ++r)
       for (size_t c = 0; c < columns.size(); ++c) {
