@@ -1,6 +1,7 @@
 // Conformance over every registered learner and MDP (in the manner of OpenSpiel's simulation
 // test on every game): a new model or MDP gets these checks by its registry line alone.
-//   - a model's weights keep the pseudo-MDP's contraction: every row ‖α‖₁ ≤ 1 (Lemma 3), finite;
+//   - a model's weights keep the pseudo-MDP's contraction: every row ‖α‖₁ ≤ 1 (Lemma 3), finite
+//     (learners without a model, PCME: finite action values, actions in range);
 //   - all-actions weights equal per-action weights;
 //   - the same seed gives the same run, bit for bit;
 //   - noise-off stepping is deterministic;
@@ -14,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "algorithms/learners/pcme/pcme.h"
 #include "algorithms/learners/pseudo_mdp_learner.h"
 #include "algorithms/common/kernel_config.h"
 #include "algorithms/learners/registry.h"
@@ -52,6 +54,14 @@ LearnerSettings GenericSettings(const Mdp& mdp) {
   return settings;
 }
 
+// The generic settings, and what a learner needs beyond them on this MDP: PCME's fixed grid of
+// state features is for low-dimensional states (§4.3: the quadrocopter learns φ).
+LearnerSettings SettingsFor(const std::string& algorithm, const Mdp& mdp) {
+  LearnerSettings settings = GenericSettings(mdp);
+  if (algorithm == "pcme" && mdp.StateDim() > 3) settings.model.Set("learn_state_features", 1.0);
+  return settings;
+}
+
 Dataset RandomData(const Mdp& mdp, int episodes, int horizon, std::uint64_t seed) {
   Dataset data(mdp.StateDim());
   Rng rng(seed);
@@ -69,14 +79,28 @@ TEST_P(LearnerConformance, WeightsContractAndAllActionsEqualPerAction) {
   auto mdp = Make(mdp_name, true);
   ASSERT_NE(mdp, nullptr);
   std::string error;
-  auto learner = MakeLearner(algorithm, *mdp, GenericSettings(*mdp), nullptr, &error);
+  auto learner = MakeLearner(algorithm, *mdp, SettingsFor(algorithm, *mdp), nullptr, &error);
   ASSERT_NE(learner, nullptr) << error;
   const Dataset data = RandomData(*mdp, 3, 20, 1);
   Rng rng(2);
   LearnerRecord record;
   ASSERT_TRUE(learner->Update(data, rng, &record, &error)) << error;
   const auto* pseudo = dynamic_cast<const PseudoMdpLearner*>(learner.get());
-  ASSERT_NE(pseudo, nullptr) << "a learner without a transition model: give it its own checks";
+  if (!pseudo) {  // no weights to contract: its greedy policy acts in range at random states
+    const auto* pcme = dynamic_cast<const PcmeLearner*>(learner.get());
+    ASSERT_NE(pcme, nullptr) << "a learner without a transition model: give it its own checks";
+    RowMatrix states(20, mdp->StateDim());
+    Rng draw(3);
+    for (int i = 0; i < 20; ++i)
+      for (int d = 0; d < mdp->StateDim(); ++d)
+        states(i, d) = Uniform(draw, mdp->StateLower()[d], mdp->StateUpper()[d]);
+    EXPECT_TRUE(pcme->ActionValues(states).allFinite());
+    for (int a : learner->GreedyPolicy().ActMany(states)) {
+      EXPECT_GE(a, 0);
+      EXPECT_LT(a, mdp->NumActions());
+    }
+    return;
+  }
   const TransitionModel& model = pseudo->model();
   // The support and random states of the box.
   RowMatrix states(model.Support().rows() + 20, mdp->StateDim());
@@ -121,7 +145,7 @@ TEST_P(LearnerConformance, TheSameSeedGivesTheSameRun) {
   RunResult runs[2];
   std::string error;
   for (auto& r : runs) {
-    auto learner = MakeLearner(algorithm, *mdp, GenericSettings(*mdp), nullptr, &error);
+    auto learner = MakeLearner(algorithm, *mdp, SettingsFor(algorithm, *mdp), nullptr, &error);
     ASSERT_NE(learner, nullptr) << error;
     ASSERT_TRUE(
         RunLearnerLoop(*mdp, *learner, loop, Dataset(mdp->StateDim()), 5, nullptr, &r, &error))
