@@ -18,9 +18,9 @@ struct Entry {
   const char* name;
   const char* description;
   ParamSpecs (*model_params)();
-  const char* backends;            // what `backend:` accepts, for `cmerl list algorithms --verbose`
-  ModelFactory make;               // defined in the model family's folder
-  LearnerFactory learner = nullptr;  // used when make is null
+  const char* backends;  // what `backend:` accepts, for `cmerl list algorithms --verbose`
+  ModelFactory make;     // defined in the model family's folder
+  LearnerFactory learner = nullptr;  // defined in the learner's folder; used when make is null
 };
 const Entry kRegistry[] = {
     {"ks", "kernel smoothing (Nadaraya-Watson on the state-action kernel, eq. 2.59)",

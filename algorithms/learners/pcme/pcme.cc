@@ -296,8 +296,10 @@ bool PcmeLearner::Update(const Dataset& data, Rng& rng, LearnerRecord* record,
       return false;
     }
     // Alg 11 line 17, with ω = 1 where the previous weights do not exist or mean nothing.
-    value_ = value_.size() == w.size() ? Eigen::VectorXd(value_ + options_.conservative * (w - value_))
-                                        : w;
+    if (value_.size() == w.size())
+      value_ += options_.conservative * (w - value_);
+    else
+      value_ = w;
     const std::vector<int> improved = GreedyActions(S);
     stable = improved == actions;
     actions = improved;
