@@ -12,15 +12,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A gnuplot string literal (double quotes: the titles hold apostrophes).
-std::string Quote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
 
 struct Panel {
   std::string target, formula;
@@ -30,20 +21,20 @@ struct Panel {
 // Panels (a) and (b) of one target, as gnuplot commands.
 std::string TargetPanels(const fs::path& data, const Panel& p, const std::string& letter_a,
                          const std::string& letter_b) {
-  const std::string f = Quote((data / ("regression_" + p.target + ".csv")).string());
+  const std::string f = GnuplotQuote((data / ("regression_" + p.target + ".csv")).string());
   std::ostringstream gp;
-  gp << "set title " << Quote("(" + letter_a + ") " + p.formula + ", first run's 200 centres")
+  gp << "set title " << GnuplotQuote("(" + letter_a + ") " + p.formula + ", first run's 200 centres")
      << "\nset xlabel 't'\nset ylabel 'f(t)'\nunset logscale\nset key top left font ',8'\n"
      << "plot ";
   for (int j = 0; j < p.components; ++j)
     gp << f << " skip 1 using 1:" << j + 2 << " with lines lw 2 lc " << j + 1 << " title "
-       << Quote(p.components > 1 ? "f" + std::to_string(j) : "f") << ", ";
+       << GnuplotQuote(p.components > 1 ? "f" + std::to_string(j) : "f") << ", ";
   gp << f << " skip 1 using " << p.components + 2
      << ":(-1.4) with points pt 2 ps 0.6 lc rgb 'forest-green' title 'centres'\n";
   auto series = [&](const std::string& method) {
-    return Quote((data / ("regression_" + p.target + "_" + method + ".csv")).string()) + " skip 1";
+    return GnuplotQuote((data / ("regression_" + p.target + "_" + method + ".csv")).string()) + " skip 1";
   };
-  gp << "set title " << Quote("(" + letter_b + ") held-out error, mean and 95% t-interval")
+  gp << "set title " << GnuplotQuote("(" + letter_b + ") held-out error, mean and 95% t-interval")
      << "\nset xlabel 'basis size'\nset ylabel 'error: mean of 1/2 |prediction - f|^2'\nset logscale xy\n"
      << "set key top right font ',8'\nplot " << series("matching_pursuit")
      << " using 1:2:3:4 with yerrorlines lw 2 lc 1 title 'matching pursuit', "
@@ -74,9 +65,9 @@ bool DrawRegressionFigures(const std::string& dir, int train, int runs, double n
                                    "svg size 1300," + std::to_string(height)}) {
       const std::string ext = term.rfind("png", 0) == 0 ? ".png" : ".svg";
       gp << "set terminal " << term << "\nset output "
-         << Quote((fs::path(dir) / (id + ext)).string()) << "\nset multiplot layout "
+         << GnuplotQuote((fs::path(dir) / (id + ext)).string()) << "\nset multiplot layout "
          << panels.size() << ",2 title "
-         << Quote("Thesis fig. " + std::string(id == "fig4_1" ? "4.1" : "4.2") +
+         << GnuplotQuote("Thesis fig. " + std::string(id == "fig4_1" ? "4.1" : "4.2") +
                   ": matching pursuit against kernel regression, " + setting)
          << "\nset grid\n";
       const char* letters = "abcdef";

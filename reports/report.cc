@@ -67,14 +67,6 @@ std::string Html(const std::string& s) {
   return out;
 }
 
-std::string GnuplotQuote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
 
 }  // namespace
 
@@ -254,6 +246,15 @@ bool WriteRunTable(const nlohmann::json& exp, const std::string& experiment_dir,
 }
 
 }  // namespace
+
+std::string GnuplotQuote(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
 
 bool RunGnuplotScript(const std::string& script, const std::string& text, std::string* error) {
   if (!WriteFileAtomically(script, text, error)) return false;

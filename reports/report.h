@@ -55,6 +55,9 @@ std::vector<std::string> FigureOutputs(const std::string& reports_dir, const std
 bool WriteFigure(const std::string& experiment_dir, const std::string& reports_dir,
                  std::string* error);
 
+// A gnuplot string literal: double quotes, with `"` and `\` escaped.
+std::string GnuplotQuote(const std::string& s);
+
 // Writes `text` to `script` and runs gnuplot on it; fails with gnuplot's first words.
 bool RunGnuplotScript(const std::string& script, const std::string& text, std::string* error);
 
