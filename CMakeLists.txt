@@ -77,6 +77,11 @@ if(WITH_CHOLMOD)
   target_link_libraries(backends PUBLIC ${CHOLMOD_LIBRARY})
   target_compile_definitions(backends PUBLIC CMERL_WITH_CHOLMOD=1)
 endif()
+# The neural-network layer (backends/neural_network.h) on libtorch; only torch_network.cc
+# includes its headers.
+find_package(Torch REQUIRED)
+target_link_libraries(backends PRIVATE ${TORCH_LIBRARIES})
+set_source_files_properties(backends/torch_network.cc PROPERTIES COMPILE_OPTIONS "-Wno-extra")
 if(WITH_CERES)
   find_package(Ceres REQUIRED)
   target_link_libraries(backends PUBLIC Ceres::ceres)

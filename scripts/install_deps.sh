@@ -15,6 +15,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev
   libbenchmark-dev
   gnuplot-nox              # figures (PNG via pngcairo, SVG)
+  libtorch-dev             # the neural-network layer (deep CMEs, DQN)
 )
 
 missing=()

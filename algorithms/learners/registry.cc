@@ -5,6 +5,7 @@
 #include "algorithms/learners/pseudo_mdp_learner.h"
 #include "algorithms/models/ccme/ccme.h"
 #include "algorithms/models/cme/cme.h"
+#include "algorithms/models/deep_cme/deep_cme.h"
 #include "algorithms/models/flam/flam_admm.h"
 #include "algorithms/models/kernel_smoothing/kernel_smoothing.h"
 
@@ -53,6 +54,15 @@ const Entry kRegistry[] = {
      "CCME with negative weights clipped and renormalised (mass-preserving; not in the thesis)",
      CcmeParamSpecs, "lassos (default coordinate_descent; C's compression only)",
      MakeCcmeModel<CcmeContraction::kClip>},
+    {"dccme", "DCCME-Softmax (ch. 6): a ReLU network's softmax weights over a delta-lossy C",
+     DeepCmeParamSpecs, "lassos for C (default coordinate_descent)",
+     MakeDeepCmeModel<DeepCmeVariant::kSoftmax>},
+    {"dccme_topn", "DCCME-TopNMax (ch. 6): as dccme, softmax over the N largest logits only",
+     DeepCmeParamSpecs, "lassos for C (default coordinate_descent)",
+     MakeDeepCmeModel<DeepCmeVariant::kTopNMax>},
+    {"accme",
+     "ACCME (ch. 6, Alg 23): TopNMax, every successor joins C, pruned by group shrinkage",
+     DeepCmeParamSpecs, "none used (C is not delta-lossy)", MakeDeepCmeModel<DeepCmeVariant::kActive>},
     {"pcme",
      "PCME (ch. 4): parametric CME on matching-pursuit features, planned by LSTD or BRM with "
      "conservative policy updates",

@@ -1,0 +1,344 @@
+#include "algorithms/models/deep_cme/deep_cme.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "algorithms/models/deep_cme/top_n_max.h"
+#include "backends/blas_threads.h"
+
+namespace cmerl {
+
+namespace {
+
+RowMatrix Gram(const GaussianKernel& k, const RowMatrix& X, const RowMatrix& Y) {
+  RowMatrix g;
+  GramMatrix(k, X, Y, &g);
+  return g;
+}
+
+const char* VariantName(DeepCmeVariant v) {
+  switch (v) {
+    case DeepCmeVariant::kSoftmax: return "dccme";
+    case DeepCmeVariant::kTopNMax: return "dccme_topn";
+    case DeepCmeVariant::kActive: return "accme";
+  }
+  return "?";
+}
+
+}  // namespace
+
+bool DeepCmeOptions::IsValid(std::string* error) const {
+  if (!network.IsValid(error)) return false;
+  if (!(w_init_std >= 0.0) || minibatches < 3 || minibatch_size < 1 || top_n < 1 ||
+      !(delta > 0.0) || !(l2 >= 0.0) || !(group_shrinkage >= 0.0) || prune_window < 1) {
+    *error = std::string(VariantName(variant)) +
+             ": need w_init_std >= 0, minibatches >= 3, minibatch_size and top_n >= 1, "
+             "delta > 0, l2 and group_shrinkage >= 0, prune_window >= 1";
+    return false;
+  }
+  return true;
+}
+
+DeepCmeModel::DeepCmeModel(const Mdp& mdp, std::string name, const DeepCmeOptions& options)
+    : mdp_(mdp), name_(std::move(name)), options_(options),
+      compression_({options.kernel.state_scaling, options.kernel.state_bandwidth}, options.delta,
+                   options.lasso) {
+  const int ds = mdp.StateDim();
+  const int da = static_cast<int>(mdp.ActionValue(0).size());
+  Eigen::VectorXd lo(ds + da), hi(ds + da);
+  lo.head(ds) = mdp.StateLower();
+  hi.head(ds) = mdp.StateUpper();
+  lo.tail(da) = hi.tail(da) = mdp.ActionValue(0);
+  for (int a = 1; a < mdp.NumActions(); ++a) {
+    lo.tail(da) = lo.tail(da).cwiseMin(mdp.ActionValue(a));
+    hi.tail(da) = hi.tail(da).cwiseMax(mdp.ActionValue(a));
+  }
+  input_offset_ = 0.5 * (lo + hi);
+  input_scale_ = (hi - lo).unaryExpr([](double w) { return w > 0.0 ? 2.0 / w : 1.0; });
+  options_.network.inputs = ds + da;
+}
+
+RowMatrix DeepCmeModel::Inputs(const RowMatrix& state_actions) const {
+  RowMatrix x = state_actions;
+  x.rowwise() -= input_offset_.transpose();
+  x.array().rowwise() *= input_scale_.transpose().array();
+  return x;
+}
+
+int DeepCmeModel::KeptLogits() const {
+  const int m = static_cast<int>(support_.rows());
+  return options_.variant == DeepCmeVariant::kSoftmax ? m : std::min(options_.top_n, m);
+}
+
+void DeepCmeModel::GrowSupport(const RowMatrix& added, Rng& rng) {
+  const Eigen::Index m = support_.rows(), k = added.rows(), cols = network_->outputs() + 1;
+  if (k == 0) return;
+  support_.conservativeResize(m + k, added.cols());
+  support_.bottomRows(k) = added;
+  W_.conservativeResize(m + k, cols);
+  for (Eigen::Index i = m; i < m + k; ++i) {
+    for (Eigen::Index j = 0; j + 1 < cols; ++j) W_(i, j) = options_.w_init_std * StandardNormal(rng);
+    W_(i, cols - 1) = 0.0;  // bias
+  }
+  adam_->AppendRows(static_cast<int>(k));
+  last_nonzero_.resize(m + k, 0);
+}
+
+void DeepCmeModel::Prune(const std::vector<int>& keep) {
+  support_ = RowMatrix(support_(keep, Eigen::all));
+  W_ = RowMatrix(W_(keep, Eigen::all));
+  adam_->KeepRows(keep);
+  L_CC_ = Eigen::MatrixXd(L_CC_(keep, keep));
+  std::vector<int> last;
+  for (int j : keep) last.push_back(last_nonzero_[j]);
+  last_nonzero_ = std::move(last);
+}
+
+bool DeepCmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::string* error) {
+  const int n = data.size();
+  if (n < 1) {
+    *error = name_ + ": no transitions to fit";
+    return false;
+  }
+  if (n < n_seen_ || !network_) {  // a different dataset, or the first fit: a fresh model
+    compression_ = CompressionSet({options_.kernel.state_scaling, options_.kernel.state_bandwidth},
+                                  options_.delta, options_.lasso);
+    network_ = CreateNeuralNetwork(options_.network, rng, error);
+    if (!network_) return false;
+    const auto& o = options_.network;
+    adam_ = std::make_unique<RowSparseAdam>(o.learning_rate, o.beta1, o.beta2, o.epsilon);
+    support_.resize(0, mdp_.StateDim());
+    W_.resize(0, network_->outputs() + 1);
+    last_nonzero_.clear();
+    n_seen_ = 0;
+  }
+  *summary = FitSummary{};
+  training_ = DeepCmeTraining{};
+  const RowMatrix fresh = data.NextStates().bottomRows(n - n_seen_);
+  if (options_.variant == DeepCmeVariant::kActive) {
+    GrowSupport(fresh, rng);
+    training_.added = static_cast<int>(fresh.rows());
+  } else {
+    const int before = compression_.size();
+    if (!compression_.Augment(fresh, &training_.added, error)) return false;
+    GrowSupport(compression_.states().bottomRows(compression_.size() - before), rng);
+  }
+  if (support_.rows() == 0) {
+    *error = name_ + ": the compression set is empty";
+    return false;
+  }
+  const GaussianKernel L{options_.kernel.state_scaling, options_.kernel.state_bandwidth};
+  L_CC_ = Gram(L, support_, support_);
+  Train(data, rng);
+  if (!W_.allFinite() || !std::isfinite(training_.last_loss)) {
+    *error = name_ + ": training diverged (non-finite weights or loss)";
+    return false;
+  }
+  n_seen_ = n;
+  summary->solver_iterations = options_.minibatches;
+  summary->solver_residual = training_.last_loss;
+  return true;
+}
+
+void DeepCmeModel::Train(const Dataset& data, Rng& rng) {
+  const ScopedSingleBlasThread blas;  // small products; runs parallelise across --jobs
+  const RowMatrix X = Inputs(data.StateActions(mdp_));
+  const RowMatrix S1 = data.NextStates();
+  const GaussianKernel L{options_.kernel.state_scaling, options_.kernel.state_bandwidth};
+  const int n = data.size(), M = options_.minibatches, B = options_.minibatch_size;
+  const int d = network_->outputs();
+  const bool active_variant = options_.variant == DeepCmeVariant::kActive;
+  const int shrink_from = M / 3, shrink_to = 2 * M / 3;  // Alg 23's phase boundaries
+  const int tenth = std::max(1, M / 10);
+  double first_sum = 0.0, last_sum = 0.0;
+  std::vector<int> batch(B), slot;
+  for (int step = 1; step <= M; ++step) {
+    for (int& i : batch) i = UniformInt(rng, 0, n - 1);
+    RowMatrix psi;
+    network_->Forward(X(batch, Eigen::all), &psi);  // B × d
+    const int m = static_cast<int>(support_.rows()), kept = KeptLogits();
+    RowMatrix logits = psi * W_.leftCols(d).transpose();
+    logits.rowwise() += W_.col(d).transpose();
+    const RowMatrix Lcs = Gram(L, S1(batch, Eigen::all), support_);  // B × m
+    // Forward per sample, then the rows of W any sample activated (all of them for softmax).
+    std::vector<TopNMaxResult> top(B);
+    std::vector<int> active;
+    slot.assign(m, -1);
+    for (int b = 0; b < B; ++b) {
+      top[b] = TopNMax(logits.row(b).transpose(), kept);
+      for (int j : top[b].index)
+        if (slot[j] < 0) {
+          slot[j] = 0;
+          active.push_back(j);
+        }
+    }
+    std::sort(active.begin(), active.end());
+    for (size_t k = 0; k < active.size(); ++k) slot[active[k]] = static_cast<int>(k);
+    // Loss ½(αᵀL_CCα − 2αᵀL_Cs′ + 1) per sample; dL/dα = (L_CC α − L_Cs′)/B on α's support.
+    RowMatrix gH = RowMatrix::Zero(B, static_cast<Eigen::Index>(active.size()));
+    double loss = 0.0;
+    for (int b = 0; b < B; ++b) {
+      const auto& idx = top[b].index;
+      const Eigen::VectorXd& p = top[b].probability;
+      const Eigen::VectorXd Lp = L_CC_(idx, idx) * p;
+      const Eigen::VectorXd l = Lcs(b, idx).transpose();
+      loss += 0.5 * (p.dot(Lp) - 2.0 * p.dot(l) + 1.0) / B;
+      const Eigen::VectorXd g = TopNMaxBackward(top[b], (Lp - l) / B);
+      for (size_t k = 0; k < idx.size(); ++k) gH(b, slot[idx[k]]) = g[k];
+    }
+    if (step <= tenth) first_sum += loss;
+    if (step > M - tenth) last_sum += loss;
+    // Back through the last layer: dL/dW on the active rows, dL/dψ to the network.
+    const RowMatrix W_active = W_(active, Eigen::all);
+    const RowMatrix grad_psi = gH * W_active.leftCols(d);
+    RowMatrix grad_W(static_cast<Eigen::Index>(active.size()), d + 1);
+    grad_W.leftCols(d).noalias() = gH.transpose() * psi;
+    grad_W.col(d) = gH.colwise().sum().transpose();
+    if (active_variant) grad_W.leftCols(d) += options_.l2 * W_active.leftCols(d);
+    adam_->Step(active, grad_W, &W_);
+    network_->Backward(grad_psi);
+    network_->Step();
+    if (!active_variant) continue;
+    // Alg 23: the shrinkage phase diminishes the inactive rows (eq. 6.6, η = 1).
+    if (step == shrink_from + 1) {
+      training_.norms_after_initial = W_.leftCols(d).rowwise().norm();
+      std::fill(last_nonzero_.begin(), last_nonzero_.end(), step - 1);
+    }
+    if (step > shrink_from && step <= shrink_to) {
+      for (int j = 0; j < m; ++j) {
+        auto w = W_.row(j).head(d);
+        if (slot[j] < 0) {
+          const double norm = w.norm();
+          w *= norm > 0.0 ? std::max(0.0, 1.0 - options_.group_shrinkage / norm) : 0.0;
+        }
+        if (w.squaredNorm() > 0.0) last_nonzero_[j] = step;
+      }
+    }
+    if (step == shrink_to) {
+      training_.norms_after_shrinkage = W_.leftCols(d).rowwise().norm();
+      std::vector<int> keep;
+      for (int j = 0; j < m; ++j)
+        if (last_nonzero_[j] > step - options_.prune_window) keep.push_back(j);
+      // Never below TopNMax's N: a set smaller than N would leave the embedding nothing to pick.
+      if (static_cast<int>(keep.size()) >= std::min(options_.top_n, m)) {
+        training_.pruned = m - static_cast<int>(keep.size());
+        Prune(keep);
+      }
+    }
+  }
+  training_.first_loss = first_sum / tenth;
+  training_.last_loss = last_sum / tenth;
+}
+
+RowMatrix DeepCmeModel::Logits(const RowMatrix& states, int a) const {
+  RowMatrix psi;
+  network_->Predict(Inputs(StateActionRows(mdp_, states, a)), &psi);
+  const int d = network_->outputs();
+  RowMatrix logits = psi * W_.leftCols(d).transpose();
+  logits.rowwise() += W_.col(d).transpose();
+  return logits;
+}
+
+WeightMatrix DeepCmeModel::ComputeWeights(const RowMatrix& states, int a, RowNorms* raw) const {
+  const RowMatrix logits = Logits(states, a);
+  const Eigen::Index q = logits.rows(), m = logits.cols();
+  const int kept = KeptLogits();
+  if (kept == m) {  // softmax: dense rows
+    RowMatrix alpha = RowMatrix::Zero(q, m);
+    for (Eigen::Index i = 0; i < q; ++i) {
+      const TopNMaxResult t = TopNMax(logits.row(i).transpose(), kept);
+      alpha(i, t.index) = t.probability.transpose();
+    }
+    return WeightMatrix(std::move(alpha));
+  }
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (Eigen::Index i = 0; i < q; ++i) {
+    const TopNMaxResult t = TopNMax(logits.row(i).transpose(), kept);
+    for (size_t k = 0; k < t.index.size(); ++k)
+      if (t.probability[k] >= std::numeric_limits<double>::min())  // no subnormals
+        triplets.emplace_back(static_cast<int>(i), t.index[k], t.probability[k]);
+  }
+  SparseRowMatrix sparse(q, m);
+  sparse.setFromTriplets(triplets.begin(), triplets.end());
+  return WeightMatrix(std::move(sparse));
+}
+
+ParamSpecs DeepCmeParamSpecs() {
+  const DeepCmeOptions d;
+  Eigen::VectorXd hidden(d.network.hidden.size());
+  for (size_t i = 0; i < d.network.hidden.size(); ++i) hidden[i] = d.network.hidden[i];
+  return {
+      {"hidden", ParamKind::kList, {hidden.begin(), hidden.end()}, 1, false, kNoBound,
+       "ReLU layer widths of psi, input side first (Table 6.1; the last is dim psi)"},
+      {"learning_rate", ParamKind::kNumber, {d.network.learning_rate}, 0, true, kNoBound,
+       "Adam's rate (Table 6.1: 4e-4 on the 2-D tasks, 1e-4 on the quadrocopter)"},
+      {"init_std", ParamKind::kNumber, {d.network.init_std}, 0, false, kNoBound,
+       "standard deviation of psi's initial weights (Table 6.1: variance 0.01)"},
+      {"w_init_std", ParamKind::kNumber, {d.w_init_std}, 0, false, kNoBound,
+       "standard deviation of a new row of W (Table 6.1: variance 1e-4)"},
+      {"double_precision", ParamKind::kFlag, {0.0}, 0, false, 1,
+       "train psi in float64 rather than float32"},
+      {"minibatches", ParamKind::kInteger, {double(d.minibatches)}, 3, false, kNoBound,
+       "M: Adam steps per fit (Table 6.1)"},
+      {"minibatch_size", ParamKind::kInteger, {double(d.minibatch_size)}, 1, false, kNoBound,
+       "transitions per minibatch, drawn with replacement (Table 6.1)"},
+      {"top_n", ParamKind::kInteger, {double(d.top_n)}, 1, false, kNoBound,
+       "N of TopNMax: non-zero weights per state-action (dccme_topn, accme)"},
+      {"delta", ParamKind::kNumber, {d.delta}, 0, true, kNoBound,
+       "delta_lossy of C's compression (dccme, dccme_topn; Table 5.1)"},
+      {"l2", ParamKind::kNumber, {d.l2}, 0, false, kNoBound,
+       "lambda_2: L2 penalty on active rows of W (accme; Table 6.2)"},
+      {"group_shrinkage", ParamKind::kNumber, {d.group_shrinkage}, 0, false, kNoBound,
+       "lambda_21 of the modified truncated group shrinkage, eq. 6.6 (accme; Table 6.2)"},
+      {"prune_window", ParamKind::kInteger, {double(d.prune_window)}, 1, false, kNoBound,
+       "minibatches a row of W must stay zero before it and its member of C go (accme; Alg 23)"},
+  };
+}
+
+std::unique_ptr<TransitionModel> MakeDeepCme(DeepCmeVariant variant, const ModelInputs& in,
+                                             std::string* error) {
+  DeepCmeOptions o;
+  o.variant = variant;
+  if (!in.backend.empty() && !FromString(in.backend, &o.lasso.type)) {
+    std::string known;
+    for (const auto& n : LassoNames()) known += (known.empty() ? "" : ", ") + n;
+    *error = "unknown backend '" + in.backend + "' for " + in.name + " (lassos: " + known + ")";
+    return nullptr;
+  }
+  *in.effective_backend = "libtorch+" + ToString(o.lasso.type);
+  const int action_dim = static_cast<int>(in.mdp.ActionValue(0).size());
+  Eigen::VectorXd hidden;
+  bool double_precision = false;
+  if (!ValidateParams(LassoParamSpecs(o.lasso.type), in.backend_options, "backend",
+                      "backend " + ToString(o.lasso.type), in.effective_backend_options,
+                      error) ||
+      !ReadLassoOptions(*in.effective_backend_options, &o.lasso, error) ||
+      !ReadKernelConfig(in.kernel, in.mdp.StateDim(), action_dim, &o.kernel, error) ||
+      !in.model.Get("hidden", &hidden, error) ||
+      !in.model.Get("learning_rate", &o.network.learning_rate, error) ||
+      !in.model.Get("init_std", &o.network.init_std, error) ||
+      !in.model.Get("w_init_std", &o.w_init_std, error) ||
+      !in.model.Get("double_precision", &double_precision, error) ||
+      !in.model.Get("minibatches", &o.minibatches, error) ||
+      !in.model.Get("minibatch_size", &o.minibatch_size, error) ||
+      !in.model.Get("top_n", &o.top_n, error) || !in.model.Get("delta", &o.delta, error) ||
+      !in.model.Get("l2", &o.l2, error) ||
+      !in.model.Get("group_shrinkage", &o.group_shrinkage, error) ||
+      !in.model.Get("prune_window", &o.prune_window, error))
+    return nullptr;
+  o.network.hidden.clear();
+  for (double w : hidden) {
+    if (w != std::floor(w)) {
+      *error = in.name + ": model.hidden must list whole widths";
+      return nullptr;
+    }
+    o.network.hidden.push_back(static_cast<int>(w));
+  }
+  o.network.double_precision = double_precision;
+  o.network.inputs = in.mdp.StateDim() + action_dim;
+  if (!o.IsValid(error)) return nullptr;
+  return std::make_unique<DeepCmeModel>(in.mdp, in.name, o);
+}
+
+}  // namespace cmerl
