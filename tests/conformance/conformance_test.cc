@@ -55,10 +55,15 @@ LearnerSettings GenericSettings(const Mdp& mdp) {
 }
 
 // The generic settings, and what a learner needs beyond them on this MDP: PCME's fixed grid of
-// state features is for low-dimensional states (§4.3: the quadrocopter learns φ).
+// state features is for low-dimensional states (§4.3: the quadrocopter learns φ); the deep CMEs
+// train a small network briefly.
 LearnerSettings SettingsFor(const std::string& algorithm, const Mdp& mdp) {
   LearnerSettings settings = GenericSettings(mdp);
   if (algorithm == "pcme" && mdp.StateDim() > 3) settings.model.Set("learn_state_features", 1.0);
+  if (algorithm == "dccme" || algorithm == "dccme_topn" || algorithm == "accme") {
+    settings.model.Set("hidden", std::vector<double>{32, 32});  // Table 6.1's net takes seconds
+    settings.model.Set("minibatches", 60);
+  }
   return settings;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "algorithms/models/deep_cme/rkhs_loss.h"
 #include "algorithms/models/deep_cme/top_n_max.h"
 #include "backends/blas_threads.h"
 
@@ -152,63 +153,33 @@ void DeepCmeModel::Train(const Dataset& data, Rng& rng) {
   const int shrink_from = M / 3, shrink_to = 2 * M / 3;  // Alg 23's phase boundaries
   const int tenth = std::max(1, M / 10);
   double first_sum = 0.0, last_sum = 0.0;
-  std::vector<int> batch(B), slot;
+  std::vector<int> batch(B), active_row;
   for (int step = 1; step <= M; ++step) {
     for (int& i : batch) i = UniformInt(rng, 0, n - 1);
     RowMatrix psi;
     network_->Forward(X(batch, Eigen::all), &psi);  // B × d
-    const int m = static_cast<int>(support_.rows()), kept = KeptLogits();
-    RowMatrix logits = psi * W_.leftCols(d).transpose();
-    logits.rowwise() += W_.col(d).transpose();
+    const int m = static_cast<int>(support_.rows());
     const RowMatrix Lcs = Gram(L, S1(batch, Eigen::all), support_);  // B × m
-    // Forward per sample, then the rows of W any sample activated (all of them for softmax).
-    std::vector<TopNMaxResult> top(B);
-    std::vector<int> active;
-    slot.assign(m, -1);
-    for (int b = 0; b < B; ++b) {
-      top[b] = TopNMax(logits.row(b).transpose(), kept);
-      for (int j : top[b].index)
-        if (slot[j] < 0) {
-          slot[j] = 0;
-          active.push_back(j);
-        }
-    }
-    std::sort(active.begin(), active.end());
-    for (size_t k = 0; k < active.size(); ++k) slot[active[k]] = static_cast<int>(k);
-    // Loss ½(αᵀL_CCα − 2αᵀL_Cs′ + 1) per sample; dL/dα = (L_CC α − L_Cs′)/B on α's support.
-    RowMatrix gH = RowMatrix::Zero(B, static_cast<Eigen::Index>(active.size()));
-    double loss = 0.0;
-    for (int b = 0; b < B; ++b) {
-      const auto& idx = top[b].index;
-      const Eigen::VectorXd& p = top[b].probability;
-      const Eigen::VectorXd Lp = L_CC_(idx, idx) * p;
-      const Eigen::VectorXd l = Lcs(b, idx).transpose();
-      loss += 0.5 * (p.dot(Lp) - 2.0 * p.dot(l) + 1.0) / B;
-      const Eigen::VectorXd g = TopNMaxBackward(top[b], (Lp - l) / B);
-      for (size_t k = 0; k < idx.size(); ++k) gH(b, slot[idx[k]]) = g[k];
-    }
-    if (step <= tenth) first_sum += loss;
-    if (step > M - tenth) last_sum += loss;
-    // Back through the last layer: dL/dW on the active rows, dL/dψ to the network.
-    const RowMatrix W_active = W_(active, Eigen::all);
-    const RowMatrix grad_psi = gH * W_active.leftCols(d);
-    RowMatrix grad_W(static_cast<Eigen::Index>(active.size()), d + 1);
-    grad_W.leftCols(d).noalias() = gH.transpose() * psi;
-    grad_W.col(d) = gH.colwise().sum().transpose();
-    if (active_variant) grad_W.leftCols(d) += options_.l2 * W_active.leftCols(d);
-    adam_->Step(active, grad_W, &W_);
-    network_->Backward(grad_psi);
+    RkhsLossGradient g = ComputeRkhsLoss(psi, W_, L_CC_, Lcs, KeptLogits());
+    if (step <= tenth) first_sum += g.loss;
+    if (step > M - tenth) last_sum += g.loss;
+    if (active_variant)  // Table 6.2's λ₂ on the rows this minibatch updates
+      g.W.leftCols(d) += options_.l2 * W_(g.active, Eigen::all).leftCols(d);
+    adam_->Step(g.active, g.W, &W_);
+    network_->Backward(g.psi);
     network_->Step();
     if (!active_variant) continue;
     // Alg 23: the shrinkage phase diminishes the inactive rows (eq. 6.6, η = 1).
-    if (step == shrink_from + 1) {
+    if (step == shrink_from) {
       training_.norms_after_initial = W_.leftCols(d).rowwise().norm();
-      std::fill(last_nonzero_.begin(), last_nonzero_.end(), step - 1);
+      std::fill(last_nonzero_.begin(), last_nonzero_.end(), step);
     }
     if (step > shrink_from && step <= shrink_to) {
+      active_row.assign(m, 0);
+      for (int j : g.active) active_row[j] = 1;
       for (int j = 0; j < m; ++j) {
         auto w = W_.row(j).head(d);
-        if (slot[j] < 0) {
+        if (!active_row[j]) {
           const double norm = w.norm();
           w *= norm > 0.0 ? std::max(0.0, 1.0 - options_.group_shrinkage / norm) : 0.0;
         }
