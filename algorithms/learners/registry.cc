@@ -63,6 +63,9 @@ const Entry kRegistry[] = {
     {"accme",
      "ACCME (ch. 6, Alg 23): TopNMax, every successor joins C, pruned by group shrinkage",
      DeepCmeParamSpecs, "none used (C is not delta-lossy)", MakeDeepCmeModel<DeepCmeVariant::kActive>},
+    {"accme_r", "ACCME-R (ch. 6, eq. 6.7): ACCME that learns the reward on psi and plans with it",
+     DeepCmeParamSpecs, "none used (C is not delta-lossy)",
+     MakeDeepCmeModel<DeepCmeVariant::kActiveReward>},
     {"pcme",
      "PCME (ch. 4): parametric CME on matching-pursuit features, planned by LSTD or BRM with "
      "conservative policy updates",

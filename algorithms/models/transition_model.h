@@ -10,6 +10,7 @@
 #include "algorithms/planning/weight_matrix.h"
 #include "backends/random.h"
 #include "data/dataset.h"
+#include "data/mdps/mdp.h"
 
 namespace cmerl {
 
@@ -46,6 +47,13 @@ class TransitionModel {
     std::vector<WeightMatrix> out;
     for (int a = 0; a < num_actions; ++a) out.push_back(Weights(states, a, raw));
     return out;
+  }
+  // r(s, a) for each row of `states`: the MDP's known reward (thesis §2.5: r is known), or the
+  // model's own estimate for models that learn it (ACCME-R, eq. 6.7).
+  virtual Eigen::VectorXd Rewards(const Mdp& mdp, const RowMatrix& states, int a) const {
+    Eigen::VectorXd r(states.rows());
+    for (Eigen::Index i = 0; i < states.rows(); ++i) r[i] = mdp.Reward(states.row(i).transpose(), a);
+    return r;
   }
   // The numerical backend in use, for manifests ("none" when the model solves no system).
   virtual std::string Backend() const { return "none"; }

@@ -12,10 +12,7 @@ FiniteMdp BuildPseudoMdp(const Mdp& mdp, const TransitionModel& model, double ga
   FiniteMdp out;
   out.gamma = gamma;
   out.rewards.resize(support.rows(), mdp.NumActions());
-  for (Eigen::Index j = 0; j < support.rows(); ++j) {
-    const State s = support.row(j).transpose();
-    for (int a = 0; a < mdp.NumActions(); ++a) out.rewards(j, a) = mdp.Reward(s, a);
-  }
+  for (int a = 0; a < mdp.NumActions(); ++a) out.rewards.col(a) = model.Rewards(mdp, support, a);
   out.transitions = model.WeightsAllActions(support, mdp.NumActions(), raw);
   return out;
 }
@@ -30,9 +27,9 @@ std::vector<int> PseudoMdpGreedyPolicy::ActMany(const RowMatrix& states) const {
       model_.WeightsAllActions(states, mdp_.NumActions(), nullptr);
   for (int a = 0; a < mdp_.NumActions(); ++a) {
     const WeightMatrix& w = weights[a];
+    const Eigen::VectorXd rewards = model_.Rewards(mdp_, states, a);
     for (Eigen::Index i = 0; i < q; ++i) {
-      const double value =
-          mdp_.Reward(states.row(i).transpose(), a) + gamma_ * w.RowDot(i, values_);
+      const double value = rewards[i] + gamma_ * w.RowDot(i, values_);
       if (value > best_q[i]) {
         best_q[i] = value;
         best[i] = a;

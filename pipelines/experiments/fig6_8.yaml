@@ -13,7 +13,7 @@ caption: >-
   on active rows; prune window 330). Choices where the thesis is silent: network inputs are
   the state and action value mapped to [-1, 1] by the state box and the action range; Adam's
   moments persist across iterations; TopNMax N = 40 on every MDP (the thesis gives it for
-  mountain car only). Panel (c) is |C| (figure 6.11). delta_lossy = 0.1; learning rate 0.0001 (Table 6.1). CCME-LassoSparse
+  mountain car only). ACCME-R learns r = beta' psi + beta_0 (eq. 6.7; the bias is this project's) and plans with it. Panel (c) is |C| (figure 6.11). delta_lossy = 0.1; learning rate 0.0001 (Table 6.1). CCME-LassoSparse
   (ch. 5, |B| <= 200) at the same delta for reference.
 reference_return: 45
 reference_grid_points: 0   # 13-d state
@@ -30,6 +30,7 @@ runs:
   - {name: dccme, label: "DCCME-Softmax", config: {algorithm: dccme, model: {delta: 0.1, learning_rate: 0.0001}}}
   - {name: dccme_topn, label: "DCCME-Top40Max", config: {algorithm: dccme_topn, model: {delta: 0.1, top_n: 40, learning_rate: 0.0001}}}
   - {name: accme, label: "ACCME-Top40Max", config: {algorithm: accme, model: {top_n: 40, learning_rate: 0.0001}}}
+  - {name: accme_r, label: "ACCME-R-Top40Max", config: {algorithm: accme_r, model: {top_n: 40, learning_rate: 0.0001}}}
   - {name: ccme, label: "*CCME-LassoSparse (ch. 5)", config: {algorithm: ccme, model: {delta: 0.1, max_basis: 200}}}
 profiles:
   quick: {seeds: 1, iterations: 8}    # 1600 samples

@@ -60,7 +60,8 @@ LearnerSettings GenericSettings(const Mdp& mdp) {
 LearnerSettings SettingsFor(const std::string& algorithm, const Mdp& mdp) {
   LearnerSettings settings = GenericSettings(mdp);
   if (algorithm == "pcme" && mdp.StateDim() > 3) settings.model.Set("learn_state_features", 1.0);
-  if (algorithm == "dccme" || algorithm == "dccme_topn" || algorithm == "accme") {
+  if (algorithm == "dccme" || algorithm == "dccme_topn" || algorithm == "accme" ||
+      algorithm == "accme_r") {
     settings.model.Set("hidden", std::vector<double>{32, 32});  // Table 6.1's net takes seconds
     settings.model.Set("minibatches", 60);
   }

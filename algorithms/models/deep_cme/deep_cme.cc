@@ -23,6 +23,7 @@ const char* VariantName(DeepCmeVariant v) {
     case DeepCmeVariant::kSoftmax: return "dccme";
     case DeepCmeVariant::kTopNMax: return "dccme_topn";
     case DeepCmeVariant::kActive: return "accme";
+    case DeepCmeVariant::kActiveReward: return "accme_r";
   }
   return "?";
 }
@@ -65,6 +66,11 @@ RowMatrix DeepCmeModel::Inputs(const RowMatrix& state_actions) const {
   x.rowwise() -= input_offset_.transpose();
   x.array().rowwise() *= input_scale_.transpose().array();
   return x;
+}
+
+bool DeepCmeModel::Pruned() const {
+  return options_.variant == DeepCmeVariant::kActive ||
+         options_.variant == DeepCmeVariant::kActiveReward;
 }
 
 int DeepCmeModel::KeptLogits() const {
@@ -112,12 +118,20 @@ bool DeepCmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::
     support_.resize(0, mdp_.StateDim());
     W_.resize(0, network_->outputs() + 1);
     last_nonzero_.clear();
+    if (LearnsReward()) {  // Alg 22 line 4: β ~ N(0, 0.01), as ψ's weights
+      beta_.resize(1, network_->outputs() + 1);
+      for (Eigen::Index j = 0; j < beta_.size(); ++j)
+        beta_.data()[j] = options_.network.init_std * StandardNormal(rng);
+      beta_(0, beta_.cols() - 1) = 0.0;
+      beta_adam_ = std::make_unique<RowSparseAdam>(o.learning_rate, o.beta1, o.beta2, o.epsilon);
+      beta_adam_->AppendRows(1);
+    }
     n_seen_ = 0;
   }
   *summary = FitSummary{};
   training_ = DeepCmeTraining{};
   const RowMatrix fresh = data.NextStates().bottomRows(n - n_seen_);
-  if (options_.variant == DeepCmeVariant::kActive) {
+  if (Pruned()) {
     GrowSupport(fresh, rng);
     training_.added = static_cast<int>(fresh.rows());
   } else {
@@ -149,10 +163,10 @@ void DeepCmeModel::Train(const Dataset& data, Rng& rng) {
   const GaussianKernel L{options_.kernel.state_scaling, options_.kernel.state_bandwidth};
   const int n = data.size(), M = options_.minibatches, B = options_.minibatch_size;
   const int d = network_->outputs();
-  const bool active_variant = options_.variant == DeepCmeVariant::kActive;
+  const bool active_variant = Pruned();
   const int shrink_from = M / 3, shrink_to = 2 * M / 3;  // Alg 23's phase boundaries
   const int tenth = std::max(1, M / 10);
-  double first_sum = 0.0, last_sum = 0.0;
+  double first_sum = 0.0, last_sum = 0.0, reward_sum = 0.0;
   std::vector<int> batch(B), active_row;
   for (int step = 1; step <= M; ++step) {
     for (int& i : batch) i = UniformInt(rng, 0, n - 1);
@@ -166,6 +180,18 @@ void DeepCmeModel::Train(const Dataset& data, Rng& rng) {
     if (active_variant)  // Table 6.2's λ₂ on the rows this minibatch updates
       g.W.leftCols(d) += options_.l2 * W_(g.active, Eigen::all).leftCols(d);
     adam_->Step(g.active, g.W, &W_);
+    if (LearnsReward()) {  // eq. 6.7: ½(r̂ − r)² averaged over the minibatch
+      Eigen::VectorXd residual = psi * beta_.leftCols(d).transpose();
+      residual.array() += beta_(0, d);
+      for (int b = 0; b < B; ++b) residual[b] -= data.rewards()[batch[b]];
+      residual /= B;
+      if (step > M - tenth) reward_sum += 0.5 * B * residual.squaredNorm();
+      RowMatrix grad_beta(1, d + 1);
+      grad_beta.leftCols(d) = residual.transpose() * psi;
+      grad_beta(0, d) = residual.sum();
+      g.psi += residual * beta_.leftCols(d);  // before β moves: the gradient at this θ, β
+      beta_adam_->Step({0}, grad_beta, &beta_);
+    }
     network_->Backward(g.psi);
     network_->Step();
     if (!active_variant) continue;
@@ -200,6 +226,7 @@ void DeepCmeModel::Train(const Dataset& data, Rng& rng) {
   }
   training_.first_loss = first_sum / tenth;
   training_.last_loss = last_sum / tenth;
+  training_.reward_loss = reward_sum / tenth;
 }
 
 RowMatrix DeepCmeModel::Logits(const RowMatrix& states, int a) const {
@@ -209,6 +236,16 @@ RowMatrix DeepCmeModel::Logits(const RowMatrix& states, int a) const {
   RowMatrix logits = psi * W_.leftCols(d).transpose();
   logits.rowwise() += W_.col(d).transpose();
   return logits;
+}
+
+Eigen::VectorXd DeepCmeModel::Rewards(const Mdp& mdp, const RowMatrix& states, int a) const {
+  if (!LearnsReward()) return TransitionModel::Rewards(mdp, states, a);
+  RowMatrix psi;
+  network_->Predict(Inputs(StateActionRows(mdp_, states, a)), &psi);
+  const int d = network_->outputs();
+  Eigen::VectorXd r = psi * beta_.leftCols(d).transpose();
+  r.array() += beta_(0, d);
+  return r;
 }
 
 WeightMatrix DeepCmeModel::ComputeWeights(const RowMatrix& states, int a, RowNorms* raw) const {

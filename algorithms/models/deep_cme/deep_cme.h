@@ -17,6 +17,9 @@
 //                      η = 1 (§6.2), then at 2M/3 the pruning of rows zero for the last
 //                      `prune_window` minibatches with their members of C, then consolidation.
 //                      Active rows' updates carry the L2 penalty λ₂ (Table 6.2).
+//   accme_r            ACCME that also learns the reward, r̂(s, a) = βᵀψ_θ(s, a) + β₀ (eq. 6.7;
+//                      the bias β₀ is this project's), by Adam on ½(r̂ − r)² per minibatch, whose
+//                      gradient also flows into θ; planning and acting use r̂ (Alg 22 line 10).
 // Inputs to the network are the state and the action's value, each mapped to [−1, 1] by the
 // MDP's state box and the range of its action values (the thesis does not say; a network needs
 // inputs of one scale).
@@ -31,7 +34,7 @@
 
 namespace cmerl {
 
-enum class DeepCmeVariant { kSoftmax, kTopNMax, kActive };
+enum class DeepCmeVariant { kSoftmax, kTopNMax, kActive, kActiveReward };
 
 struct DeepCmeOptions {
   DeepCmeVariant variant = DeepCmeVariant::kSoftmax;
@@ -51,7 +54,8 @@ struct DeepCmeOptions {
 
 // What one fit's training did, for tests and figure 6.10.
 struct DeepCmeTraining {
-  double first_loss = 0.0, last_loss = 0.0;  // mean loss over the first and last tenth of M
+  double first_loss = 0.0, last_loss = 0.0;  // mean RKHS loss over the first and last tenth of M
+  double reward_loss = 0.0;                  // accme_r: mean ½(r̂ − r)² over the last tenth
   int added = 0, pruned = 0;                 // members of C joined and removed
   Eigen::VectorXd norms_after_initial;       // ‖w_j‖₂ per row at M/3 and at 2M/3 (accme)
   Eigen::VectorXd norms_after_shrinkage;
@@ -64,6 +68,7 @@ class DeepCmeModel final : public TransitionModel {
   bool Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::string* error) override;
   const RowMatrix& Support() const override { return support_; }
   std::string Backend() const override { return "libtorch"; }
+  Eigen::VectorXd Rewards(const Mdp& mdp, const RowMatrix& states, int a) const override;
 
   // Logits W ψ_θ(s, a) + b for each row of `states` (rows × |C|).
   RowMatrix Logits(const RowMatrix& states, int a) const;
@@ -77,6 +82,8 @@ class DeepCmeModel final : public TransitionModel {
   void Train(const Dataset& data, Rng& rng);
   void Prune(const std::vector<int>& keep);
   int KeptLogits() const;
+  bool Pruned() const;        // accme, accme_r
+  bool LearnsReward() const { return options_.variant == DeepCmeVariant::kActiveReward; }
 
   const Mdp& mdp_;
   std::string name_;
@@ -88,6 +95,8 @@ class DeepCmeModel final : public TransitionModel {
   std::unique_ptr<NeuralNetwork> network_;
   RowMatrix W_;
   std::unique_ptr<RowSparseAdam> adam_;
+  RowMatrix beta_;                            // accme_r: 1 × (dim ψ + 1), bias last
+  std::unique_ptr<RowSparseAdam> beta_adam_;
   std::vector<int> last_nonzero_;  // per row of W: the last minibatch its weights were non-zero
   int n_seen_ = 0;
   DeepCmeTraining training_;

@@ -157,5 +157,43 @@ TEST(DeepCmeTest, InvalidSettingsAreOneLine) {
   EXPECT_NE(error.find("learning_rate"), std::string::npos) << error;
 }
 
+// ACCME-R learns r on ψ (eq. 6.7): its reward fits the data's far better than their mean, and
+// the planner reads that reward, not the MDP's.
+TEST(DeepCmeTest, AccmeRLearnsTheRewardThePlannerUses) {
+  std::string error;
+  auto mdp = MakeMdp("cart_pole", true, Params(), &error);
+  Fixture f;
+  f.data = Dataset(mdp->StateDim());
+  Rng rng(3);
+  const ConstantPolicy any(0);
+  RolloutEpisodes(*mdp, any, std::vector<double>(3, 1.0), 100, 0.99, rng, &f.data);
+  Params k;
+  k.Set("state_scaling", std::vector<double>{1, 0.25});
+  k.Set("state_action_scaling", std::vector<double>{1, 0.25, 1e-4});
+  ASSERT_TRUE(ValidateParams(KernelParamSpecs(), k, "kernel", "test", &f.kernel, &error));
+  f.mdp = std::move(mdp);
+  auto model = Make(f, DeepCmeVariant::kActiveReward, Quick(900), &error);
+  ASSERT_TRUE(model) << error;
+  Rng fit(2);
+  FitSummary summary;
+  ASSERT_TRUE(model->Fit(f.data, fit, &summary, &error)) << error;
+  const Eigen::Map<const Eigen::VectorXd> r(f.data.rewards().data(), f.data.size());
+  const double variance = (r.array() - r.mean()).square().mean();
+  const auto& t = static_cast<const DeepCmeModel&>(*model).training();
+  EXPECT_LT(t.reward_loss, 0.25 * 0.5 * variance) << t.reward_loss << " against " << 0.5 * variance;
+  // Rewards() is the learnt one: close to r on the data, and not the MDP's exactly.
+  const RowMatrix S = f.data.States();
+  std::vector<Eigen::VectorXd> learnt;
+  for (int a = 0; a < f.mdp->NumActions(); ++a) learnt.push_back(model->Rewards(*f.mdp, S, a));
+  double squared = 0.0, largest_gap = 0.0;
+  for (int i = 0; i < f.data.size(); ++i) {
+    const double e = learnt[f.data.actions()[i]][i] - r[i];
+    squared += e * e / f.data.size();
+    largest_gap = std::max(largest_gap, std::abs(e));
+  }
+  EXPECT_LT(squared, 0.25 * variance);
+  EXPECT_GT(largest_gap, 0.0);
+}
+
 }  // namespace
 }  // namespace cmerl
