@@ -25,6 +25,7 @@ REPRODUCE_JOBS ?= 1
 reproduce: build
 	$(BUILD)/cmerl reproduce --profile $(PROFILE) --jobs $(REPRODUCE_JOBS) --results results --reports out/reports
 	$(BUILD)/cmerl regression --out out/reports
+	$(BUILD)/cmerl group-norms --out out/reports
 
 # Regenerates data/reference/golden/*.csv from the current code (single-threaded: the command
 # re-executes itself so). Only after a deliberate change of returns; README says when.

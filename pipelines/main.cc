@@ -18,6 +18,7 @@
 #include "data/rollout.h"
 #include "pipelines/config.h"
 #include "pipelines/golden.h"
+#include "pipelines/group_norms_demo.h"
 #include "pipelines/regression_demo.h"
 #include "pipelines/reproduce.h"
 #include "pipelines/run_loop.h"
@@ -352,6 +353,18 @@ int main(int argc, char** argv) {
   regression->add_option("--train", rd.train, "training points per run")->capture_default_str();
   regression->add_option("--seed", rd.seed, "random seed")->capture_default_str();
 
+  auto* norms = app.add_subcommand(
+      "group-norms",
+      "thesis figure 6.10: ACCME's last-layer group norms after its initial and shrinkage "
+      "phases, fig6_6's run for K iterations; writes OUT/fig6_10.png|svg|csv");
+  GroupNormsOptions gn;
+  std::string norms_out = "out/reports";
+  norms->add_option("--out", norms_out, "report directory")->capture_default_str();
+  norms->add_option("--iterations", gn.iterations, "policy iterations k = 1..K")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  norms->add_option("--seed", gn.seed, "random seed")->capture_default_str();
+
   auto* report = app.add_subcommand("report", "figures and tables from saved results");
   std::string results_dir = "results/quick", reports_dir = "out/reports";
   report->add_option("--results", results_dir, "results directory")->capture_default_str();
@@ -392,6 +405,13 @@ int main(int argc, char** argv) {
       std::string error;
       if (!WriteRegressionDemo(rd, regression_out, &error)) return Fail(error);
       std::printf("wrote %s/fig4_1.png and fig4_2.png\n", regression_out.c_str());
+      return 0;
+    }
+    if (*norms) {
+      std::string error;
+      if (!EnsureWritableDirectory(norms_out, &error)) return Fail("--out: " + error);
+      if (!WriteGroupNormsDemo(gn, norms_out, &error)) return Fail(error);
+      std::printf("wrote %s/fig6_10.png\n", norms_out.c_str());
       return 0;
     }
     if (*report) {

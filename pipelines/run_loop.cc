@@ -20,14 +20,8 @@ struct Parts {
 bool Build(const RunConfig& config, Parts* parts, std::string* error) {
   parts->mdp = MakeMdp(config.mdp, config.noise, config.mdp_params, error);
   if (!parts->mdp) return false;
-  LearnerSettings settings;
-  settings.kernel = config.kernel_params;
-  settings.model = config.model_params;
-  settings.backend = config.backend;
-  settings.backend_options = config.backend_params;
-  settings.gamma = config.loop.gamma;
-  settings.planner = config.planner;
-  parts->learner = MakeLearner(config.algorithm, *parts->mdp, settings, &parts->parameters, error);
+  parts->learner = MakeLearner(config.algorithm, *parts->mdp, LearnerSettingsOf(config),
+                               &parts->parameters, error);
   if (!parts->learner) return false;
   parts->initial = Dataset(parts->mdp->StateDim());
   if (!config.initial_data.empty()) {
@@ -49,6 +43,17 @@ bool Build(const RunConfig& config, Parts* parts, std::string* error) {
 }
 
 }  // namespace
+
+LearnerSettings LearnerSettingsOf(const RunConfig& config) {
+  LearnerSettings settings;
+  settings.kernel = config.kernel_params;
+  settings.model = config.model_params;
+  settings.backend = config.backend;
+  settings.backend_options = config.backend_params;
+  settings.gamma = config.loop.gamma;
+  settings.planner = config.planner;
+  return settings;
+}
 
 bool ValidateRunConfig(const RunConfig& config, std::string* error) {
   Parts parts;

@@ -46,6 +46,9 @@ bool RunLearnerLoop(const Mdp& mdp, Learner& learner, const LoopOptions& loop, D
                     std::uint64_t seed, const ProgressFn& progress, RunResult* result,
                     std::string* error);
 
+// The learner's sections of a run config (kernel, model, backend, γ, planner).
+LearnerSettings LearnerSettingsOf(const RunConfig& config);
+
 // Checks everything a run needs (names, parameters, data files) without running it.
 bool ValidateRunConfig(const RunConfig& config, std::string* error);
 
