@@ -1,6 +1,7 @@
 #include "algorithms/learners/registry.h"
 
 #include "algorithms/common/kernel_config.h"
+#include "algorithms/learners/dqn/dqn.h"
 #include "algorithms/learners/pcme/pcme.h"
 #include "algorithms/learners/pseudo_mdp_learner.h"
 #include "algorithms/models/ccme/ccme.h"
@@ -70,6 +71,8 @@ const Entry kRegistry[] = {
      "PCME (ch. 4): parametric CME on matching-pursuit features, planned by LSTD or BRM with "
      "conservative policy updates",
      PcmeParamSpecs, "", nullptr, MakePcmeLearner},
+    {"dqn", "DQN (App. A.2): model-free Q-network on an experience replay, the baseline",
+     DqnParamSpecs, "", nullptr, MakeDqnLearner},
 };
 
 }  // namespace

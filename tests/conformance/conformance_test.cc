@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "algorithms/learners/dqn/dqn.h"
 #include "algorithms/learners/pcme/pcme.h"
 #include "algorithms/learners/pseudo_mdp_learner.h"
 #include "algorithms/common/kernel_config.h"
@@ -60,6 +61,7 @@ LearnerSettings GenericSettings(const Mdp& mdp) {
 LearnerSettings SettingsFor(const std::string& algorithm, const Mdp& mdp) {
   LearnerSettings settings = GenericSettings(mdp);
   if (algorithm == "pcme" && mdp.StateDim() > 3) settings.model.Set("learn_state_features", 1.0);
+  if (algorithm == "dqn") settings.model.Set("hidden", std::vector<double>{16, 16});
   if (algorithm == "dccme" || algorithm == "dccme_topn" || algorithm == "accme" ||
       algorithm == "accme_r") {
     settings.model.Set("hidden", std::vector<double>{32, 32});  // Table 6.1's net takes seconds
@@ -93,14 +95,17 @@ TEST_P(LearnerConformance, WeightsContractAndAllActionsEqualPerAction) {
   ASSERT_TRUE(learner->Update(data, rng, &record, &error)) << error;
   const auto* pseudo = dynamic_cast<const PseudoMdpLearner*>(learner.get());
   if (!pseudo) {  // no weights to contract: its greedy policy acts in range at random states
-    const auto* pcme = dynamic_cast<const PcmeLearner*>(learner.get());
-    ASSERT_NE(pcme, nullptr) << "a learner without a transition model: give it its own checks";
     RowMatrix states(20, mdp->StateDim());
     Rng draw(3);
     for (int i = 0; i < 20; ++i)
       for (int d = 0; d < mdp->StateDim(); ++d)
         states(i, d) = Uniform(draw, mdp->StateLower()[d], mdp->StateUpper()[d]);
-    EXPECT_TRUE(pcme->ActionValues(states).allFinite());
+    if (const auto* pcme = dynamic_cast<const PcmeLearner*>(learner.get()))
+      EXPECT_TRUE(pcme->ActionValues(states).allFinite());
+    else if (const auto* dqn = dynamic_cast<const DqnLearner*>(learner.get()))
+      EXPECT_TRUE(dqn->ActionValues(states).allFinite());
+    else
+      FAIL() << "a learner without a transition model: give it its own checks";
     for (int a : learner->GreedyPolicy().ActMany(states)) {
       EXPECT_GE(a, 0);
       EXPECT_LT(a, mdp->NumActions());

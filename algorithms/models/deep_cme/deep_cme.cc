@@ -56,16 +56,12 @@ DeepCmeModel::DeepCmeModel(const Mdp& mdp, std::string name, const DeepCmeOption
     lo.tail(da) = lo.tail(da).cwiseMin(mdp.ActionValue(a));
     hi.tail(da) = hi.tail(da).cwiseMax(mdp.ActionValue(a));
   }
-  input_offset_ = 0.5 * (lo + hi);
-  input_scale_ = (hi - lo).unaryExpr([](double w) { return w > 0.0 ? 2.0 / w : 1.0; });
+  inputs_ = BoxScaling(lo, hi);
   options_.network.inputs = ds + da;
 }
 
 RowMatrix DeepCmeModel::Inputs(const RowMatrix& state_actions) const {
-  RowMatrix x = state_actions;
-  x.rowwise() -= input_offset_.transpose();
-  x.array().rowwise() *= input_scale_.transpose().array();
-  return x;
+  return inputs_.Apply(state_actions);
 }
 
 bool DeepCmeModel::Pruned() const {

@@ -25,6 +25,7 @@
 // inputs of one scale).
 #include <memory>
 
+#include "algorithms/common/box_scaling.h"
 #include "algorithms/common/kernel_config.h"
 #include "algorithms/models/ccme/compression_set.h"
 #include "algorithms/models/model_factory.h"
@@ -88,7 +89,7 @@ class DeepCmeModel final : public TransitionModel {
   const Mdp& mdp_;
   std::string name_;
   DeepCmeOptions options_;
-  Eigen::VectorXd input_offset_, input_scale_;  // x ↦ (x − offset) ⊙ scale ∈ [−1, 1]
+  BoxScaling inputs_;                           // state and action value to [−1, 1]
   CompressionSet compression_;                  // dccme, dccme_topn
   RowMatrix support_;                           // C
   Eigen::MatrixXd L_CC_;
