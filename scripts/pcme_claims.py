@@ -85,3 +85,19 @@ for exp in experiments:
     final = {n: c[-1][1] for n, c in runs.items()}
     print("  final: best %s %.2f, median %.2f" % (max(final, key=final.get), max(final.values()),
                                                  sorted(final.values())[len(final) // 2]))
+
+# Learnt φ against fixed φ, cell by cell (§4.4: "learnt φ degrades considerably").
+for learnt, fixed in (("fig4_5", "fig4_3"), ("fig4_6", "fig4_4")):
+    dl, df = os.path.join(results, learnt), os.path.join(results, fixed)
+    if not (os.path.isdir(dl) and os.path.isdir(df)):
+        continue
+    rl, rf = runs_of(dl), runs_of(df)
+    common = sorted(set(rl) & set(rf))
+    if not common:
+        continue
+    mean = lambda c: sum(r for _, r in c) / len(c)
+    worse = sum(mean(rl[n]) < mean(rf[n]) for n in common)
+    diff = sum(mean(rl[n]) - mean(rf[n]) for n in common) / len(common)
+    final = sum(rl[n][-1][1] - rf[n][-1][1] for n in common) / len(common)
+    print("%s (learnt phi) against %s (fixed phi): learnt below fixed in %d of %d cells, mean over "
+          "iterations %+.2f, final return %+.2f" % (learnt, fixed, worse, len(common), diff, final))
