@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "backends/kernel.h"
+#include "backends/params.h"
 #include "backends/random.h"
 
 namespace cmerl {
@@ -54,6 +55,11 @@ class NeuralNetwork {
   // DQN's target network: the same architecture, these weights (not the Adam state).
   virtual std::unique_ptr<NeuralNetwork> Clone() const = 0;
 };
+
+// The ReLU widths a config lists as `model.hidden`; one line naming `owner` unless each entry is
+// a whole number (the deep CMEs and DQN declare the key).
+bool ReadHiddenWidths(const Params& model, const std::string& owner, std::vector<int>* out,
+                      std::string* error);
 
 // A network with fresh weights from `rng`; null with a message for invalid options.
 std::unique_ptr<NeuralNetwork> CreateNeuralNetwork(const NeuralNetworkOptions& options, Rng& rng,

@@ -146,6 +146,21 @@ bool NeuralNetworkOptions::IsValid(std::string* error) const {
   return true;
 }
 
+bool ReadHiddenWidths(const Params& model, const std::string& owner, std::vector<int>* out,
+                      std::string* error) {
+  Eigen::VectorXd widths;
+  if (!model.Get("hidden", &widths, error)) return false;
+  out->clear();
+  for (double w : widths) {
+    if (w != std::floor(w)) {
+      *error = owner + ": model.hidden must list whole widths";
+      return false;
+    }
+    out->push_back(static_cast<int>(w));
+  }
+  return true;
+}
+
 int NeuralNetwork::outputs() const {
   return options().linear_outputs > 0 ? options().linear_outputs : options().hidden.back();
 }

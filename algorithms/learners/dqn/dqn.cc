@@ -129,8 +129,7 @@ std::unique_ptr<Learner> MakeDqnLearner(const LearnerInputs& in, std::string* er
     return nullptr;
   }
   DqnOptions o;
-  Eigen::VectorXd hidden;
-  if (!in.model.Get("hidden", &hidden, error) ||
+  if (!ReadHiddenWidths(in.model, in.name, &o.network.hidden, error) ||
       !in.model.Get("learning_rate", &o.network.learning_rate, error) ||
       !in.model.Get("init_std", &o.network.init_std, error) ||
       !in.model.Get("updates_per_transition", &o.updates_per_transition, error) ||
@@ -138,14 +137,6 @@ std::unique_ptr<Learner> MakeDqnLearner(const LearnerInputs& in, std::string* er
       !in.model.Get("minibatch_size", &o.minibatch_size, error) ||
       !in.model.Get("huber", &o.huber, error))
     return nullptr;
-  o.network.hidden.clear();
-  for (double w : hidden) {
-    if (w != std::floor(w)) {
-      *error = in.name + ": model.hidden must list whole widths";
-      return nullptr;
-    }
-    o.network.hidden.push_back(static_cast<int>(w));
-  }
   o.network.inputs = in.mdp.StateDim();
   o.network.linear_outputs = in.mdp.NumActions();
   o.gamma = in.gamma;

@@ -312,14 +312,13 @@ std::unique_ptr<TransitionModel> MakeDeepCme(DeepCmeVariant variant, const Model
   }
   *in.effective_backend = "libtorch+" + ToString(o.lasso.type);
   const int action_dim = static_cast<int>(in.mdp.ActionValue(0).size());
-  Eigen::VectorXd hidden;
   bool double_precision = false;
   if (!ValidateParams(LassoParamSpecs(o.lasso.type), in.backend_options, "backend",
                       "backend " + ToString(o.lasso.type), in.effective_backend_options,
                       error) ||
       !ReadLassoOptions(*in.effective_backend_options, &o.lasso, error) ||
       !ReadKernelConfig(in.kernel, in.mdp.StateDim(), action_dim, &o.kernel, error) ||
-      !in.model.Get("hidden", &hidden, error) ||
+      !ReadHiddenWidths(in.model, in.name, &o.network.hidden, error) ||
       !in.model.Get("learning_rate", &o.network.learning_rate, error) ||
       !in.model.Get("init_std", &o.network.init_std, error) ||
       !in.model.Get("w_init_std", &o.w_init_std, error) ||
@@ -331,14 +330,6 @@ std::unique_ptr<TransitionModel> MakeDeepCme(DeepCmeVariant variant, const Model
       !in.model.Get("group_shrinkage", &o.group_shrinkage, error) ||
       !in.model.Get("prune_window", &o.prune_window, error))
     return nullptr;
-  o.network.hidden.clear();
-  for (double w : hidden) {
-    if (w != std::floor(w)) {
-      *error = in.name + ": model.hidden must list whole widths";
-      return nullptr;
-    }
-    o.network.hidden.push_back(static_cast<int>(w));
-  }
   o.network.double_precision = double_precision;
   o.network.inputs = in.mdp.StateDim() + action_dim;
   if (!o.IsValid(error)) return nullptr;
