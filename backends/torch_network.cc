@@ -15,6 +15,7 @@ class TorchNetwork final : public NeuralNetwork {
  public:
   TorchNetwork(const NeuralNetworkOptions& options, Rng* rng) : options_(options) {
     torch::set_num_threads(1);  // deterministic; runs parallelise across --jobs instead
+    at::globalContext().setFlushDenormal(true);
     dtype_ = options.double_precision ? torch::kDouble : torch::kFloat;
     std::vector<int> widths = options.hidden;
     if (options.linear_outputs > 0) widths.push_back(options.linear_outputs);
