@@ -68,7 +68,18 @@ bool ParseExperiment(const fs::path& path, Experiment* e, std::string* error) {
       run.name = r["name"].as<std::string>();
       run.label = r["label"].as<std::string>(run.name);
       run.claim = r["claim"].as<std::string>("");
-      run.config = r["config"];
+      if (r["config"]) run.config = r["config"];
+      if (r["same_as"]) {
+        const std::string ref = r["same_as"].as<std::string>();
+        const size_t slash = ref.find('/');
+        if (slash == std::string::npos || slash == 0 || slash + 1 == ref.size() || r["config"]) {
+          *error = path.string() + ": run " + run.name +
+                   ": same_as takes <experiment>/<run>, and no config of its own";
+          return false;
+        }
+        run.same_as_experiment = ref.substr(0, slash);
+        run.same_as_run = ref.substr(slash + 1);
+      }
       if (r["panel"]) {
         run.panel_row = r["panel"][0].as<int>();
         run.panel_column = r["panel"][1].as<int>();
@@ -103,6 +114,27 @@ bool ParseExperiment(const fs::path& path, Experiment* e, std::string* error) {
   return true;
 }
 
+// A same_as run takes the other run's whole config (over that experiment's base) and its
+// seeds and iterations in every profile that experiment has.
+bool ResolveSameAs(std::vector<Experiment>* experiments, std::string* error) {
+  for (auto& e : *experiments)
+    for (auto& run : e.runs) {
+      if (run.same_as_experiment.empty()) continue;
+      const Experiment* other = nullptr;
+      const ExperimentRun* ref =
+          FindRun(*experiments, run.same_as_experiment, run.same_as_run, &other);
+      if (!ref || !ref->same_as_experiment.empty()) {
+        *error = e.id + ": run " + run.name + ": same_as " + run.same_as_experiment + "/" +
+                 run.same_as_run + (ref ? " is itself a same_as run" : " does not exist");
+        return false;
+      }
+      run.config = Merge(other->base, ref->config);
+      for (const auto& [profile, p] : other->profiles)
+        run.profiles[profile] = RunProfile(*other, *ref, profile);
+    }
+  return true;
+}
+
 }  // namespace
 
 bool LoadExperiments(const std::string& dir, std::vector<Experiment>* out, std::string* error) {
@@ -121,7 +153,20 @@ bool LoadExperiments(const std::string& dir, std::vector<Experiment>* out, std::
     if (!ParseExperiment(f, &e, error)) return false;
     out->push_back(std::move(e));
   }
-  return true;
+  return ResolveSameAs(out, error);
+}
+
+const ExperimentRun* FindRun(const std::vector<Experiment>& experiments, const std::string& id,
+                             const std::string& run_name, const Experiment** experiment) {
+  for (const auto& e : experiments) {
+    if (e.id != id) continue;
+    for (const auto& r : e.runs)
+      if (r.name == run_name) {
+        if (experiment) *experiment = &e;
+        return &r;
+      }
+  }
+  return nullptr;
 }
 
 const Profile& RunProfile(const Experiment& e, const ExperimentRun& run,
@@ -179,6 +224,8 @@ bool WriteExperimentJson(const Experiment& e, const std::string& profile, const 
     const Profile& p = RunProfile(e, r, profile);
     j["runs"].push_back({{"name", r.name}, {"label", r.label}, {"claim", r.claim},
                          {"seeds", p.seeds}, {"iterations", p.iterations}});
+    if (!r.same_as_experiment.empty())  // relative to the profile's results directory
+      j["runs"].back()["results"] = r.same_as_experiment + "/" + r.same_as_run;
     if (e.layout == "grid") {
       j["runs"].back()["panel"] = {r.panel_row, r.panel_column};
       j["runs"].back()["colour"] = r.colour;
@@ -200,10 +247,12 @@ namespace {
 // The DAG as it is built: each Add* makes one kind of node and returns its index.
 struct DagBuilder {
   const ReproduceOptions& options;
+  const std::vector<Experiment>& experiments;
   std::string version;  // the code part of every key
   fs::path results_root, reports, stamps;
   ProgressDisplay** progress;  // set once the runs to build are counted
   std::vector<DagNode> dag;
+  std::map<std::string, int> run_nodes;  // by stamp: a run shared through same_as is built once
 
   int Add(DagNode node) {
     dag.push_back(std::move(node));
@@ -236,6 +285,10 @@ struct DagBuilder {
       return false;
     }
     const fs::path dir = results_root / e.id / run.name / ("seed_" + std::to_string(seed));
+    if (const auto it = run_nodes.find((dir / "node.key").string()); it != run_nodes.end()) {
+      *index = it->second;
+      return true;
+    }
     DagNode node;
     node.name = e.id + " " + run.name + " seed " + std::to_string(seed);
     node.is_run = true;
@@ -263,12 +316,13 @@ struct DagBuilder {
       return true;
     };
     *index = Add(std::move(node));
+    run_nodes[dag[*index].stamp] = *index;
     return true;
   }
 
   // A run's seeds → its aggregate CSVs.
-  int AddAggregate(const Experiment& e, const ExperimentRun& run, int seeds,
-                   std::vector<int> seed_nodes) {
+  int AddAggregate(const Experiment& e, const ExperimentRun& run, const fs::path& run_dir,
+                   int seeds, std::vector<int> seed_nodes) {
     DagNode node;
     node.name = e.id + " " + run.name + " aggregate";
     node.key_material = version + "\nseeds " + std::to_string(seeds);
@@ -276,7 +330,6 @@ struct DagBuilder {
     const std::string csv = AggregatePath(options.reports_dir, e.id, run.name);
     node.stamp = csv + ".key";
     node.outputs = {csv, SeedReturnsPath(csv)};
-    const fs::path run_dir = results_root / e.id / run.name;
     node.build = [run_dir, seeds, csv](std::string*, std::string* err) {
       return WriteRunAggregate(run_dir.string(), seeds, csv, err);
     };
@@ -307,14 +360,20 @@ struct DagBuilder {
     }
     std::vector<int> figure_inputs = {AddOptimum(e)};
     for (const auto& run : e.runs) {
-      const Profile& p = RunProfile(e, run, options.profile);
+      // A same_as run's seeds are the other experiment's nodes (added once, whichever comes first).
+      const Experiment* owner = &e;
+      const ExperimentRun* computed = &run;
+      if (!run.same_as_experiment.empty())
+        computed = FindRun(experiments, run.same_as_experiment, run.same_as_run, &owner);
+      const Profile& p = RunProfile(*owner, *computed, options.profile);
       std::vector<int> seed_nodes;
       for (int seed = 1; seed <= p.seeds; ++seed) {
         int index;
-        if (!AddRun(e, run, seed, p.iterations, &index, error)) return false;
+        if (!AddRun(*owner, *computed, seed, p.iterations, &index, error)) return false;
         seed_nodes.push_back(index);
       }
-      figure_inputs.push_back(AddAggregate(e, run, p.seeds, std::move(seed_nodes)));
+      figure_inputs.push_back(AddAggregate(e, run, results_root / owner->id / computed->name,
+                                           p.seeds, std::move(seed_nodes)));
       index_inputs->push_back(figure_inputs.back());
     }
     index_inputs->push_back(AddFigure(e, std::move(figure_inputs)));
@@ -364,11 +423,13 @@ bool Reproduce(const ReproduceOptions& options, std::string* error) {
   }
   ProgressDisplay* progress_ptr = nullptr;
   DagBuilder builder{options,
+                     experiments,
                      "source " + SourceKey(),
                      fs::path(options.results_dir) / options.profile,
                      fs::path(options.reports_dir),
                      fs::path(options.reports_dir) / "data",
                      &progress_ptr,
+                     {},
                      {}};
   std::vector<int> index_inputs;
   for (const auto& e : experiments) {

@@ -27,6 +27,10 @@ struct ExperimentRun {
   int panel_row = 0, panel_column = 0, colour = 0;
   bool dashed = false;
   YAML::Node config;      // merged over the experiment's base: at least `algorithm`
+  // `same_as: <experiment>/<run>`: this curve is that experiment's run, computed once and
+  // shared (chapter 7's comparisons draw chapters 3–6's runs). Set, `config` and `profiles`
+  // are the other run's, resolved by LoadExperiments.
+  std::string same_as_experiment, same_as_run;
   // Per-profile exceptions for this run (e.g. fewer seeds for a method whose cost is cubic).
   std::map<std::string, Profile> profiles;
 };
@@ -48,6 +52,10 @@ struct Experiment {
 
 std::string ExperimentsDir();  // $CMERL_EXPERIMENTS or the source tree's pipelines/experiments
 bool LoadExperiments(const std::string& dir, std::vector<Experiment>* out, std::string* error);
+
+// The run `run_name` of experiment `id` (and that experiment), or null.
+const ExperimentRun* FindRun(const std::vector<Experiment>& experiments, const std::string& id,
+                             const std::string& run_name, const Experiment** experiment);
 
 // A run's seeds and iterations in a profile: its own exception, or the experiment's.
 const Profile& RunProfile(const Experiment& e, const ExperimentRun& run,

@@ -37,6 +37,16 @@ bool ReadJson(const fs::path& path, nlohmann::json* out, std::string* error) {
   return true;
 }
 
+}  // namespace
+
+fs::path RunResultsDir(const std::string& experiment_dir, const nlohmann::json& run) {
+  if (run.contains("results"))
+    return fs::path(experiment_dir).parent_path() / run.at("results").get<std::string>();
+  return fs::path(experiment_dir) / run.at("name").get<std::string>();
+}
+
+namespace {
+
 std::vector<fs::path> CompletedSeeds(const fs::path& run_dir, int seeds_wanted) {
   std::vector<fs::path> seeds;
   for (int s = 1; s <= seeds_wanted; ++s) {
@@ -204,8 +214,7 @@ bool WriteRunTable(const nlohmann::json& exp, const std::string& experiment_dir,
     << Fixed(line, 0) << "</th><th>the thesis's claim</th></tr>\n";
   int rows = 0;
   for (const auto& run : exp.at("runs")) {
-    const auto seeds = CompletedSeeds(fs::path(experiment_dir) / run.at("name").get<std::string>(),
-                                      run.value("seeds", 20));
+    const auto seeds = CompletedSeeds(RunResultsDir(experiment_dir, run), run.value("seeds", 20));
     if (seeds.empty()) continue;
     std::map<std::string, std::vector<double>> v;
     double samples = 0.0;
@@ -584,7 +593,7 @@ std::string FigureSection(const std::string& dir, const nlohmann::json& exp,
     int fewest = 1 << 30;  // over the runs drawn (those with a completed seed)
     for (const auto& run : exp.at("runs")) {
       const int done = static_cast<int>(
-          CompletedSeeds(fs::path(dir) / run.at("name").get<std::string>(), run.value("seeds", 20))
+          CompletedSeeds(RunResultsDir(dir, run), run.value("seeds", 20))
               .size());
       if (done > 0) fewest = std::min(fewest, done);
     }
@@ -669,7 +678,7 @@ bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
       int r;
       if (!FinalRow(csv, &t, &r, error)) return false;
       const int seeds = run.value("seeds", 20);
-      const fs::path run_dir = fs::path(dir) / name;
+      const fs::path run_dir = RunResultsDir(dir, run);
       const std::vector<double> finals = FinalReturns(run_dir, seeds);
       returns << ReturnsRow(id, label, t, r, finals, line, exp);
       timings << TimingsRow(id, label, t, r);
@@ -708,7 +717,7 @@ bool BuildReport(const std::string& results_dir, const std::string& reports_dir,
     if (!ReadJson(fs::path(dir) / "experiment.json", &exp, error)) return false;
     bool any = false;
     for (const auto& run : exp.at("runs")) {
-      const fs::path run_dir = fs::path(dir) / run.at("name").get<std::string>();
+      const fs::path run_dir = RunResultsDir(dir, run);
       // A report of what exists: runs without a finished seed (not yet run) are left out.
       if (CompletedSeeds(run_dir, run.value("seeds", 20)).empty()) continue;
       if (!WriteRunAggregate(run_dir.string(), run.value("seeds", 20),

@@ -12,12 +12,18 @@
 //                      the IQM across tasks, timing tables, and the runs' manifests.
 // Input layout (written by `cmerl reproduce`):
 //   RESULTS/<experiment>/experiment.json   id, title, thesis figure, caption, lines, runs
-//                                          (name, label, seeds)
+//                                          (name, label, seeds; "results" when shared)
 //   RESULTS/<experiment>/<run>/seed_<s>/results.csv, timings.csv, manifest.json
+#include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 namespace cmerl {
+
+// Where a run of experiment.json keeps its seeds: <experiment_dir>/<name>, or, for a run
+// shared with another experiment (same_as), the directory its "results" names beside it.
+std::filesystem::path RunResultsDir(const std::string& experiment_dir, const nlohmann::json& run);
 
 // One curve of a figure: a run's per-iteration aggregate over seeds.
 struct SeriesPoint {

@@ -11,6 +11,7 @@
 
 #include "reports/csv_table.h"
 #include "reports/number_format.h"
+#include "reports/report.h"
 #include "reports/statistics.h"
 
 namespace cmerl {
@@ -98,7 +99,7 @@ std::string StageSecondsTable(const std::string& experiment_dir, const nlohmann:
   for (const auto& run : exp.at("runs")) {
     RunRow row;
     row.label = run.value("label", run.value("name", "?"));
-    if (!ReadRun(fs::path(experiment_dir) / run.value("name", ""), run.value("seeds", 20), &row))
+    if (!ReadRun(RunResultsDir(experiment_dir, run), run.value("seeds", 20), &row))
       continue;
     algorithms.insert(row.algorithm);
     backends.insert(row.backend);

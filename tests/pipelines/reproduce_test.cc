@@ -164,4 +164,48 @@ profiles:
   EXPECT_FALSE(fs::exists(dir_ / "bad" / "results" / "quick" / "tiny"));
 }
 
+// same_as (chapter 7's comparisons): a run shared by two experiments is computed once, under
+// the experiment that owns it, and both figures draw it; a reference to nothing is one line.
+TEST_F(Reproduce, ASameAsRunIsComputedOnceAndDrawnInBothFigures) {
+  std::ofstream(dir_ / "experiments" / "zcompare.yaml") << R"(id: zcompare
+title: "Comparison"
+thesis_figure: "0"
+caption: "draws tiny's KS beside its own KBRL"
+reference_return: 40
+reference_grid_points: 51
+base:
+  mdp: {name: mountain_car, noise: true}
+  kernel: {state_scaling: [1, 100], state_action_scaling: [1, 100, 0.04], state_bandwidth: 0.5}
+  loop: {horizon: 100, gamma: 0.99, epsilon: 0.3, eval_episodes: 3}
+  planner: {evaluation: direct}
+runs:
+  - {name: shared_ks, label: "KS from tiny", same_as: tiny/ks}
+  - {name: kbrl, label: "own KBRL", config: {algorithm: kbrl}}
+profiles:
+  quick: {seeds: 1, iterations: 2}
+)";
+  ASSERT_EQ(Wait(Start("shared")), 0) << Log("shared");
+  // tiny: 2 runs × 2 seeds; zcompare: its own KBRL × 1 seed; the shared KS is not run again.
+  EXPECT_EQ(CompletedRuns("shared"), 5);
+  EXPECT_NE(Log("shared").find("5 runs, 0 cached, 5 to run"), std::string::npos) << Log("shared");
+  const fs::path reports = dir_ / "shared" / "reports";
+  EXPECT_TRUE(fs::exists(reports / "zcompare.png"));
+  // The shared curve's aggregate is tiny's KS: both seeds, as tiny's profile says.
+  EXPECT_EQ(cmerl::ReadFileText(reports / "data" / "zcompare_shared_ks.csv"),
+            cmerl::ReadFileText(reports / "data" / "tiny_ks.csv"));
+  const std::string json = cmerl::ReadFileText(dir_ / "shared" / "results" / "quick" /
+                                               "zcompare" / "experiment.json");
+  EXPECT_NE(json.find("\"results\": \"tiny/ks\""), std::string::npos) << json;
+  EXPECT_NE(cmerl::ReadFileText(reports / "index.html").find("KS from tiny"), std::string::npos);
+
+  std::string text = cmerl::ReadFileText(dir_ / "experiments" / "zcompare.yaml");
+  text.replace(text.find("tiny/ks"), 7, "tiny/nope");
+  std::ofstream(dir_ / "experiments" / "zcompare.yaml") << text;
+  EXPECT_NE(Wait(Start("dangling")), 0);
+  EXPECT_NE(Log("dangling").find("zcompare: run shared_ks: same_as tiny/nope does not exist"),
+            std::string::npos)
+      << Log("dangling");
+  EXPECT_FALSE(fs::exists(dir_ / "dangling" / "results" / "quick"));
+}
+
 }  // namespace

@@ -1,0 +1,28 @@
+# Thesis figure 7.2 (ch. 7): the thesis's methods and DQN compared on cart-pole.
+id: fig7_2
+title: "Cart-pole: algorithm comparison"
+thesis_figure: "7.2"
+caption: >-
+  Chapter 7's comparison: Kernel Smoothing, CME-Schur-L1ProjSparse, PCME, CCME-LassoSparse,
+  ACCME and DQN in the same explorative loop (200 new transitions per iteration; DQN's samples
+  counted alike). Each curve is the run its chapter's figure draws (same_as: computed once,
+  shared), so its settings are that figure's; the curve's seconds are its own.
+  DQN is fig. A.2's 5-updates run. The thesis claims every model-based method retains sample efficiency over DQN.
+reference_return: 50
+base:
+  mdp: {name: cart_pole, noise: true, start_sigma: [0.01, 0.01]}
+  kernel:
+    state_scaling: [1, 0.25]
+    state_action_scaling: [1, 0.25, 0.0001]
+    state_bandwidth: 0.5
+  loop: {horizon: 100, gamma: 0.99, epsilon: 0.3, eval_episodes: 20}
+runs:
+  - {name: ks, label: "Kernel Smoothing", same_as: fig3_2/ks}
+  - {name: cme_schur_l1proj, label: "CME-Schur-L1ProjSparse", same_as: fig5_2/cme_schur_l1proj}
+  - {name: pcme, label: "PCME (LSTD, delta, omega 0.1, gamma_fit 0.96; fixed phi)", same_as: fig4_4/lstd_g96_w01_delta}
+  - {name: ccme, label: "CCME-LassoSparse", same_as: fig5_2/ccme}
+  - {name: accme, label: "ACCME-Top40Max", same_as: fig6_7/accme}
+  - {name: dqn, label: "DQN (5 minibatches per transition)", same_as: figA_2_cp/updates_5}
+profiles:                            # for its own runs; shared ones keep their figure's
+  quick: {seeds: 1, iterations: 10}
+  full: {seeds: 20, iterations: 35}
