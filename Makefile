@@ -22,10 +22,12 @@ test: build
 # threads between them (one each on these 2-core machines).
 PROFILE ?= quick
 REPRODUCE_JOBS ?= 1
+# The standalone figures first, so that the report's index (written last) shows them.
 reproduce: build
-	$(BUILD)/cmerl reproduce --profile $(PROFILE) --jobs $(REPRODUCE_JOBS) --results results --reports out/reports
 	$(BUILD)/cmerl regression --out out/reports
 	$(BUILD)/cmerl group-norms --out out/reports
+	$(BUILD)/cmerl sparsify-basis --out out/reports
+	$(BUILD)/cmerl reproduce --profile $(PROFILE) --jobs $(REPRODUCE_JOBS) --results results --reports out/reports
 
 # Regenerates data/reference/golden/*.csv from the current code (single-threaded: the command
 # re-executes itself so). Only after a deliberate change of returns; README says when.

@@ -18,6 +18,7 @@
 #include "data/rollout.h"
 #include "pipelines/config.h"
 #include "pipelines/golden.h"
+#include "pipelines/basis_sparsification_demo.h"
 #include "pipelines/group_norms_demo.h"
 #include "pipelines/regression_demo.h"
 #include "pipelines/reproduce.h"
@@ -365,6 +366,20 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   norms->add_option("--seed", gn.seed, "random seed")->capture_default_str();
 
+  auto* sparsify = app.add_subcommand(
+      "sparsify-basis",
+      "thesis figure A.1: CCME's basis B by regression matching pursuit against a dense "
+      "embedding sparsified by RKHS-norm matching pursuit, by test error on CCME's own "
+      "mountain-car and cart-pole data; writes OUT/figA_1.png|svg|csv");
+  BasisSparsificationOptions bs;
+  std::string sparsify_out = "out/reports";
+  sparsify->add_option("--out", sparsify_out, "report directory")->capture_default_str();
+  sparsify->add_option("--sets", bs.sets, "training sets drawn from the collected data")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sparsify->add_option("--seed", bs.seed, "random seed (the collecting run's too)")
+      ->capture_default_str();
+
   auto* report = app.add_subcommand("report", "figures and tables from saved results");
   std::string results_dir = "results/quick", reports_dir = "out/reports";
   report->add_option("--results", results_dir, "results directory")->capture_default_str();
@@ -412,6 +427,13 @@ int main(int argc, char** argv) {
       if (!EnsureWritableDirectory(norms_out, &error)) return Fail("--out: " + error);
       if (!WriteGroupNormsDemo(gn, norms_out, &error)) return Fail(error);
       std::printf("wrote %s/fig6_10.png\n", norms_out.c_str());
+      return 0;
+    }
+    if (*sparsify) {
+      std::string error;
+      if (!EnsureWritableDirectory(sparsify_out, &error)) return Fail("--out: " + error);
+      if (!WriteBasisSparsificationDemo(bs, sparsify_out, &error)) return Fail(error);
+      std::printf("wrote %s/figA_1.png\n", sparsify_out.c_str());
       return 0;
     }
     if (*report) {

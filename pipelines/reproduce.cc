@@ -384,6 +384,10 @@ struct DagBuilder {
     DagNode node;
     node.name = "report index";
     node.key_material = version + "\nresults " + results_root.string();
+    for (const auto& f : StandaloneFigures()) {  // redrawn by their own commands: shown when new
+      const fs::path csv = reports / (f.id + ".csv");
+      if (fs::exists(csv)) node.key_material += "\n" + f.id + " " + ReadFileText(csv);
+    }
     node.inputs = std::move(inputs);
     node.stamp = (stamps / "index.key").string();
     node.outputs = {(reports / "index.html").string()};

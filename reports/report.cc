@@ -643,6 +643,26 @@ std::string AcrossTasksTable(const std::map<std::string, std::vector<std::vector
 
 }  // namespace
 
+const std::vector<StandaloneFigure>& StandaloneFigures() {
+  static const std::vector<StandaloneFigure> figures = {
+      {"fig4_1", "4.1", "Vector-valued matching pursuit on [sin t, cos t, t]",
+       "Made by `cmerl regression`: held-out error of matching pursuit with and without "
+       "backfitting against kernel ridge regression on all training points, 20 runs."},
+      {"fig4_2", "4.2", "Matching pursuit on scalar targets",
+       "Made by `cmerl regression`, as figure 4.1 on three scalar targets of this project's "
+       "choice (the thesis does not name its own)."},
+      {"fig6_10", "6.10", "ACCME's last-layer group norms",
+       "Made by `cmerl group-norms`: the row norms of W after the initial and the shrinkage "
+       "phase of fig6_6's ACCME, per policy iteration."},
+      {"figA_1", "A.1", "Regression MP against RKHS-norm MP for sparsifying B",
+       "Made by `cmerl sparsify-basis`: the test error of CCME's embedding with B chosen by "
+       "regression matching pursuit, or by sparsifying a dense embedding in the RKHS norm "
+       "(Alg 24), on 10 sets of CCME's own 2000 transitions. The thesis finds very similar "
+       "errors."},
+  };
+  return figures;
+}
+
 bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
                 std::string* error) {
   std::vector<std::string> experiments;
@@ -694,6 +714,12 @@ bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
       manifests << row;
     }
     if (!verdicts.empty()) figures << FigureSection(dir, exp, reports_dir, verdicts);
+  }
+  for (const auto& f : StandaloneFigures()) {
+    if (!fs::exists(fs::path(reports_dir) / (f.id + ".png"))) continue;
+    figures << "<h2>Thesis figure " << f.thesis_figure << ": " << Html(f.title) << "</h2><p>"
+            << Html(f.caption) << "</p><p><a href='" << f.id << ".svg'>SVG</a> · <a href='"
+            << f.id << ".csv'>CSV</a></p><img src='" << f.id << ".png' alt='" << f.id << "'>\n";
   }
   std::ostringstream html;
   html << "<!doctype html><html><head><meta charset='utf-8'><title>cmerl report</title>"

@@ -67,6 +67,14 @@ std::string GnuplotQuote(const std::string& s);
 // Writes `text` to `script` and runs gnuplot on it; fails with gnuplot's first words.
 bool RunGnuplotScript(const std::string& script, const std::string& text, std::string* error);
 
+// Figures made outside the run DAG by their own commands (supervised demonstrations and
+// diagnostics: `cmerl regression`, `group-norms`, `sparsify-basis`), each REPORTS/<id>.png|csv.
+struct StandaloneFigure {
+  std::string id, thesis_figure, title, caption;
+};
+const std::vector<StandaloneFigure>& StandaloneFigures();
+
+// The index also shows every standalone figure whose PNG exists in reports_dir.
 bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
                 std::string* error);
 
