@@ -81,6 +81,8 @@ std::string TimingsCsv(const RunConfig& c, const RunResult& r) {
     row.Set("cv_seconds", Seconds(it.fit.cv_seconds));
     row.Set("weights_seconds", Seconds(it.plan.build_seconds));
     row.Set("solve_seconds", Seconds(it.plan.solve_seconds));
+    row.Set("plan_evaluation_seconds", Seconds(it.plan.evaluation_seconds));
+    row.Set("plan_improvement_seconds", Seconds(it.plan.improvement_seconds));
     out += row.Join(TimingsColumns()) + "\n";
   }
   return out;

@@ -11,6 +11,7 @@
 
 #include "data/atomic_file.h"
 #include "reports/stage_seconds.h"
+#include "reports/complexity_table.h"
 #include "reports/csv_table.h"
 #include "reports/number_format.h"
 #include "reports/robust_statistics.h"
@@ -715,6 +716,14 @@ bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
     }
     if (!verdicts.empty()) figures << FigureSection(dir, exp, reports_dir, verdicts);
   }
+  std::vector<std::string> complexity_dirs;
+  for (const auto& dir : experiments) {
+    nlohmann::json exp;
+    if (ReadJson(fs::path(dir) / "experiment.json", &exp, error) &&
+        exp.value("complexity_table", false))
+      complexity_dirs.push_back(dir);
+  }
+  figures << ComplexityTable(complexity_dirs);
   for (const auto& f : StandaloneFigures()) {
     if (!fs::exists(fs::path(reports_dir) / (f.id + ".png"))) continue;
     figures << "<h2>Thesis figure " << f.thesis_figure << ": " << Html(f.title) << "</h2><p>"

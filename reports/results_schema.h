@@ -47,7 +47,8 @@ inline const std::vector<std::string>& ResultsColumns() {
 inline const std::vector<std::string>& StageColumns() {
   static const std::vector<std::string> c = {
       "model_seconds",    "planning_seconds", "iteration_seconds", "collect_seconds",
-      "evaluate_seconds", "cv_seconds",       "weights_seconds",   "solve_seconds"};
+      "evaluate_seconds", "cv_seconds",       "weights_seconds",   "solve_seconds",
+      "plan_evaluation_seconds", "plan_improvement_seconds"};
   return c;
 }
 

@@ -5,6 +5,8 @@
 #include <Eigen/SparseLU>
 #include <cmath>
 
+#include "backends/stopwatch.h"
+
 namespace cmerl {
 
 bool FiniteMdp::IsValid(std::string* error) const {
@@ -221,11 +223,15 @@ PolicyIterationResult PolicyIteration(const FiniteMdp& mdp, const PolicyIteratio
   out.values = Eigen::VectorXd::Zero(mdp.num_states());
   for (int i = 0; i < options.max_improvements; ++i) {
     if (!options.warm_start) out.values.setZero();
+    Stopwatch clock;
     const EvaluationSummary e = EvaluatePolicy(mdp, out.policy, options.evaluation, &out.values);
+    out.evaluation_seconds += clock.Seconds();
     out.total_sweeps += e.sweeps;
     out.max_residual = std::max(out.max_residual, e.residual);
     ++out.improvements;
+    clock = Stopwatch();
     FinitePolicy improved = GreedyPolicy(mdp, out.values);
+    out.improvement_seconds += clock.Seconds();
     out.stable = improved == out.policy;
     out.policy = std::move(improved);
     if (out.stable) break;

@@ -82,6 +82,8 @@ struct PolicyIterationResult {
   bool stable = false;        // the last improvement left the policy unchanged
   int total_sweeps = 0;
   double max_residual = 0.0;  // the worst evaluation residual over the improvements
+  // Table 7.1's two planning columns: evaluating T^π, and the greedy improvements.
+  double evaluation_seconds = 0.0, improvement_seconds = 0.0;
 };
 PolicyIterationResult PolicyIteration(const FiniteMdp& mdp, const PolicyIterationOptions& options,
                                       const FinitePolicy& initial_policy);

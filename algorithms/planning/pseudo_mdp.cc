@@ -58,6 +58,8 @@ PlanResult PlanPseudoMdp(const Mdp& mdp, const TransitionModel& model, double ga
   const FinitePolicy initial = GreedyPolicy(pseudo, Eigen::VectorXd::Zero(pseudo.num_states()));
   PolicyIterationResult pi = PolicyIteration(pseudo, options, initial);
   out.summary.solve_seconds = start.Seconds();
+  out.summary.evaluation_seconds = pi.evaluation_seconds;
+  out.summary.improvement_seconds = start.Seconds() - pi.evaluation_seconds;  // with the first
   out.summary.improvements = pi.improvements;
   out.summary.stable = pi.stable;
   out.summary.total_sweeps = pi.total_sweeps;

@@ -43,7 +43,8 @@ struct PlanSummary {
   WeightStats weights;         // mass and L1 norm of the support rows, all actions pooled
   WeightStats raw_weights;     // the same before the model's contraction step
   double build_seconds = 0.0;  // computing α over the support
-  double solve_seconds = 0.0;  // policy iteration
+  double solve_seconds = 0.0;  // policy iteration: its evaluations and improvements
+  double evaluation_seconds = 0.0, improvement_seconds = 0.0;
 };
 
 struct PlanResult {

@@ -281,8 +281,12 @@ bool PcmeLearner::Update(const Dataset& data, Rng& rng, LearnerRecord* record,
   problem.gamma = options_.fit_gamma;
   const std::vector<int> fold_of = AssignFolds(n, options_.cv.folds, rng);
   bool stable = false;
+  record->plan = PlanSummary{};
   for (int i = 0; i < options_.improvements; ++i) {
+    Stopwatch stage;  // Table 7.1's columns: model evaluation, value fit, improvement
     problem.next_features = ExpectedNextFeatures(S, actions);
+    record->plan.build_seconds += stage.Seconds();
+    stage = Stopwatch();
     problem.rewards.resize(n);
     for (int j = 0; j < n; ++j) problem.rewards[j] = mdp_.Reward(S.row(j).transpose(), actions[j]);
     Eigen::VectorXd losses, w;
@@ -300,11 +304,15 @@ bool PcmeLearner::Update(const Dataset& data, Rng& rng, LearnerRecord* record,
       value_ += options_.conservative * (w - value_);
     else
       value_ = w;
+    record->plan.evaluation_seconds += stage.Seconds();
+    stage = Stopwatch();
     const std::vector<int> improved = GreedyActions(S);
+    record->plan.improvement_seconds += stage.Seconds();
     stable = improved == actions;
     actions = improved;
   }
   record->planning_seconds = clock.Seconds();
+  record->plan.solve_seconds = record->plan.evaluation_seconds + record->plan.improvement_seconds;
   record->plan.improvements = options_.improvements;
   record->plan.stable = stable;
   record->basis_size = static_cast<int>(psi_centres_.rows());
