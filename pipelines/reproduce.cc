@@ -57,7 +57,7 @@ bool ParseExperiment(const fs::path& path, Experiment* e, std::string* error) {
     for (const auto& t : root["grid_rows"]) e->grid_rows.push_back(t.as<std::string>());
     for (const auto& t : root["grid_columns"]) e->grid_columns.push_back(t.as<std::string>());
     e->panel_c = root["panel_c"].as<std::string>("model_seconds");
-    e->complexity_table = root["complexity_table"].as<bool>(false);
+    e->comparison = root["comparison"].as<bool>(false);
     if (e->panel_c != "model_seconds" && e->panel_c != "support_size") {
       *error = path.string() + ": panel_c must be model_seconds or support_size, got '" +
                e->panel_c + "'";
@@ -208,7 +208,7 @@ bool WriteExperimentJson(const Experiment& e, const std::string& profile, const 
   j["caption"] = e.caption;
   j["layout"] = e.layout;
   j["panel_c"] = e.panel_c;
-  j["complexity_table"] = e.complexity_table;
+  j["comparison"] = e.comparison;
   if (e.layout == "grid") {
     j["grid_rows"] = e.grid_rows;
     j["grid_columns"] = e.grid_columns;
@@ -392,7 +392,7 @@ struct DagBuilder {
     }
     node.inputs = std::move(inputs);
     node.stamp = (stamps / "index.key").string();
-    node.outputs = {(reports / "index.html").string()};
+    node.outputs = {(reports / "index.html").string(), (reports / "summary.html").string()};
     const std::string results = results_root.string(), reports_dir = options.reports_dir;
     node.build = [results, reports_dir](std::string* summary, std::string* err) {
       *summary = reports_dir + "/index.html";

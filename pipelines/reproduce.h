@@ -41,7 +41,7 @@ struct Experiment {
   // multiples of the return, runs placed by panel: the thesis's figures 4.3–4.7)
   std::string layout = "figure";
   std::vector<std::string> grid_rows, grid_columns;  // the grid's panel titles
-  bool complexity_table = false;  // its runs join the report's measured Table 7.1
+  bool comparison = false;  // chapter 7: joins the summary page and the measured Table 7.1
   std::string panel_c = "model_seconds";  // a figure's panel (c): model_seconds or support_size
   double reference_return = 0.0;  // the thesis's near-optimal line
   int reference_grid_points = 401;  // 0: no grid-DP optimum (MDPs beyond 3 state dimensions)

@@ -13,6 +13,7 @@
 #include "reports/stage_seconds.h"
 #include "reports/complexity_table.h"
 #include "reports/csv_table.h"
+#include "reports/summary_page.h"
 #include "reports/number_format.h"
 #include "reports/robust_statistics.h"
 #include "reports/statistics.h"
@@ -716,14 +717,14 @@ bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
     }
     if (!verdicts.empty()) figures << FigureSection(dir, exp, reports_dir, verdicts);
   }
-  std::vector<std::string> complexity_dirs;
+  std::vector<std::string> comparisons;  // chapter 7's
   for (const auto& dir : experiments) {
     nlohmann::json exp;
-    if (ReadJson(fs::path(dir) / "experiment.json", &exp, error) &&
-        exp.value("complexity_table", false))
-      complexity_dirs.push_back(dir);
+    if (ReadJson(fs::path(dir) / "experiment.json", &exp, error) && exp.value("comparison", false))
+      comparisons.push_back(dir);
   }
-  figures << ComplexityTable(complexity_dirs);
+  figures << ComplexityTable(comparisons);
+  if (!WriteSummaryPage(comparisons, reports_dir, error)) return false;
   for (const auto& f : StandaloneFigures()) {
     if (!fs::exists(fs::path(reports_dir) / (f.id + ".png"))) continue;
     figures << "<h2>Thesis figure " << f.thesis_figure << ": " << Html(f.title) << "</h2><p>"
@@ -735,6 +736,9 @@ bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
           "<style>body{font-family:sans-serif;max-width:1200px;margin:auto}table{border-collapse:"
           "collapse}td,th{border:1px solid #ccc;padding:4px 8px}.met{color:green}.notmet{color:"
           "#b00}img{max-width:100%}</style></head><body><h1>cmerl: reproduced figures</h1>\n"
+          "<p><a href='summary.html'>Summary of chapter 7's comparison</a>: per task and "
+          "method, the final return, the samples to the thesis's line, seconds per iteration and "
+          "DQN's sample efficiency against each.</p>\n"
        << "<p>Built from <code>" << Html(results_dir) << "</code>. Each figure's data are in "
           "<code>data/</code> (one CSV per run, the gnuplot script beside it).</p>\n"
        << returns.str() << "</table>\n" << AcrossTasksTable(normalised, normalised_tasks)

@@ -8,7 +8,7 @@ caption: >-
   counted alike). Each curve is the run its chapter's figure draws (same_as: computed once,
   shared), so its settings are that figure's; the curve's seconds are its own.
   DQN is fig. A.2's 5-updates run. The thesis claims every model-based method retains sample efficiency over DQN.
-complexity_table: true     # its runs make the report's measured Table 7.1
+comparison: true   # chapter 7: joins the summary page and the measured Table 7.1
 reference_return: 40
 base:
   mdp: {name: mountain_car, noise: true, action_repeat: 5, start_sigma: [0.01, 0.001]}

@@ -9,7 +9,7 @@ caption: >-
   shared), so its settings are that figure's; the curve's seconds are its own. PCME is left out here: chapter 4 never ran it on the holding pattern, and no setting of it is given for this task.
   DQN runs here only (App. A.2's quadrocopter settings: hidden {25, 50, 100, 200, 300,
   500}, target refresh 2000 updates; the rest as fig. A.2). The thesis claims every model-based method retains sample efficiency over DQN.
-complexity_table: true     # its runs make the report's measured Table 7.1
+comparison: true   # chapter 7: joins the summary page and the measured Table 7.1
 reference_return: 60
 reference_grid_points: 0   # 13-d state
 base:
