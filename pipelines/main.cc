@@ -319,6 +319,14 @@ int main(int argc, char** argv) {
   rep->add_option("--jobs", ro.jobs, "runs in parallel")->capture_default_str();
   rep->add_option("--results", ro.results_dir, "where runs are written")->capture_default_str();
   rep->add_option("--reports", ro.reports_dir, "where figures are written")->capture_default_str();
+  rep->add_flag("--list-runs", ro.list_runs,
+                "print every run (experiment, run, seed), cached or pending, and its directory; "
+                "build nothing");
+  std::string shard;
+  rep->add_option("--shard", shard,
+                  "I/N: build only every N-th run, starting with the I-th (in a fixed order), "
+                  "and no figures: N processes on any machines sharing --results split the "
+                  "runs; a plain call afterwards draws the report");
 
   auto* golden = app.add_subcommand(
       "golden",
@@ -408,6 +416,10 @@ int main(int argc, char** argv) {
       std::stringstream ss(only);
       for (std::string id; std::getline(ss, id, ',');)
         if (!id.empty()) ro.only.push_back(id);
+      if (!shard.empty() &&
+          (std::sscanf(shard.c_str(), "%d/%d", &ro.shard_index, &ro.shard_count) != 2 ||
+           ro.shard_count < 1))
+        return Fail("--shard takes I/N, e.g. 2/4; got '" + shard + "'");
       std::string error;
       if (!Reproduce(ro, &error)) return Fail(error);
       return 0;

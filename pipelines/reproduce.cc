@@ -449,6 +449,25 @@ bool Reproduce(const ReproduceOptions& options, std::string* error) {
 
   // Count what is to run, for the progress line.
   if (!ComputeDagKeys(&dag, error)) return false;
+  if (options.list_runs) {
+    for (const auto& n : dag)
+      if (n.is_run)
+        std::printf("%-7s %s  %s\n", IsCached(n) ? "cached" : "pending", n.name.c_str(),
+                    fs::path(n.stamp).parent_path().c_str());
+    return true;
+  }
+  if (options.shard_count > 0) {
+    if (options.shard_index < 1 || options.shard_index > options.shard_count) {
+      *error = "--shard I/N needs 1 <= I <= N";
+      return false;
+    }
+    std::vector<DagNode> mine;  // run nodes have no inputs: they stand alone
+    int ordinal = 0;
+    for (auto& n : dag)
+      if (n.is_run && ordinal++ % options.shard_count == options.shard_index - 1)
+        mine.push_back(std::move(n));
+    dag = std::move(mine);
+  }
   int runs = 0, runs_to_build = 0;
   for (const auto& n : dag) {
     runs += n.is_run;
@@ -465,7 +484,11 @@ bool Reproduce(const ReproduceOptions& options, std::string* error) {
   const bool ok = RunDag(&dag, dag_options, &progress, &stats, error);
   std::printf("reproduce: %d nodes built, %d cached, %d failed, %d skipped\n", stats.built,
               stats.cached, stats.failed, stats.skipped);
-  if (ok) std::printf("report: %s/index.html\n", options.reports_dir.c_str());
+  if (ok && options.shard_count > 0)
+    std::printf("shard %d/%d done; `cmerl reproduce` without --shard draws the report once "
+                "every shard is\n", options.shard_index, options.shard_count);
+  else if (ok)
+    std::printf("report: %s/index.html\n", options.reports_dir.c_str());
   return ok;
 }
 

@@ -71,6 +71,11 @@ struct ReproduceOptions {
   int jobs = 1;                   // runs in parallel (OpenMP threads are divided among them)
   std::string results_dir = "results";
   std::string reports_dir = "out/reports";  // DESIGN: outputs under out/, never in reports/
+  bool list_runs = false;  // print every run node and whether it is cached; build nothing
+  // --shard I/N (1 ≤ I ≤ N): build only the run nodes whose ordinal among all run nodes (in
+  // the DAG's fixed order, cached or not) is I − 1 modulo N, and nothing downstream, so N
+  // processes started anywhere split the runs without talking; a plain call afterwards draws.
+  int shard_index = 0, shard_count = 0;
 };
 
 bool Reproduce(const ReproduceOptions& options, std::string* error);

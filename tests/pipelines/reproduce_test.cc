@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "data/atomic_file.h"
 
@@ -46,7 +47,8 @@ profiles:
   void TearDown() override { fs::remove_all(dir_); }
 
   // Starts `cmerl reproduce` into dir_/name, logging to dir_/<log>.log; returns its pid.
-  pid_t Start(const std::string& name, std::string log_name = "") {
+  pid_t Start(const std::string& name, std::string log_name = "",
+              const std::vector<std::string>& extra = {}) {
     if (log_name.empty()) log_name = name;
     const pid_t pid = fork();
     if (pid == 0) {
@@ -57,8 +59,13 @@ profiles:
       freopen(log.c_str(), "a", stderr);
       const std::string results = (dir_ / name / "results").string();
       const std::string reports = (dir_ / name / "reports").string();
-      execl(CMERL_BINARY, CMERL_BINARY, "reproduce", "--results", results.c_str(), "--reports",
-            reports.c_str(), static_cast<char*>(nullptr));
+      std::vector<std::string> args = {CMERL_BINARY, "reproduce", "--results", results,
+                                       "--reports", reports};
+      args.insert(args.end(), extra.begin(), extra.end());
+      std::vector<char*> argv;
+      for (auto& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execv(CMERL_BINARY, argv.data());
       _exit(127);
     }
     return pid;
@@ -206,6 +213,33 @@ profiles:
             std::string::npos)
       << Log("dangling");
   EXPECT_FALSE(fs::exists(dir_ / "dangling" / "results" / "quick"));
+}
+
+// --list-runs builds nothing; two --shard processes split the four runs between them, build
+// nothing else, and a plain call afterwards finds every run cached and draws the report.
+TEST_F(Reproduce, ShardsSplitTheRunsAndAPlainCallDrawsThem) {
+  ASSERT_EQ(Wait(Start("sharded", "list", {"--list-runs"})), 0) << Log("list");
+  const std::string list = Log("list");
+  EXPECT_NE(list.find("pending tiny ks seed 1"), std::string::npos) << list;
+  EXPECT_NE(list.find("pending tiny kbrl seed 2"), std::string::npos) << list;
+  EXPECT_EQ(CompletedRuns("sharded"), 0);
+
+  ASSERT_EQ(Wait(Start("sharded", "shard1", {"--shard", "1/2"})), 0) << Log("shard1");
+  EXPECT_EQ(CompletedRuns("sharded"), 2);
+  EXPECT_TRUE(fs::exists(dir_ / "sharded/results/quick/tiny/ks/seed_1/node.key"));
+  EXPECT_TRUE(fs::exists(dir_ / "sharded/results/quick/tiny/kbrl/seed_1/node.key"));
+  EXPECT_FALSE(fs::exists(dir_ / "sharded/reports/index.html"));
+  ASSERT_EQ(Wait(Start("sharded", "shard2", {"--shard", "2/2"})), 0) << Log("shard2");
+  EXPECT_EQ(CompletedRuns("sharded"), 4);
+
+  ASSERT_EQ(Wait(Start("sharded", "draw")), 0) << Log("draw");
+  EXPECT_NE(Log("draw").find("4 runs, 4 cached, 0 to run"), std::string::npos) << Log("draw");
+  EXPECT_TRUE(fs::exists(dir_ / "sharded/reports/index.html"));
+
+  EXPECT_NE(Wait(Start("sharded", "bad", {"--shard", "3/2"})), 0);
+  EXPECT_NE(Log("bad").find("--shard I/N needs 1 <= I <= N"), std::string::npos) << Log("bad");
+  EXPECT_NE(Wait(Start("sharded", "bad2", {"--shard", "1/0"})), 0);
+  EXPECT_NE(Log("bad2").find("--shard takes I/N"), std::string::npos) << Log("bad2");
 }
 
 }  // namespace
