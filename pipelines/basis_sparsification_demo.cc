@@ -202,10 +202,11 @@ bool WriteBasisSparsificationDemo(const BasisSparsificationOptions& options,
   for (const auto& task : tasks) {
     SparsificationErrors e;
     if (!RunBasisSparsification(task, options, &e, error)) return false;
-    for (size_t k = 0; k < task.sizes.size(); ++k) {
+    // Each method's rows together: gnuplot draws a line through consecutive rows only.
+    for (size_t k = 0; k < task.sizes.size(); ++k)
       row(e, "regression_mp", task.sizes[k], e.regression[k]);
+    for (size_t k = 0; k < task.sizes.size(); ++k)
       row(e, "rkhs_norm_mp", task.sizes[k], e.rkhs_norm[k]);
-    }
     row(e, "dense", task.dense_size, e.dense);
   }
   fs::create_directories(fs::path(dir) / "data");
