@@ -322,6 +322,12 @@ int main(int argc, char** argv) {
   rep->add_flag("--list-runs", ro.list_runs,
                 "print every run (experiment, run, seed), cached or pending, and its directory; "
                 "build nothing");
+  rep->add_flag("--plan", ro.plan,
+                "estimate the pending runs' core-hours and wall time from the timings of every "
+                "run already under --results (a power law in n per algorithm, MDP and stage); "
+                "build nothing");
+  rep->add_option("--slots", ro.slots, "parallel slots for --plan's wall time (default: --jobs)")
+      ->check(CLI::NonNegativeNumber);
   std::string shard;
   rep->add_option("--shard", shard,
                   "I/N: build only every N-th run, starting with the I-th (in a fixed order), "

@@ -9,6 +9,7 @@
 #include "data/atomic_file.h"
 #include "data/mdps/registry.h"
 #include "pipelines/config.h"
+#include "pipelines/cost_model.h"
 #include "pipelines/dag.h"
 #include "pipelines/progress.h"
 #include "pipelines/run_loop.h"
@@ -255,6 +256,7 @@ struct DagBuilder {
   ProgressDisplay** progress;  // set once the runs to build are counted
   std::vector<DagNode> dag;
   std::map<std::string, int> run_nodes;  // by stamp: a run shared through same_as is built once
+  std::vector<PlannedRun> planned;       // what --plan estimates, one per run node
 
   int Add(DagNode node) {
     dag.push_back(std::move(node));
@@ -319,6 +321,8 @@ struct DagBuilder {
     };
     *index = Add(std::move(node));
     run_nodes[dag[*index].stamp] = *index;
+    planned.push_back({e.id, run.name + " seed " + std::to_string(seed), config->algorithm,
+                       config->mdp, config->loop.iterations, 2 * config->loop.horizon, false});
     return true;
   }
 
@@ -436,6 +440,7 @@ bool Reproduce(const ReproduceOptions& options, std::string* error) {
                      fs::path(options.reports_dir) / "data",
                      &progress_ptr,
                      {},
+                     {},
                      {}};
   std::vector<int> index_inputs;
   for (const auto& e : experiments) {
@@ -449,6 +454,16 @@ bool Reproduce(const ReproduceOptions& options, std::string* error) {
 
   // Count what is to run, for the progress line.
   if (!ComputeDagKeys(&dag, error)) return false;
+  if (options.plan) {
+    size_t k = 0;  // `planned` follows the run nodes' order
+    for (const auto& n : dag)
+      if (n.is_run) builder.planned[k++].cached = IsCached(n);
+    const std::string text = PlanReport(options.results_dir, builder.planned,
+                                        options.slots > 0 ? options.slots : options.jobs, error);
+    if (text.empty()) return false;
+    std::printf("reproduce --profile %s --plan\n%s", options.profile.c_str(), text.c_str());
+    return true;
+  }
   if (options.list_runs) {
     for (const auto& n : dag)
       if (n.is_run)

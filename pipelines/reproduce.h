@@ -72,6 +72,10 @@ struct ReproduceOptions {
   std::string results_dir = "results";
   std::string reports_dir = "out/reports";  // DESIGN: outputs under out/, never in reports/
   bool list_runs = false;  // print every run node and whether it is cached; build nothing
+  // Print the cost model's estimate for the pending runs (pipelines/cost_model.h) on `slots`
+  // parallel slots (0: --jobs), fitted on every run under results_dir; build nothing.
+  bool plan = false;
+  int slots = 0;
   // --shard I/N (1 ≤ I ≤ N): build only the run nodes whose ordinal among all run nodes (in
   // the DAG's fixed order, cached or not) is I − 1 modulo N, and nothing downstream, so N
   // processes started anywhere split the runs without talking; a plain call afterwards draws.
