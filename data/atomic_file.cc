@@ -1,29 +1,77 @@
 #include "data/atomic_file.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace cmerl {
 
-bool WriteFileAtomically(const std::string& path, const std::string& text, std::string* error) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.flush();
-    if (!out) {
-      *error = "cannot write " + tmp;
-      return false;
-    }
-  }
+std::string TemporaryPathFor(const std::string& path) {
+  static std::atomic<unsigned long> counter{0};
+  char host[256] = "host";
+  gethostname(host, sizeof host - 1);
+  host[sizeof host - 1] = '\0';
+  return path + "." + host + "." + std::to_string(getpid()) + "." +
+         std::to_string(counter.fetch_add(1)) + ".tmp";
+}
+
+namespace {
+
+bool SyncFile(const std::string& path, int flags) {
+  const int fd = open(path.c_str(), flags);
+  if (fd < 0) return false;
+  const bool ok = fsync(fd) == 0;
+  return close(fd) == 0 && ok;
+}
+
+}  // namespace
+
+bool CommitTemporary(const std::string& tmp, const std::string& path, std::string* error) {
   std::error_code ec;
+  if (!SyncFile(tmp, O_RDONLY)) {
+    *error = "cannot sync " + tmp;
+    std::filesystem::remove(tmp, ec);
+    return false;
+  }
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     *error = "cannot rename " + tmp + ": " + ec.message();
+    std::filesystem::remove(tmp, ec);
     return false;
   }
+  // The rename itself is durable once the directory is synced (where the filesystem allows).
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  SyncFile(dir.empty() ? "." : dir, O_RDONLY | O_DIRECTORY);
   return true;
+}
+
+bool WriteFileAtomically(const std::string& path, const std::string& text, std::string* error) {
+  const std::string tmp = TemporaryPathFor(path);
+  const int fd = open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+  if (fd < 0) {
+    *error = "cannot write " + tmp;
+    return false;
+  }
+  size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    done += static_cast<size_t>(n);
+  }
+  const bool written = done == text.size() && fsync(fd) == 0;
+  if (close(fd) != 0 || !written) {
+    *error = "cannot write " + tmp;
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    return false;
+  }
+  return CommitTemporary(tmp, path, error);
 }
 
 bool EnsureWritableDirectory(const std::string& dir, std::string* error) {
@@ -43,7 +91,7 @@ bool EnsureWritableDirectory(const std::string& dir, std::string* error) {
     return false;
   }
   // Root passes every permission check, and /proc refuses only at write time: try a write.
-  const fs::path probe = fs::path(dir) / ".cmerl_write_probe.tmp";
+  const fs::path probe = TemporaryPathFor((fs::path(dir) / ".cmerl_write_probe").string());
   {
     std::ofstream out(probe, std::ios::binary);
     out << "probe";

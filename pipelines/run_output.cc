@@ -136,13 +136,10 @@ bool WriteRunOutputs(const std::string& dir, const RunConfig& config, const RunR
     return false;
   }
   fs::remove(fs::path(dir) / "manifest.json", ec);  // an old manifest must not mark new files
-  const std::string data_tmp = (fs::path(dir) / "dataset.csv.tmp").string();
-  if (!result.data.Save(data_tmp, error)) return false;
-  fs::rename(data_tmp, fs::path(dir) / "dataset.csv", ec);
-  if (ec) {
-    *error = "cannot rename " + data_tmp;
+  const std::string data_path = (fs::path(dir) / "dataset.csv").string();
+  const std::string data_tmp = TemporaryPathFor(data_path);
+  if (!result.data.Save(data_tmp, error) || !CommitTemporary(data_tmp, data_path, error))
     return false;
-  }
   return WriteFileAtomically((fs::path(dir) / "results.csv").string(), ResultsCsv(config, result),
                              error) &&
          WriteFileAtomically((fs::path(dir) / "timings.csv").string(), TimingsCsv(config, result),

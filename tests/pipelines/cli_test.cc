@@ -192,7 +192,8 @@ TEST_F(Cli, RunIsByteIdenticalForAFixedSeed) {
   for (const char* key : {"\"config_hash\"", "\"config_yaml\"", "\"code_version\"", "\"backend\"",
                           "\"machine\""})
     EXPECT_NE(manifest.find(key), std::string::npos) << key;
-  EXPECT_FALSE(fs::exists(a / "results.csv.tmp"));
+  for (const auto& e : fs::directory_iterator(a))
+    EXPECT_NE(e.path().extension(), ".tmp") << "a temporary file survived: " << e.path();
 }
 
 TEST_F(Cli, RunBadInputIsOneLineAndNoResults) {
