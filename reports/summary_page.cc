@@ -11,6 +11,7 @@
 #include "reports/csv_table.h"
 #include "reports/number_format.h"
 #include "reports/report.h"
+#include "reports/statistics.h"
 
 namespace cmerl {
 
@@ -68,15 +69,18 @@ bool WriteSummaryPage(const std::vector<std::string>& experiment_dirs,
         mean.push_back(t.Number("mean", r));
         m.seconds += t.Number("iteration_seconds", r) / t.rows();
       }
-      const int last = t.rows() - 1;
       m.reach = SamplesToReach(samples, mean, line);
       m.final_samples = samples.back();
-      const int seeds = static_cast<int>(t.Number("seeds", last));
-      m.final_text = Fixed(mean.back()) + " [" + Fixed(t.Number("t_lower", last)) + ", " +
-                     Fixed(t.Number("t_upper", last)) + "]" +
-                     (seeds < 5 ? " (" + std::to_string(seeds) + " seed" + (seeds > 1 ? "s" : "") +
-                                      ": no interval)"
-                                : "");
+      // Each seed's final return (the aggregate's seeds file), for the interval or the range.
+      CsvTable per_seed;
+      std::vector<double> finals;
+      if (CsvTable::Read(SeedReturnsPath(csv), &per_seed, &ignored) && per_seed.rows() > 0)
+        for (int s = 1; per_seed.Has("seed_" + std::to_string(s)); ++s)
+          finals.push_back(per_seed.Number("seed_" + std::to_string(s), per_seed.rows() - 1));
+      m.final_text = finals.empty() ? Fixed(mean.back()) : MeanAndSpreadText(finals);
+      if (finals.size() > 1 && finals.size() < 5)
+        m.final_text += " (" + std::to_string(finals.size()) + " seeds)";
+      if (finals.size() == 1) m.final_text += " (1 seed)";
       methods.push_back(m);
     }
     if (methods.empty()) continue;

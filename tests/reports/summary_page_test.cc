@@ -32,6 +32,8 @@ TEST(SummaryPage, GivesDqnsSamplesOverEachMethodsAndSaysWhenALineIsNotReached) {
       "iteration,samples,seeds,mean,t_lower,t_upper,iqm,iqm_lower,iqm_upper,iteration_seconds\n";
   std::ofstream(reports / "data" / "fig7_x_ccme.csv")
       << header << "1,200,5,20,18,22,20,18,22,1\n2,400,5,41,39,43,41,39,43,3\n";
+  std::ofstream(reports / "data" / "fig7_x_ccme_seeds.csv")  // two seeds: their range, no interval
+      << "iteration,seed_1,seed_2\n1,19,21\n2,40,42\n";
   std::ofstream(reports / "data" / "fig7_x_ks.csv")
       << header << "1,200,5,20,18,22,20,18,22,1\n2,400,5,30,28,32,30,28,32,1\n";
   std::ofstream(reports / "data" / "fig7_x_dqn.csv")
@@ -39,14 +41,14 @@ TEST(SummaryPage, GivesDqnsSamplesOverEachMethodsAndSaysWhenALineIsNotReached) {
   std::string error;
   ASSERT_TRUE(WriteSummaryPage({exp.string()}, reports.string(), &error)) << error;
   const std::string html = ReadFileText(reports / "summary.html");
-  EXPECT_NE(html.find("<td>CCME</td><td>41.00 [39.00, 43.00] at 400</td><td>400</td><td>2"
-                      "</td><td>2.00×</td>"),
+  EXPECT_NE(html.find("<td>CCME</td><td>41.00 (seeds 40.00 … 42.00) (2 seeds) at 400</td><td>400</td>"
+                      "<td>2</td><td>2.00×</td>"),
             std::string::npos)
       << html;
-  EXPECT_NE(html.find("<td>KS</td><td>30.00 [28.00, 32.00] at 400</td><td>not reached</td>"),
+  EXPECT_NE(html.find("<td>KS</td><td>30.00 at 400</td><td>not reached</td>"),
             std::string::npos)
       << html;
-  EXPECT_NE(html.find("<td>DQN</td><td>40.00 [38.00, 42.00] at 800</td><td>800</td>"),
+  EXPECT_NE(html.find("<td>DQN</td><td>40.00 at 800</td><td>800</td>"),
             std::string::npos)
       << html;
   fs::remove_all(root);
