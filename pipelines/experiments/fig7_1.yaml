@@ -20,7 +20,7 @@ base:
 runs:
   - {name: ks, label: "Kernel Smoothing", same_as: fig3_1/ks}
   - {name: cme_schur_l1proj, label: "CME-Schur-L1ProjSparse", same_as: fig5_1/cme_schur_l1proj}
-  - {name: pcme, label: "PCME (LSTD, delta, omega 0.1, gamma_fit 0.96; fixed phi)", same_as: fig4_3/lstd_g96_w01_delta}
+  - {name: pcme, label: "PCME (LSTD, delta, ω 0.1, γ-fit 0.96; fixed φ)", same_as: fig4_3/lstd_g96_w01_delta}
   - {name: ccme, label: "CCME-LassoSparse", same_as: fig5_1/ccme}
   - {name: accme, label: "ACCME-Top40Max", same_as: fig6_6/accme}
   - {name: dqn, label: "DQN (5 minibatches per transition)", same_as: figA_2_mc/updates_5}

@@ -23,7 +23,7 @@ base:
 runs:
   - {name: ks, label: "Kernel Smoothing", same_as: quad_nav_benchmarks/ks}
   - {name: cme_schur_l1proj, label: "CME-Schur-L1ProjSparse", same_as: quad_nav_benchmarks/cme_schur_l1proj}
-  - {name: pcme, label: "PCME (LSTD, delta, omega 0.1, gamma_fit 0.96; learnt phi)", same_as: fig4_7/lstd_g96_w01_delta}
+  - {name: pcme, label: "PCME (LSTD, delta, ω 0.1, γ-fit 0.96; learnt φ)", same_as: fig4_7/lstd_g96_w01_delta}
   - {name: ccme, label: "CCME-LassoSparse", same_as: fig5_3/ccme}
   - {name: accme, label: "ACCME-Top40Max", same_as: fig6_8/accme}
   - {name: dqn, label: "DQN (5 minibatches per transition)", config: {algorithm: dqn, model: {hidden: [25, 50, 100, 200, 300, 500], target_refresh: 2000}}}
