@@ -226,8 +226,12 @@ void DeepCmeModel::Train(const Dataset& data, Rng& rng) {
 }
 
 RowMatrix DeepCmeModel::Logits(const RowMatrix& states, int a) const {
+  return LogitsOfInputs(Inputs(StateActionRows(mdp_, states, a)));
+}
+
+RowMatrix DeepCmeModel::LogitsOfInputs(const RowMatrix& inputs) const {
   RowMatrix psi;
-  network_->Predict(Inputs(StateActionRows(mdp_, states, a)), &psi);
+  network_->Predict(inputs, &psi);
   const int d = network_->outputs();
   RowMatrix logits = psi * W_.leftCols(d).transpose();
   logits.rowwise() += W_.col(d).transpose();
@@ -245,7 +249,27 @@ Eigen::VectorXd DeepCmeModel::Rewards(const Mdp& mdp, const RowMatrix& states, i
 }
 
 WeightMatrix DeepCmeModel::ComputeWeights(const RowMatrix& states, int a, RowNorms* raw) const {
-  const RowMatrix logits = Logits(states, a);
+  return WeightsFromLogits(Logits(states, a));
+}
+
+std::vector<WeightMatrix> DeepCmeModel::WeightsAllActions(const RowMatrix& states,
+                                                          int num_actions, RowNorms* raw) const {
+  const Eigen::Index q = states.rows();
+  // Chunks of about 4096 rows: ψ (rows × 1000) and the logits (rows × |C|) stay tens of MB.
+  const int chunk = static_cast<int>(std::max<Eigen::Index>(1, 4096 / std::max<Eigen::Index>(1, q)));
+  std::vector<WeightMatrix> out;
+  for (int first = 0; first < num_actions; first += chunk) {
+    const int last = std::min(num_actions, first + chunk);
+    RowMatrix rows(q * (last - first), states.cols() + mdp_.ActionValue(0).size());
+    for (int a = first; a < last; ++a) rows.middleRows(q * (a - first), q) = StateActionRows(mdp_, states, a);
+    const RowMatrix logits = LogitsOfInputs(Inputs(rows));
+    for (int a = first; a < last; ++a)
+      out.push_back(WeightsFromLogits(logits.middleRows(q * (a - first), q)));
+  }
+  return out;
+}
+
+WeightMatrix DeepCmeModel::WeightsFromLogits(const RowMatrix& logits) const {
   const Eigen::Index q = logits.rows(), m = logits.cols();
   const int kept = KeptLogits();
   if (kept == m) {  // softmax: dense rows

@@ -70,6 +70,10 @@ class DeepCmeModel final : public TransitionModel {
   const RowMatrix& Support() const override { return support_; }
   std::string Backend() const override { return "libtorch"; }
   Eigen::VectorXd Rewards(const Mdp& mdp, const RowMatrix& states, int a) const override;
+  // Every action's weights from one pass of ψ_θ per chunk of actions, rather than one per
+  // action: acting on the holding pattern (169 actions) asked the network 169 times per step.
+  std::vector<WeightMatrix> WeightsAllActions(const RowMatrix& states, int num_actions,
+                                              RowNorms* raw) const override;
 
   // Logits W ψ_θ(s, a) + b for each row of `states` (rows × |C|).
   RowMatrix Logits(const RowMatrix& states, int a) const;
@@ -79,6 +83,8 @@ class DeepCmeModel final : public TransitionModel {
  private:
   WeightMatrix ComputeWeights(const RowMatrix& states, int a, RowNorms* raw) const override;
   RowMatrix Inputs(const RowMatrix& state_actions) const;  // scaled to [−1, 1]
+  RowMatrix LogitsOfInputs(const RowMatrix& inputs) const;  // W ψ_θ + b of scaled inputs
+  WeightMatrix WeightsFromLogits(const RowMatrix& logits) const;  // σ of each row
   void GrowSupport(const RowMatrix& added, Rng& rng);
   void Train(const Dataset& data, Rng& rng);
   void Prune(const std::vector<int>& keep);

@@ -195,5 +195,32 @@ TEST(DeepCmeTest, AccmeRLearnsTheRewardThePlannerUses) {
   EXPECT_GT(largest_gap, 0.0);
 }
 
+// WeightsAllActions batches ψ_θ over actions (in chunks of about 4096 rows): the same weights as
+// asking per action, to float32's rounding of a batch-size-dependent product.
+TEST(DeepCmeTest, AllActionsAtOnceEqualsPerAction) {
+  const Fixture f = MountainCarData(3);
+  for (DeepCmeVariant v : {DeepCmeVariant::kSoftmax, DeepCmeVariant::kTopNMax}) {
+    std::string error;
+    auto model = Make(f, v, Quick(30), &error);
+    ASSERT_TRUE(model) << error;
+    Rng rng(1);
+    FitSummary summary;
+    ASSERT_TRUE(model->Fit(f.data, rng, &summary, &error)) << error;
+    const RowMatrix queries = f.data.States().topRows(300);  // 300 rows: all 3 actions in one chunk
+    RowMatrix many(3000, 2);  // 3000 rows: one action per chunk
+    for (int r = 0; r < 10; ++r) many.middleRows(300 * r, 300) = queries;
+    for (const RowMatrix* q : std::vector<const RowMatrix*>{&queries, &many}) {
+      const std::vector<WeightMatrix> all = model->WeightsAllActions(*q, f.mdp->NumActions(), nullptr);
+      ASSERT_EQ(static_cast<int>(all.size()), f.mdp->NumActions());
+      for (int a = 0; a < f.mdp->NumActions(); ++a) {
+        const WeightMatrix one = model->Weights(*q, a);
+        const Eigen::VectorXd v = Eigen::VectorXd::LinSpaced(one.cols(), 0.0, 1.0);
+        for (Eigen::Index i = 0; i < q->rows(); i += 37)
+          EXPECT_NEAR(all[a].RowDot(i, v), one.RowDot(i, v), 1e-5) << "action " << a << " row " << i;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace cmerl
