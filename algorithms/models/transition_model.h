@@ -55,6 +55,13 @@ class TransitionModel {
     for (Eigen::Index i = 0; i < states.rows(); ++i) r[i] = mdp.Reward(states.row(i).transpose(), a);
     return r;
   }
+  // Rewards(mdp, states, a) for every action: column a of a states.rows() × num_actions matrix.
+  virtual Eigen::MatrixXd RewardsAllActions(const Mdp& mdp, const RowMatrix& states,
+                                            int num_actions) const {
+    Eigen::MatrixXd r(states.rows(), num_actions);
+    for (int a = 0; a < num_actions; ++a) r.col(a) = Rewards(mdp, states, a);
+    return r;
+  }
   // The numerical backend in use, for manifests ("none" when the model solves no system).
   virtual std::string Backend() const { return "none"; }
   // Basis functions of the weights' features (|B| for CCME; 0 for models with none).

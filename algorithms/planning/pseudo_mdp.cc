@@ -12,7 +12,7 @@ FiniteMdp BuildPseudoMdp(const Mdp& mdp, const TransitionModel& model, double ga
   FiniteMdp out;
   out.gamma = gamma;
   out.rewards.resize(support.rows(), mdp.NumActions());
-  for (int a = 0; a < mdp.NumActions(); ++a) out.rewards.col(a) = model.Rewards(mdp, support, a);
+  out.rewards = model.RewardsAllActions(mdp, support, mdp.NumActions());
   out.transitions = model.WeightsAllActions(support, mdp.NumActions(), raw);
   return out;
 }
@@ -25,11 +25,11 @@ std::vector<int> PseudoMdpGreedyPolicy::ActMany(const RowMatrix& states) const {
   std::vector<double> best_q(q, -INFINITY);
   const std::vector<WeightMatrix> weights =
       model_.WeightsAllActions(states, mdp_.NumActions(), nullptr);
+  const Eigen::MatrixXd rewards = model_.RewardsAllActions(mdp_, states, mdp_.NumActions());
   for (int a = 0; a < mdp_.NumActions(); ++a) {
     const WeightMatrix& w = weights[a];
-    const Eigen::VectorXd rewards = model_.Rewards(mdp_, states, a);
     for (Eigen::Index i = 0; i < q; ++i) {
-      const double value = rewards[i] + gamma_ * w.RowDot(i, values_);
+      const double value = rewards(i, a) + gamma_ * w.RowDot(i, values_);
       if (value > best_q[i]) {
         best_q[i] = value;
         best[i] = a;

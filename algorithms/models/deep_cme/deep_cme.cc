@@ -252,19 +252,45 @@ WeightMatrix DeepCmeModel::ComputeWeights(const RowMatrix& states, int a, RowNor
   return WeightsFromLogits(Logits(states, a));
 }
 
+// Chunks of about 4096 rows: ψ (rows × 1000) and the logits (rows × |C|) stay tens of MB.
+int DeepCmeModel::ActionsPerChunk(Eigen::Index rows) const {
+  return static_cast<int>(std::max<Eigen::Index>(1, 4096 / std::max<Eigen::Index>(1, rows)));
+}
+
+RowMatrix DeepCmeModel::ActionBlock(const RowMatrix& states, int first, int last) const {
+  const Eigen::Index q = states.rows();
+  RowMatrix rows(q * (last - first), states.cols() + mdp_.ActionValue(0).size());
+  for (int a = first; a < last; ++a) rows.middleRows(q * (a - first), q) = StateActionRows(mdp_, states, a);
+  return rows;
+}
+
 std::vector<WeightMatrix> DeepCmeModel::WeightsAllActions(const RowMatrix& states,
                                                           int num_actions, RowNorms* raw) const {
   const Eigen::Index q = states.rows();
-  // Chunks of about 4096 rows: ψ (rows × 1000) and the logits (rows × |C|) stay tens of MB.
-  const int chunk = static_cast<int>(std::max<Eigen::Index>(1, 4096 / std::max<Eigen::Index>(1, q)));
+  const int chunk = ActionsPerChunk(q);
   std::vector<WeightMatrix> out;
   for (int first = 0; first < num_actions; first += chunk) {
     const int last = std::min(num_actions, first + chunk);
-    RowMatrix rows(q * (last - first), states.cols() + mdp_.ActionValue(0).size());
-    for (int a = first; a < last; ++a) rows.middleRows(q * (a - first), q) = StateActionRows(mdp_, states, a);
-    const RowMatrix logits = LogitsOfInputs(Inputs(rows));
+    const RowMatrix logits = LogitsOfInputs(Inputs(ActionBlock(states, first, last)));
     for (int a = first; a < last; ++a)
       out.push_back(WeightsFromLogits(logits.middleRows(q * (a - first), q)));
+  }
+  return out;
+}
+
+Eigen::MatrixXd DeepCmeModel::RewardsAllActions(const Mdp& mdp, const RowMatrix& states,
+                                                int num_actions) const {
+  if (!LearnsReward()) return TransitionModel::RewardsAllActions(mdp, states, num_actions);
+  const Eigen::Index q = states.rows();
+  const int chunk = ActionsPerChunk(q), d = network_->outputs();
+  Eigen::MatrixXd out(q, num_actions);
+  for (int first = 0; first < num_actions; first += chunk) {
+    const int last = std::min(num_actions, first + chunk);
+    RowMatrix psi;
+    network_->Predict(Inputs(ActionBlock(states, first, last)), &psi);
+    Eigen::VectorXd r = psi * beta_.leftCols(d).transpose();
+    r.array() += beta_(0, d);
+    for (int a = first; a < last; ++a) out.col(a) = r.segment(q * (a - first), q);
   }
   return out;
 }

@@ -74,6 +74,8 @@ class DeepCmeModel final : public TransitionModel {
   // action: acting on the holding pattern (169 actions) asked the network 169 times per step.
   std::vector<WeightMatrix> WeightsAllActions(const RowMatrix& states, int num_actions,
                                               RowNorms* raw) const override;
+  Eigen::MatrixXd RewardsAllActions(const Mdp& mdp, const RowMatrix& states,
+                                    int num_actions) const override;
 
   // Logits W ψ_θ(s, a) + b for each row of `states` (rows × |C|).
   RowMatrix Logits(const RowMatrix& states, int a) const;
@@ -84,6 +86,9 @@ class DeepCmeModel final : public TransitionModel {
   WeightMatrix ComputeWeights(const RowMatrix& states, int a, RowNorms* raw) const override;
   RowMatrix Inputs(const RowMatrix& state_actions) const;  // scaled to [−1, 1]
   RowMatrix LogitsOfInputs(const RowMatrix& inputs) const;  // W ψ_θ + b of scaled inputs
+  // The state-action rows of `states` for actions first … last − 1, action-major.
+  RowMatrix ActionBlock(const RowMatrix& states, int first, int last) const;
+  int ActionsPerChunk(Eigen::Index rows) const;  // actions per pass of ψ_θ (about 4096 rows)
   WeightMatrix WeightsFromLogits(const RowMatrix& logits) const;  // σ of each row
   void GrowSupport(const RowMatrix& added, Rng& rng);
   void Train(const Dataset& data, Rng& rng);

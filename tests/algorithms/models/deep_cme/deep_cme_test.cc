@@ -193,6 +193,10 @@ TEST(DeepCmeTest, AccmeRLearnsTheRewardThePlannerUses) {
   }
   EXPECT_LT(squared, 0.25 * variance);
   EXPECT_GT(largest_gap, 0.0);
+  // All actions in one pass of ψ_θ: the same rewards, to float32's batch-size rounding.
+  const Eigen::MatrixXd all = model->RewardsAllActions(*f.mdp, S, f.mdp->NumActions());
+  for (int a = 0; a < f.mdp->NumActions(); ++a)
+    EXPECT_LT((all.col(a) - learnt[a]).cwiseAbs().maxCoeff(), 1e-5) << "action " << a;
 }
 
 // WeightsAllActions batches ψ_θ over actions (in chunks of about 4096 rows): the same weights as
