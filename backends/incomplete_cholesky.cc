@@ -126,4 +126,17 @@ void IncompleteCholeskySystem::Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* 
   *X /= ridge_;
 }
 
+bool IncompleteCholeskyFeatures(const GaussianKernel& kernel, const RowMatrix& points, int rank,
+                                Eigen::MatrixXd* G, std::vector<int>* pivots, std::string* error) {
+  KernelSystemOptions o;
+  o.type = KernelSystemType::kIncompleteCholesky;
+  o.rank_cap = rank;
+  o.tolerance = 1e-10;
+  IncompleteCholeskySystem system(o);
+  if (!system.FactorKernel(kernel, points, 1.0, error)) return false;  // the ridge is unused
+  *G = system.factor();
+  if (pivots) *pivots = system.pivots();
+  return true;
+}
+
 }  // namespace cmerl

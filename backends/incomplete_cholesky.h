@@ -52,4 +52,10 @@ class IncompleteCholeskySystem final : public KernelSystem {
   Eigen::MatrixXd dense_;             // the matrix path's K (full symmetric)
 };
 
+// The low-rank coordinates of a kernel over `points`: G (n × r, r ≤ rank) with K ≈ G Gᵀ, by the
+// pivoted factor above (tolerance 1e-10), and its pivots. CCME's targets and contraction
+// features (§5.1.1) and figure A.1's.
+bool IncompleteCholeskyFeatures(const GaussianKernel& kernel, const RowMatrix& points, int rank,
+                                Eigen::MatrixXd* G, std::vector<int>* pivots, std::string* error);
+
 }  // namespace cmerl

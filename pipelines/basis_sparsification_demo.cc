@@ -36,14 +36,8 @@ Eigen::MatrixXd Gram(const GaussianKernel& k, const RowMatrix& X, const RowMatri
 bool CholeskyTargets(const GaussianKernel& L, const RowMatrix& train, const RowMatrix& test,
                      int rank, Eigen::MatrixXd* P_train, Eigen::MatrixXd* P_test,
                      std::string* error) {
-  KernelSystemOptions o;
-  o.type = KernelSystemType::kIncompleteCholesky;
-  o.rank_cap = rank;
-  o.tolerance = 1e-10;
-  IncompleteCholeskySystem system(o);
-  if (!system.FactorKernel(L, train, 1.0, error)) return false;  // the ridge is not used here
-  *P_train = system.factor();
-  const std::vector<int>& pivots = system.pivots();
+  std::vector<int> pivots;
+  if (!IncompleteCholeskyFeatures(L, train, rank, P_train, &pivots, error)) return false;
   const Eigen::MatrixXd G_I = (*P_train)(pivots, Eigen::all);
   const RowMatrix centres = train(pivots, Eigen::all);
   *P_test = G_I.triangularView<Eigen::Lower>().solve(Gram(L, centres, test)).transpose();

@@ -95,12 +95,8 @@ std::string ComplexityTable(const std::vector<std::string>& experiment_dirs) {
   int rows = 0;
   for (const auto& dir : experiment_dirs) {
     nlohmann::json exp;
-    try {
-      std::ifstream in(fs::path(dir) / "experiment.json");
-      exp = nlohmann::json::parse(in);
-    } catch (const std::exception&) {
-      continue;
-    }
+    std::string unreadable;
+    if (!ReadJson(fs::path(dir) / "experiment.json", &exp, &unreadable)) continue;
     for (const auto& run : exp.at("runs")) {
       const fs::path run_dir = RunResultsDir(dir, run);
       std::string algorithm;

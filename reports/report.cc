@@ -22,8 +22,6 @@ namespace cmerl {
 
 namespace fs = std::filesystem;
 
-namespace {
-
 bool ReadJson(const fs::path& path, nlohmann::json* out, std::string* error) {
   try {
     std::ifstream in(path);
@@ -38,8 +36,6 @@ bool ReadJson(const fs::path& path, nlohmann::json* out, std::string* error) {
   }
   return true;
 }
-
-}  // namespace
 
 fs::path RunResultsDir(const std::string& experiment_dir, const nlohmann::json& run) {
   if (run.contains("results"))

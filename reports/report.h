@@ -25,6 +25,9 @@ namespace cmerl {
 // shared with another experiment (same_as), the directory its "results" names beside it.
 std::filesystem::path RunResultsDir(const std::string& experiment_dir, const nlohmann::json& run);
 
+// Parses a JSON file; false with a one-line message when it cannot be read or parsed.
+bool ReadJson(const std::filesystem::path& path, nlohmann::json* out, std::string* error);
+
 // One curve of a figure: a run's per-iteration aggregate over seeds.
 struct SeriesPoint {
   int iteration = 0;

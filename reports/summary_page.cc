@@ -40,12 +40,8 @@ bool WriteSummaryPage(const std::vector<std::string>& experiment_dirs,
   int tables = 0;
   for (const auto& dir : experiment_dirs) {
     nlohmann::json exp;
-    try {
-      std::ifstream in(fs::path(dir) / "experiment.json");
-      exp = nlohmann::json::parse(in);
-    } catch (const std::exception&) {
-      continue;
-    }
+    std::string unreadable;
+    if (!ReadJson(fs::path(dir) / "experiment.json", &exp, &unreadable)) continue;
     const std::string id = exp.value("id", std::string());
     const double line = exp.value("reference_return", NAN);
     struct Method {

@@ -21,19 +21,6 @@ Eigen::MatrixXd Gram(const GaussianKernel& k, const RowMatrix& X, const RowMatri
   return g;
 }
 
-// Rows G (n × r) of a pivoted incomplete Cholesky L ≈ G Gᵀ over the rows of `points`.
-bool CholeskyFeatures(const GaussianKernel& L, const RowMatrix& points, int rank,
-                      Eigen::MatrixXd* G, std::string* error) {
-  KernelSystemOptions o;
-  o.type = KernelSystemType::kIncompleteCholesky;
-  o.rank_cap = rank;
-  o.tolerance = 1e-10;
-  IncompleteCholeskySystem system(o);
-  if (!system.FactorKernel(L, points, 1.0, error)) return false;  // the ridge is not used here
-  *G = system.factor();
-  return true;
-}
-
 }  // namespace
 
 bool CcmeOptions::IsValid(int state_dim, int action_dim, std::string* error) const {
@@ -63,9 +50,10 @@ bool CcmeModel::LearnBasis(const Dataset& data, const RowMatrix& X, int n_old, b
   if (W_.size() == 0) {  // Alg 20 lines 19–20: the reward is the first fit's proxy residual
     p.targets.resize(static_cast<Eigen::Index>(eval.size()), 1);
     for (size_t i = 0; i < eval.size(); ++i) p.targets(i, 0) = data.rewards()[eval[i]];
-  } else if (!CholeskyFeatures({options_.kernel.state_scaling, options_.kernel.state_bandwidth},
-                               data.NextStates()(eval, Eigen::all), options_.cholesky_rank,
-                               &p.targets, error)) {
+  } else if (!IncompleteCholeskyFeatures(
+                 {options_.kernel.state_scaling, options_.kernel.state_bandwidth},
+                 data.NextStates()(eval, Eigen::all), options_.cholesky_rank, &p.targets, nullptr,
+                 error)) {
     return false;
   }
   p.scaling = options_.kernel.state_action_scaling;
@@ -144,8 +132,9 @@ bool CcmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::str
 bool CcmeModel::SetUpContraction(std::string* error) {
   if (options_.contraction != CcmeContraction::kLassoSparse) return true;
   Eigen::MatrixXd P;
-  if (!CholeskyFeatures({options_.kernel.state_scaling, options_.kernel.state_bandwidth},
-                        compression_.states(), options_.cholesky_rank, &P, error))
+  if (!IncompleteCholeskyFeatures({options_.kernel.state_scaling, options_.kernel.state_bandwidth},
+                                  compression_.states(), options_.cholesky_rank, &P, nullptr,
+                                  error))
     return false;
   contraction_design_ = P.transpose();  // column j: the features of c_j
   if (!contraction_lasso_) contraction_lasso_ = CreateConstrainedLasso(options_.lasso, error);
