@@ -63,7 +63,8 @@ bool FitCostModel(const std::string& results_dir, const std::string& exclude, Co
     const fs::path dir = it->path();
     if (it->path().filename() != "timings.csv" || !fs::exists(dir.parent_path() / "manifest.json"))
       continue;
-    if (!exclude.empty() && fs::equivalent(dir.parent_path(), exclude, ec)) continue;
+    std::error_code same_ec;  // apart from the walk's: a failed comparison must not end it
+    if (!exclude.empty() && fs::equivalent(dir.parent_path(), exclude, same_ec)) continue;
     CsvTable t;
     std::string ignored;
     if (!CsvTable::Read(dir.string(), &t, &ignored) || t.rows() == 0 || !t.Has("algorithm"))
