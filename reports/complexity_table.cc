@@ -110,7 +110,8 @@ std::string ComplexityTable(const std::vector<std::string>& experiment_dirs) {
         CsvTable results, timings;
         const fs::path seed = run_dir / ("seed_" + std::to_string(s));
         if (!fs::exists(seed / "manifest.json") || !ReadCsv(seed / "results.csv", &results) ||
-            !ReadCsv(seed / "timings.csv", &timings) || timings.rows() != results.rows())
+            !ReadCsv(seed / "timings.csv", &timings) || timings.rows() != results.rows() ||
+            results.rows() < kFirstIteration)
           continue;
         algorithm = results.Text("algorithm", 0);
         const auto it = ThesisRows().find(algorithm);
