@@ -15,6 +15,16 @@ void Dataset::Append(const State& s, int a, double r, const State& next) {
   rewards_.push_back(r);
 }
 
+Dataset Dataset::Head(int n) const {
+  Dataset head(state_dim_);
+  const auto d = static_cast<std::ptrdiff_t>(state_dim_);
+  head.states_.assign(states_.begin(), states_.begin() + n * d);
+  head.next_states_.assign(next_states_.begin(), next_states_.begin() + n * d);
+  head.actions_.assign(actions_.begin(), actions_.begin() + n);
+  head.rewards_.assign(rewards_.begin(), rewards_.begin() + n);
+  return head;
+}
+
 RowMatrix Dataset::States() const {
   return Eigen::Map<const RowMatrix>(states_.data(), size(), state_dim_);
 }

@@ -27,6 +27,9 @@ class Dataset {
   State state(int i) const;
   State next_state(int i) const;
 
+  // The first n transitions (D_j of a run whose D_k this is: rollouts only append).
+  Dataset Head(int n) const;
+
   // State-action points [s, a-value] (n × (d + action_dim)) for the state-action kernel.
   RowMatrix StateActions(const Mdp& mdp) const;
 

@@ -191,7 +191,17 @@ int Run(const std::string& config_path, const std::vector<std::string>& sets,
                  r.samples, r.mean_return, r.model_seconds, r.planning_seconds,
                  r.plan.improvements, r.plan.total_sweeps, r.fit.bandwidth);
   };
-  if (!RunExplorativePseudoPi(config, progress, &result, &error)) return Fail(error);
+  // A run killed mid-way (kill -9, a time limit) resumes from its last finished iteration
+  // when called again with the same config and --out.
+  Checkpointing checkpointing{CheckpointPath(out), CheckpointKey(config), [&](int k) {
+                                if (!quiet)
+                                  std::fprintf(stderr,
+                                               "resuming after iteration %d of %d from %s\n", k,
+                                               config.loop.iterations,
+                                               CheckpointPath(out).c_str());
+                              }};
+  if (!RunExplorativePseudoPi(config, progress, &result, &error, &checkpointing))
+    return Fail(error);
   if (!WriteRunOutputs(out, config, result, &error)) return Fail(error);
   return 0;
 }

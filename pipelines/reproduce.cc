@@ -308,8 +308,18 @@ struct DagBuilder {
                                             std::to_string(config->loop.iterations) +
                                             " return " + FormatNumber(it.mean_return));
       };
+      // A node killed mid-run resumes from its checkpoint when built again.
+      std::error_code ec;
+      fs::create_directories(dir, ec);
+      const Checkpointing checkpointing{CheckpointPath(dir.string()), CheckpointKey(*config),
+                                        [&](int k) {
+                                          if (*progress_ptr)
+                                            (*progress_ptr)->Update(
+                                                name, "resuming after iteration " +
+                                                          std::to_string(k));
+                                        }};
       RunResult result;
-      if (!RunExplorativePseudoPi(*config, on_iteration, &result, err) ||
+      if (!RunExplorativePseudoPi(*config, on_iteration, &result, err, &checkpointing) ||
           !WriteRunOutputs(dir.string(), *config, result, err))
         return false;
       double seconds = 0.0;

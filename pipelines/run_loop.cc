@@ -5,6 +5,7 @@
 #include "data/mdps/registry.h"
 #include "data/rollout.h"
 #include "backends/stopwatch.h"
+#include "pipelines/run_checkpoint.h"
 
 namespace cmerl {
 
@@ -61,23 +62,69 @@ bool ValidateRunConfig(const RunConfig& config, std::string* error) {
 }
 
 bool RunExplorativePseudoPi(const RunConfig& config, const ProgressFn& progress, RunResult* result,
-                            std::string* error) {
+                            std::string* error, const Checkpointing* checkpointing) {
   Parts parts;
   if (!Build(config, &parts, error)) return false;
   result->parameters = parts.parameters;
   return RunLearnerLoop(*parts.mdp, *parts.learner, config.loop, std::move(parts.initial),
-                        config.seed, progress, result, error);
+                        config.seed, progress, result, error, checkpointing);
 }
+
+namespace {
+
+// Restores the loop from a checkpoint of at most `iterations` iterations: records, D_k, the
+// engine, and the learner by replaying its updates. False (with `error` set) on failure; false
+// with `error` empty when there is nothing to resume.
+bool ResumeFromCheckpoint(const Checkpointing& checkpointing, int iterations, Learner& learner,
+                          Rng* rng, Dataset* data, RunResult* result,
+                          std::vector<Rng>* engines, std::string* error) {
+  RunCheckpoint c;
+  error->clear();
+  switch (LoadRunCheckpoint(checkpointing.path, checkpointing.key, &c, error)) {
+    case CheckpointLoad::kUnreadable: return false;
+    case CheckpointLoad::kAbsent:
+    case CheckpointLoad::kOtherKey: return false;
+    case CheckpointLoad::kLoaded: break;
+  }
+  const int k = static_cast<int>(c.iterations.size());
+  if (k == 0 || k > iterations) return false;
+  if (checkpointing.on_resume) checkpointing.on_resume(k);
+  const Stopwatch start;
+  std::vector<UpdateStep> steps(k);
+  for (int j = 0; j < k; ++j)
+    steps[j] = {c.iterations[j].samples, c.engines_before_update[j], c.iterations[j]};
+  if (!learner.Resume(c.data, steps, error)) {
+    *error = "resuming from " + checkpointing.path + ": " + *error;
+    return false;
+  }
+  result->resume_seconds = start.Seconds();
+  result->resumed_after = k;
+  result->iterations = std::move(c.iterations);
+  *engines = std::move(c.engines_before_update);
+  *rng = c.engine_after;
+  *data = std::move(c.data);
+  return true;
+}
+
+}  // namespace
 
 bool RunLearnerLoop(const Mdp& mdp, Learner& learner, const LoopOptions& loop, Dataset data,
                     std::uint64_t seed, const ProgressFn& progress, RunResult* result,
-                    std::string* error) {
+                    std::string* error, const Checkpointing* checkpointing) {
   Rng rng(seed);
   const RewardGreedyPolicy initial_policy(mdp);
   const Policy* policy = &initial_policy;  // π_k: π₀ until the first update
   result->iterations.clear();
+  std::vector<Rng> engines;  // before each update, for the checkpoint
+  if (checkpointing) {
+    if (ResumeFromCheckpoint(*checkpointing, loop.iterations, learner, &rng, &data, result,
+                             &engines, error))
+      policy = &learner.GreedyPolicy();
+    else if (!error->empty())
+      return false;
+  }
 
-  for (int k = 1; k <= loop.iterations; ++k) {
+  for (int k = static_cast<int>(result->iterations.size()) + 1; k <= loop.iterations; ++k) {
     IterationRecord rec;
     rec.iteration = k;
     Stopwatch iteration_start;
@@ -89,6 +136,7 @@ bool RunLearnerLoop(const Mdp& mdp, Learner& learner, const LoopOptions& loop, D
     rec.samples = data.size();
 
     // Learn: fit and plan (lines 6–17).
+    engines.push_back(rng);
     if (!learner.Update(data, rng, &rec, error)) {
       *error = "iteration " + std::to_string(k) + ": " + *error;
       return false;
@@ -104,6 +152,10 @@ bool RunLearnerLoop(const Mdp& mdp, Learner& learner, const LoopOptions& loop, D
     rec.return_std = eval.std_return;
     rec.iteration_seconds = iteration_start.Seconds();
     result->iterations.push_back(rec);
+    if (checkpointing &&
+        !SaveRunCheckpoint(checkpointing->path,
+                           {checkpointing->key, result->iterations, engines, rng, data}, error))
+      return false;
     if (progress) progress(rec);
   }
   result->data = std::move(data);

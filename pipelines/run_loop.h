@@ -31,20 +31,32 @@ struct RunResult {
   Dataset data;
   std::string backend;  // the learner's linear-algebra backend, as it resolved it
   EffectiveParameters parameters;  // every section's parameters, defaults filled in
+  int resumed_after = 0;           // iterations restored from a checkpoint (0: ran from the start)
+  double resume_seconds = 0.0;     // spent bringing the learner back (Learner::Resume)
+};
+
+// Where a run keeps its checkpoint after each iteration (pipelines/run_checkpoint.h), so a
+// killed run resumes from its last finished iteration. `key` ties it to one config and build
+// (CheckpointKey); a checkpoint with another key is replaced.
+struct Checkpointing {
+  std::string path;
+  std::string key;
+  std::function<void(int iterations)> on_resume;  // before the learner replays its updates
 };
 
 // Called after every iteration (progress lines on long runs).
 using ProgressFn = std::function<void(const IterationRecord&)>;
 
-// Builds the MDP and learner from `config` and runs it. Returns false with a one-line message.
+// Builds the MDP and learner from `config` and runs it, resuming from `checkpointing`'s file
+// when it holds this run. Returns false with a one-line message.
 bool RunExplorativePseudoPi(const RunConfig& config, const ProgressFn& progress, RunResult* result,
-                            std::string* error);
+                            std::string* error, const Checkpointing* checkpointing = nullptr);
 
 // The loop itself, on a given MDP and learner, from `initial` data, with the engine seeded
 // from `seed` (what RunExplorativePseudoPi calls; tests drive learners of their own with it).
 bool RunLearnerLoop(const Mdp& mdp, Learner& learner, const LoopOptions& loop, Dataset initial,
                     std::uint64_t seed, const ProgressFn& progress, RunResult* result,
-                    std::string* error);
+                    std::string* error, const Checkpointing* checkpointing = nullptr);
 
 // The learner's sections of a run config (kernel, model, backend, γ, planner).
 LearnerSettings LearnerSettingsOf(const RunConfig& config);

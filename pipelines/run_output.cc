@@ -24,6 +24,12 @@ std::string CodeVersion() { return std::string(CMERL_VERSION) + "+" + CMERL_GIT_
 
 std::string SourceKey() { return CMERL_SOURCE_KEY; }
 
+std::string CheckpointKey(const RunConfig& config) { return SourceKey() + " " + config.hash; }
+
+std::string CheckpointPath(const std::string& dir) {
+  return (std::filesystem::path(dir) / "checkpoint.bin").string();
+}
+
 namespace {
 
 std::string G(double x) { return Significant(x, 12); }
@@ -119,6 +125,10 @@ std::string Manifest(const RunConfig& c, const RunResult& r) {
                               std::to_string(EIGEN_MINOR_VERSION)},
                 {"openmp_threads", omp_get_max_threads()}};
   m["machine"] = {{"hostname", host}, {"hardware_threads", std::thread::hardware_concurrency()}};
+  // A run resumed from a checkpoint: timings.csv's first rows are from the process that was
+  // stopped; the replay that brought the learner back is here.
+  m["resumed_after_iteration"] = r.resumed_after;
+  m["resume_seconds"] = r.resume_seconds;
   m["files"] = {{"results", "results.csv"},
                 {"timings", "timings.csv"},
                 {"dataset", "dataset.csv"}};
@@ -140,11 +150,15 @@ bool WriteRunOutputs(const std::string& dir, const RunConfig& config, const RunR
   const std::string data_tmp = TemporaryPathFor(data_path);
   if (!result.data.Save(data_tmp, error) || !CommitTemporary(data_tmp, data_path, error))
     return false;
-  return WriteFileAtomically((fs::path(dir) / "results.csv").string(), ResultsCsv(config, result),
-                             error) &&
-         WriteFileAtomically((fs::path(dir) / "timings.csv").string(), TimingsCsv(config, result),
-                             error) &&
-         WriteFileAtomically((fs::path(dir) / "manifest.json").string(), Manifest(config, result), error);
+  if (!WriteFileAtomically((fs::path(dir) / "results.csv").string(), ResultsCsv(config, result),
+                           error) ||
+      !WriteFileAtomically((fs::path(dir) / "timings.csv").string(), TimingsCsv(config, result),
+                           error) ||
+      !WriteFileAtomically((fs::path(dir) / "manifest.json").string(), Manifest(config, result),
+                           error))
+    return false;
+  fs::remove(CheckpointPath(dir), ec);  // the run is complete: nothing to resume
+  return true;
 }
 
 }  // namespace cmerl

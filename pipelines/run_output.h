@@ -6,6 +6,8 @@
 //   dataset.csv   the transitions collected (Dataset CSV).
 //   manifest.json the effective config, its hash, the code version, backend and machine;
 //                 written last, so its presence marks a complete run.
+//   checkpoint.bin while the run is under way (pipelines/run_checkpoint.h); removed once the
+//                 files above are written.
 // Each file is written to a temporary name and renamed, so a killed run leaves no partial file.
 #include <string>
 
@@ -24,5 +26,9 @@ std::string ResultsCsv(const RunConfig& config, const RunResult& result);
 std::string CodeVersion();
 // The hash of the sources that make results (CMakeLists.txt): the code part of cache keys.
 std::string SourceKey();
+
+// What ties a run's checkpoint to its config and this build, and where it lives in its directory.
+std::string CheckpointKey(const RunConfig& config);
+std::string CheckpointPath(const std::string& dir);
 
 }  // namespace cmerl

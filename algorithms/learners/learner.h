@@ -7,6 +7,7 @@
 // model-free ones (DQN) plug in alike; tests/algorithms/learners/learner_test.cc runs an LSPI
 // learner, model-free and feature-based, through the unchanged loop.
 #include <string>
+#include <vector>
 
 #include "algorithms/models/transition_model.h"
 #include "algorithms/planning/pseudo_mdp.h"
@@ -24,6 +25,13 @@ struct LearnerRecord {
   double model_seconds = 0.0, planning_seconds = 0.0;
 };
 
+// One update of a run as it first ran: what a resuming run replays (Learner::Resume).
+struct UpdateStep {
+  int samples = 0;       // the update saw the first `samples` transitions
+  Rng engine;            // the engine as it was when the update began
+  LearnerRecord record;  // what the update reported
+};
+
 class Learner {
  public:
   virtual ~Learner() = default;
@@ -33,6 +41,20 @@ class Learner {
   virtual bool Update(const Dataset& data, Rng& rng, LearnerRecord* record, std::string* error) = 0;
   // The greedy policy of the last successful Update, valid until the next.
   virtual const Policy& GreedyPolicy() const = 0;
+  // Brings a new learner to the state its earlier updates left, so a run killed after iteration
+  // k resumes there with the same bytes as a run never stopped (issue 17): replays `steps` (the
+  // first k updates) on the prefixes of `data` (D_k). Afterwards GreedyPolicy is π_{k+1}. The
+  // default replays every update; a learner that can skip work in all but the last (a planner
+  // whose output the next update does not read) overrides it.
+  virtual bool Resume(const Dataset& data, const std::vector<UpdateStep>& steps,
+                      std::string* error) {
+    for (const UpdateStep& step : steps) {
+      Rng rng = step.engine;
+      LearnerRecord record;
+      if (!Update(data.Head(step.samples), rng, &record, error)) return false;
+    }
+    return true;
+  }
   // The numerical backend in use, for manifests ("none" when it solves no system).
   virtual std::string Backend() const { return "none"; }
 };

@@ -20,4 +20,17 @@ bool PseudoMdpLearner::Update(const Dataset& data, Rng& rng, LearnerRecord* reco
   return true;
 }
 
+bool PseudoMdpLearner::Resume(const Dataset& data, const std::vector<UpdateStep>& steps,
+                              std::string* error) {
+  if (steps.empty()) return true;
+  policy_.reset();
+  for (std::size_t j = 0; j + 1 < steps.size(); ++j) {
+    Rng rng = steps[j].engine;
+    if (!model_->Replay(data.Head(steps[j].samples), rng, steps[j].record.fit, error)) return false;
+  }
+  Rng rng = steps.back().engine;
+  LearnerRecord record;
+  return Update(data.Head(steps.back().samples), rng, &record, error);
+}
+
 }  // namespace cmerl

@@ -15,6 +15,10 @@ class PseudoMdpLearner final : public Learner {
       : mdp_(mdp), model_(std::move(model)), gamma_(gamma), planner_(planner) {}
   std::string Name() const override { return model_->Name(); }
   bool Update(const Dataset& data, Rng& rng, LearnerRecord* record, std::string* error) override;
+  // Planning reads only the model, and the next fit does not read the plan: replays the
+  // model's fits (TransitionModel::Replay) and plans once, after the last.
+  bool Resume(const Dataset& data, const std::vector<UpdateStep>& steps,
+              std::string* error) override;
   const Policy& GreedyPolicy() const override { return *policy_; }
   std::string Backend() const override { return model_->Backend(); }
   const TransitionModel& model() const { return *model_; }

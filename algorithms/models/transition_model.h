@@ -33,6 +33,16 @@ class TransitionModel {
   virtual std::string Name() const = 0;
   // Fits on all of `data`. Returns false with a message on numerical failure.
   virtual bool Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::string* error) = 0;
+  // Brings the model to the state Fit(data, rng) would leave, for a run resuming mid-way
+  // (Learner::Resume): `recorded` is what that fit reported when it first ran. Only the state
+  // the next Fit reads must be restored, not the weights, so a model whose fits carry little
+  // from one to the next (FLAM-ADMM: σ_SA and the fit count) skips the solve. The default fits.
+  virtual bool Replay(const Dataset& data, Rng& rng, const FitSummary& recorded,
+                      std::string* error) {
+    (void)recorded;
+    FitSummary summary;
+    return Fit(data, rng, &summary, error);
+  }
   // The support states (m × d), in the order of the weights' columns.
   virtual const RowMatrix& Support() const = 0;
   // α(q_i, a) for every row q_i of `states`: a states.rows() × m weight matrix. When `raw` is

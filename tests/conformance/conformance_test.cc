@@ -23,6 +23,7 @@
 #include "data/atomic_file.h"
 #include "data/mdps/registry.h"
 #include "pipelines/run_loop.h"
+#include "pipelines/run_output.h"
 
 namespace cmerl {
 namespace {
@@ -174,6 +175,54 @@ TEST_P(LearnerConformance, TheSameSeedGivesTheSameRun) {
   }
 }
 
+// A run killed after iteration 3 and resumed from its checkpoint (Learner::Resume replays the
+// learner's updates) ends as a run never stopped: the same results rows and transitions, bit
+// for bit, over two iterations learnt after the resume (issue 17). Stopping after 3 puts a fit
+// that does not relearn (relearn_at 1, 2, 5) right after the resume, so what a replay restores
+// of an earlier relearn (σ_SA, λ, a grown system) is what the next fit reads. Every learner, on mountain
+// car: what is restored (records, transitions, engines, the learner's replayed updates) does
+// not depend on the MDP, and the quadrocopter's 81 and 169 actions make each run slow.
+class ResumeConformance : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ResumeConformance, AResumedRunEqualsARunNeverStopped) {
+  const std::string algorithm = GetParam(), mdp_name = "mountain_car";
+  auto mdp = Make(mdp_name, true);
+  ASSERT_NE(mdp, nullptr);
+  LoopOptions loop;
+  loop.horizon = 15;
+  loop.eval_episodes = 2;
+  const auto run = [&](int iterations, const Checkpointing* checkpointing, RunResult* r) {
+    std::string error;
+    auto learner = MakeLearner(algorithm, *mdp, SettingsFor(algorithm, *mdp), nullptr, &error);
+    ASSERT_NE(learner, nullptr) << error;
+    LoopOptions l = loop;
+    l.iterations = iterations;
+    ASSERT_TRUE(RunLearnerLoop(*mdp, *learner, l, Dataset(mdp->StateDim()), 5, nullptr, r,
+                               &error, checkpointing))
+        << error;
+  };
+  const std::string dir = ::testing::TempDir() + "resume_" + algorithm + "_" + mdp_name;
+  std::filesystem::create_directories(dir);
+  const Checkpointing checkpointing{dir + "/checkpoint.bin", "conformance", nullptr};
+  std::filesystem::remove(checkpointing.path);
+  RunResult straight, stopped, resumed;
+  run(5, nullptr, &straight);
+  run(3, &checkpointing, &stopped);  // its checkpoint stays: as if killed in iteration 4
+  run(5, &checkpointing, &resumed);
+  EXPECT_EQ(stopped.resumed_after, 0);
+  EXPECT_EQ(resumed.resumed_after, 3);
+  const RunConfig c;
+  EXPECT_EQ(ResultsCsv(c, resumed), ResultsCsv(c, straight));
+  ASSERT_EQ(resumed.data.size(), straight.data.size());
+  for (int i = 0; i < straight.data.size(); ++i) {
+    ASSERT_EQ(resumed.data.state(i), straight.data.state(i)) << i;
+    ASSERT_EQ(resumed.data.actions()[i], straight.data.actions()[i]) << i;
+    ASSERT_EQ(resumed.data.rewards()[i], straight.data.rewards()[i]) << i;
+    ASSERT_EQ(resumed.data.next_state(i), straight.data.next_state(i)) << i;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 std::vector<Pair> Pairs() {
   std::vector<Pair> out;
   for (const auto& a : AlgorithmNames())
@@ -185,6 +234,9 @@ INSTANTIATE_TEST_SUITE_P(Registry, LearnerConformance, ::testing::ValuesIn(Pairs
                          [](const auto& info) {
                            return std::get<0>(info.param) + "_on_" + std::get<1>(info.param);
                          });
+
+INSTANTIATE_TEST_SUITE_P(Registry, ResumeConformance, ::testing::ValuesIn(AlgorithmNames()),
+                         [](const auto& info) { return info.param; });
 
 class MdpConformance : public ::testing::TestWithParam<std::string> {};
 

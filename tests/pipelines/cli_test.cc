@@ -1,12 +1,16 @@
 // Integration tests of the `cmerl` command line (DESIGN.md contract): bad input gets one line
 // on stderr, a non-zero exit and no results file; a fixed seed gives byte-identical results.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "data/atomic_file.h"
 
@@ -194,6 +198,55 @@ TEST_F(Cli, RunIsByteIdenticalForAFixedSeed) {
     EXPECT_NE(manifest.find(key), std::string::npos) << key;
   for (const auto& e : fs::directory_iterator(a))
     EXPECT_NE(e.path().extension(), ".tmp") << "a temporary file survived: " << e.path();
+}
+
+// Issue 17: a run killed with SIGKILL inside an iteration, then called again with the same
+// config and --out, resumes after its last finished iteration and writes the bytes of a run
+// never stopped. FLAM-ADMM, whose resume restores σ_SA and the fit count instead of re-solving.
+TEST_F(Cli, ARunKilledInsideAnIterationResumesWithTheSameBytes) {
+  const std::string config = WriteConfig(
+      "flam.yaml",
+      "algorithm: flam_admm\nseed: 3\niterations: 3\n"
+      "mdp: {name: mountain_car, noise: true, action_repeat: 5}\n"
+      "kernel: {state_scaling: [1, 100], state_action_scaling: [1, 100, 0.04], "
+      "state_bandwidth: 0.5}\n"
+      "model: {bandwidth: 0.2}\n"
+      "loop: {horizon: 50, gamma: 0.99, epsilon: 0.3, eval_episodes: 5}\n"
+      "planner: {evaluation: direct}\n");
+  const fs::path straight = dir_ / "straight", killed = dir_ / "killed";
+  ASSERT_EQ(Run("run --quiet --config " + config + " --out " + straight.string()).exit_code, 0);
+
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    execl(CMERL_BINARY, CMERL_BINARY, "run", "--quiet", "--config", config.c_str(), "--out",
+          killed.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // The checkpoint appears when iteration 1 ends; the kill lands in iteration 2 (its fit takes
+  // about a second), before any results file.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(2);
+  while (!fs::exists(killed / "checkpoint.bin") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  ASSERT_TRUE(fs::exists(killed / "checkpoint.bin"));
+  ASSERT_FALSE(fs::exists(killed / "results.csv")) << "the run ended before the kill";
+
+  const Output resumed = Run("run --config " + config + " --out " + killed.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("resuming after iteration 1 of 3"), std::string::npos) << resumed.err;
+  EXPECT_EQ(resumed.err.find("iter  1/3"), std::string::npos) << "iteration 1 ran again";
+  for (const char* file : {"results.csv", "dataset.csv"})
+    EXPECT_EQ(cmerl::ReadFileText((killed / file).string()),
+              cmerl::ReadFileText((straight / file).string()))
+        << file;
+  EXPECT_NE(cmerl::ReadFileText((killed / "manifest.json").string())
+                .find("\"resumed_after_iteration\": 1"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(killed / "checkpoint.bin"));  // complete: nothing left to resume
 }
 
 TEST_F(Cli, RunBadInputIsOneLineAndNoResults) {

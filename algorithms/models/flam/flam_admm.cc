@@ -90,6 +90,12 @@ bool FlamAdmmModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std:
   return true;
 }
 
+bool FlamAdmmModel::Replay(const Dataset&, Rng&, const FitSummary& recorded, std::string*) {
+  ++fits_;
+  bandwidth_ = recorded.bandwidth;
+  return true;
+}
+
 WeightMatrix FlamAdmmModel::ComputeWeights(const RowMatrix& states, int a, RowNorms* raw) const {
   Eigen::MatrixXd alpha = F_ * Features(states, a);  // m × q
   RowNorms::Record(alpha, raw);

@@ -36,6 +36,10 @@ class FlamAdmmModel final : public TransitionModel {
   FlamAdmmModel(const Mdp& mdp, const FlamAdmmOptions& options);
   std::string Name() const override { return "flam_admm"; }
   bool Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::string* error) override;
+  // A fit carries only σ_SA and the fit count to the next (F is solved afresh each time), so a
+  // resuming run restores those from the record instead of re-running hours of ADMM.
+  bool Replay(const Dataset& data, Rng& rng, const FitSummary& recorded,
+              std::string* error) override;
   const RowMatrix& Support() const override { return support_; }
   std::string Backend() const override { return ToString(options_.least_squares); }
 
