@@ -343,6 +343,24 @@ int main(int argc, char** argv) {
                   "I/N: build only every N-th run, starting with the I-th (in a fixed order), "
                   "and no figures: N processes on any machines sharing --results split the "
                   "runs; a plain call afterwards draws the report");
+  rep->add_option("--executor", ro.executor,
+                  "local: build on --jobs workers here; slurm: submit every pending run as one "
+                  "Slurm job array (each task's --time from the cost model), wait, then draw "
+                  "here. Assumes --results and --reports are on a filesystem all nodes share")
+      ->capture_default_str();
+  rep->add_option("--partition", ro.slurm.partition, "slurm: the partition (default: the cluster's)");
+  rep->add_option("--account", ro.slurm.account, "slurm: the account to charge");
+  rep->add_option("--cpus-per-run", ro.slurm.cpus_per_run,
+                  "slurm: CPUs (OpenMP threads) per run")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  rep->add_flag("--no-wait", ro.no_wait,
+                "slurm: return once submitted; the same command later submits what is missing "
+                "and draws");
+  rep->add_option("--run-ordinal", ro.run_ordinal,
+                  "build only the K-th run of --list-runs (from 0) and nothing downstream: what "
+                  "one Slurm task runs")
+      ->check(CLI::NonNegativeNumber);
 
   auto* golden = app.add_subcommand(
       "golden",

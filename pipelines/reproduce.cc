@@ -416,11 +416,75 @@ struct DagBuilder {
   }
 };
 
+// --executor slurm: submits the pending run nodes as one job array and (unless --no-wait)
+// waits for it. Afterwards every run node the array did not finish fails with a line naming
+// its log, so the local DAG that follows draws what it can and reports the rest.
+bool SubmitToSlurm(const ReproduceOptions& options, const std::vector<PlannedRun>& planned,
+                   std::vector<DagNode>* dag, std::string* error) {
+  CostModel model;
+  if (!FitCostModel(options.results_dir, "", &model, error)) return false;
+  std::vector<SlurmTask> tasks;
+  int ordinal = 0;
+  std::size_t k = 0;  // `planned` follows the run nodes' order
+  for (const auto& n : *dag) {
+    if (!n.is_run) continue;
+    const PlannedRun& p = planned[k++];
+    if (!IsCached(n)) {
+      SlurmTask t{ordinal, n.name, -1.0};
+      if (!PredictRunSeconds(model, p.algorithm, p.mdp, p.iterations, p.samples_per_iteration,
+                             &t.estimated_seconds))
+        t.estimated_seconds = -1.0;
+      tasks.push_back(t);
+    }
+    ++ordinal;
+  }
+  std::printf("reproduce --profile %s --executor slurm: %d runs, %zu to submit\n",
+              options.profile.c_str(), ordinal, tasks.size());
+  const fs::path results = fs::absolute(options.results_dir);
+  const fs::path slurm_dir = results / options.profile / ".slurm";
+  std::error_code ec;
+  fs::create_directories(slurm_dir, ec);
+  std::vector<std::string> command = {fs::read_symlink("/proc/self/exe", ec).string(),
+                                      "reproduce", "--profile", options.profile,
+                                      "--results", results.string(),
+                                      "--reports", fs::absolute(options.reports_dir).string()};
+  if (!options.only.empty()) {
+    std::string only;
+    for (const auto& id : options.only) only += (only.empty() ? "" : ",") + id;
+    command.insert(command.end(), {"--only", only});
+  }
+  std::vector<std::string> jobs;
+  if (!SubmitRunArray(tasks, command, slurm_dir.string(), options.slurm, &jobs, error))
+    return false;
+  if (options.no_wait) {
+    if (!jobs.empty())
+      std::printf("slurm: submitted; the same command again, once the jobs are done, submits "
+                  "what failed and draws the report\n");
+    return true;
+  }
+  if (!WaitForJobs(jobs, options.slurm.poll_seconds, error)) return false;
+  const std::string where = slurm_dir.string();
+  for (auto& n : *dag)
+    if (n.is_run && !IsCached(n)) {
+      const std::string name = n.name;
+      n.build = [name, where](std::string*, std::string* err) {
+        *err = name + ": the Slurm task did not finish it (logs in " + where +
+               "); the same command again resubmits it";
+        return false;
+      };
+    }
+  return true;
+}
+
 }  // namespace
 
 bool Reproduce(const ReproduceOptions& options, std::string* error) {
   if (options.jobs < 1) {
     *error = "--jobs must be >= 1";
+    return false;
+  }
+  if (options.executor != "local" && options.executor != "slurm") {
+    *error = "--executor must be local or slurm, got '" + options.executor + "'";
     return false;
   }
   std::vector<Experiment> experiments;
@@ -481,6 +545,21 @@ bool Reproduce(const ReproduceOptions& options, std::string* error) {
                     fs::path(n.stamp).parent_path().c_str());
     return true;
   }
+  if (options.run_ordinal >= 0) {
+    std::vector<DagNode> mine;
+    int ordinal = 0;
+    for (auto& n : dag)
+      if (n.is_run && ordinal++ == options.run_ordinal) mine.push_back(std::move(n));
+    if (mine.empty()) {
+      *error = "--run-ordinal " + std::to_string(options.run_ordinal) + ": there are only " +
+               std::to_string(ordinal) + " run nodes";
+      return false;
+    }
+    dag = std::move(mine);
+  }
+  if (options.executor == "slurm" && !SubmitToSlurm(options, builder.planned, &dag, error))
+    return false;
+  if (options.executor == "slurm" && options.no_wait) return true;
   if (options.shard_count > 0) {
     if (options.shard_index < 1 || options.shard_index > options.shard_count) {
       *error = "--shard I/N needs 1 <= I <= N";

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "pipelines/slurm_executor.h"
+
 namespace cmerl {
 
 struct Profile {
@@ -80,6 +82,14 @@ struct ReproduceOptions {
   // the DAG's fixed order, cached or not) is I − 1 modulo N, and nothing downstream, so N
   // processes started anywhere split the runs without talking; a plain call afterwards draws.
   int shard_index = 0, shard_count = 0;
+  // --run-ordinal K: build only the run node of ordinal K (among all run nodes, in that order)
+  // and nothing downstream: what one Slurm array task runs.
+  int run_ordinal = -1;
+  // "local" builds here on --jobs workers; "slurm" submits the pending run nodes as a job array
+  // (pipelines/slurm_executor.h), waits for it unless `no_wait`, then draws here.
+  std::string executor = "local";
+  SlurmOptions slurm;
+  bool no_wait = false;
 };
 
 bool Reproduce(const ReproduceOptions& options, std::string* error);

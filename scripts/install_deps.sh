@@ -16,6 +16,7 @@ PACKAGES=(
   libbenchmark-dev
   gnuplot-nox              # figures (PNG via pngcairo, SVG)
   libtorch-dev             # the neural-network layer (deep CMEs, DQN)
+  slurmctld slurmd slurm-client munge  # the local Slurm cluster of tests/slurm (issue 17)
 )
 
 missing=()

@@ -344,4 +344,30 @@ TEST_F(Cli, UnwritableOutputFailsBeforeComputing) {
   EXPECT_FALSE(fs::exists(dir_ / "res" / "quick"));
 }
 
+// The executors' bad input: an unknown executor, and Slurm asked for where it is not installed
+// (PATH without sbatch). One line each, nothing run.
+TEST_F(Cli, ExecutorBadInputIsOneLine) {
+  const fs::path exps = dir_ / "experiments";
+  fs::create_directories(exps);
+  std::ofstream(exps / "tiny.yaml")
+      << "id: tiny\ntitle: t\nthesis_figure: '3.1'\nreference_return: 40\n"
+         "base: {mdp: {name: mountain_car}, kernel: {state_scaling: [1, 100], "
+         "state_action_scaling: [1, 100, 0.04], state_bandwidth: 0.5}}\n"
+         "runs: [{name: ks, config: {algorithm: ks}}]\n"
+         "profiles: {quick: {seeds: 1, iterations: 50}}\n";
+  const std::string args = "reproduce --only tiny --results " + (dir_ / "res").string() +
+                           " --reports " + (dir_ / "rep").string();
+  for (const auto& [extra, env, message] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {" --executor pbs", "", "--executor must be local or slurm, got 'pbs'"},
+           {" --executor slurm", "PATH=/nonexistent", "--executor slurm: sbatch is not on PATH"},
+           {" --run-ordinal 1", "", "--run-ordinal 1: there are only 1 run nodes"}}) {
+    const Output o = Run(args + extra, "CMERL_EXPERIMENTS=" + exps.string() + " " + env);
+    EXPECT_EQ(o.exit_code, 2) << extra << ": " << o.err;
+    EXPECT_EQ(o.err.rfind("cmerl: error: " + message, 0), 0u) << extra << ": " << o.err;
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << extra << ": " << o.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "res" / "quick" / "tiny" / "ks" / "seed_1" / "manifest.json"));
+}
+
 }  // namespace
