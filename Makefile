@@ -18,10 +18,11 @@ test: build
 	@# oversubscribing two cores made the suite 3x slower.
 	cd $(BUILD) && OMP_NUM_THREADS=1 ctest --output-on-failure -j $(JOBS)
 
-# PROFILE=full for the thesis's scale; REPRODUCE_JOBS=2 runs two runs at once, sharing the OpenMP
-# threads between them (one each on these 2-core machines).
+# PROFILE=full for the thesis's scale. Every core by default: one run per core, the OpenMP
+# threads shared between them (one each on these 2-core machines); REPRODUCE_JOBS=1 for one run
+# with all the threads.
 PROFILE ?= quick
-REPRODUCE_JOBS ?= 1
+REPRODUCE_JOBS ?= $(JOBS)
 # The standalone figures first, so that the report's index (written last) shows them.
 reproduce: build
 	$(BUILD)/cmerl regression --out out/reports
