@@ -48,7 +48,12 @@ void ProgressDisplay::Started(const std::string& node) {
 void ProgressDisplay::Update(const std::string& node, const std::string& status) {
   std::lock_guard<std::mutex> lock(mu_);
   active_[node] = status;
-  Redraw();
+  if (terminal_) {
+    Redraw();
+  } else {  // a log: a line per update, so a long background run is never silent for hours
+    std::fprintf(out_, "%s %s %s\n", Counts().c_str(), node.c_str(), status.c_str());
+    std::fflush(out_);
+  }
 }
 
 void ProgressDisplay::Finished(const std::string& node, bool is_run, bool ok,

@@ -1,7 +1,8 @@
 #pragma once
 // Progress of a long `cmerl reproduce`: on a terminal one status line, redrawn in place (runs
 // done/total, elapsed, estimate, what each worker is on); otherwise plain log lines, one per
-// finished node. Thread-safe: workers report from their own threads.
+// update (a run's iterations) and one per finished node. Thread-safe: workers report from their
+// own threads.
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -15,7 +16,8 @@ class ProgressDisplay {
   // total_runs: the run nodes to build (cached ones excluded). `terminal`: redraw in place.
   ProgressDisplay(int total_runs, bool terminal, std::FILE* out = stdout);
   void Started(const std::string& node);
-  // What a running node is doing now ("iteration 4/20"); shown only on a terminal.
+  // What a running node is doing now ("iteration 4/20"): the status line on a terminal, a log
+  // line otherwise.
   void Update(const std::string& node, const std::string& status);
   void Finished(const std::string& node, bool is_run, bool ok, const std::string& summary);
   // Ends the status line (call once, after the last node).
