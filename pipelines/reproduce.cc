@@ -416,8 +416,8 @@ struct DagBuilder {
   }
 };
 
-// --executor slurm: submits the pending run nodes as one job array and (unless --no-wait)
-// waits for it. Afterwards every run node the array did not finish fails with a line naming
+// --executor slurm: submits the pending run nodes as one job array (more past the cluster's
+// MaxArraySize) and, unless --no-wait, waits for it. Afterwards every run node the array did not finish fails with a line naming
 // its log, so the local DAG that follows draws what it can and reports the rest.
 bool SubmitToSlurm(const ReproduceOptions& options, const std::vector<PlannedRun>& planned,
                    std::vector<DagNode>* dag, std::string* error) {

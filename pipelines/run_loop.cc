@@ -80,12 +80,9 @@ bool ResumeFromCheckpoint(const Checkpointing& checkpointing, int iterations, Le
                           std::vector<Rng>* engines, std::string* error) {
   RunCheckpoint c;
   error->clear();
-  switch (LoadRunCheckpoint(checkpointing.path, checkpointing.key, &c, error)) {
-    case CheckpointLoad::kUnreadable: return false;
-    case CheckpointLoad::kAbsent:
-    case CheckpointLoad::kOtherKey: return false;
-    case CheckpointLoad::kLoaded: break;
-  }
+  // Absent, or another config's or build's: start afresh. Unreadable: `error` says so.
+  if (LoadRunCheckpoint(checkpointing.path, checkpointing.key, &c, error) != CheckpointLoad::kLoaded)
+    return false;
   const int k = static_cast<int>(c.iterations.size());
   if (k == 0 || k > iterations) return false;
   if (checkpointing.on_resume) checkpointing.on_resume(k);
