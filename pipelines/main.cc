@@ -317,7 +317,10 @@ int main(int argc, char** argv) {
   bool quiet = false;
   run->add_option("--config", config_path, "YAML run config")->required();
   run->add_option("--set", sets, "override a config key, e.g. --set model.bandwidth=0.3");
-  run->add_option("--out", out, "output directory")->required();
+  run->add_option("--out", out,
+                  "output directory; a run killed there resumes after its last finished "
+                  "iteration when called again with the same config")
+      ->required();
   run->add_flag("--quiet", quiet, "no per-iteration progress on stderr");
 
   auto* rep = app.add_subcommand("reproduce",
