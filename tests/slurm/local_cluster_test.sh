@@ -134,6 +134,12 @@ while [ -n "$(squeue -h -j "$job" 2>/dev/null)" ]; do sleep 0.5; done
 grep -q "1 to submit" "$T/submit2.txt" || fail "expected only the killed run resubmitted"
 grep -q '"resumed_after_iteration": [1-9]' "$S/quick/slurm_tiny/flam_admm/seed_1/manifest.json" ||
   fail "the resubmitted run did not resume from its checkpoint"
+# Its time limit came from the cost model, now fitted on the three finished runs (the first
+# submission had no timings, so its tasks kept the partition's default, unlimited here).
+job2=$(sed -n 's/^slurm: job \([0-9]*\),.*/\1/p' "$T/submit2.txt")
+limit=$(scontrol show job "$job2" | grep -o 'TimeLimit=[^ ]*')
+echo "resubmitted task: $limit"
+case "$limit" in TimeLimit=00:[0-9][0-9]:00) ;; *) fail "no time limit from the cost model: $limit" ;; esac
 [ -e "$T/slurm_reports/index.html" ] || fail "no report drawn after the array"
 
 # 3. The local executor, and every deterministic file compared byte for byte.
