@@ -133,25 +133,26 @@ bool SubmitRunArray(const std::vector<SlurmTask>& tasks, const std::vector<std::
 }
 
 bool WaitForJobs(const std::vector<std::string>& job_ids, int poll_seconds, std::string* error) {
-  if (job_ids.empty()) return true;
-  std::string jobs;
-  for (const auto& j : job_ids) jobs += (jobs.empty() ? "" : ",") + j;
   std::string last;
   while (true) {
-    std::string out;
-    // -r lists every array task on its own line; %T is its state.
-    if (!Shell("squeue -h -r -j " + jobs + " -o %T", &out, error)) {
-      // A job that has left the controller's memory is reported as an invalid id: done.
-      if (error->find("Invalid job id") != std::string::npos) return true;
-      return false;
-    }
     int pending = 0, running = 0, other = 0;
-    std::istringstream lines(out);
-    for (std::string state; std::getline(lines, state);) {
-      if (state == "PENDING") ++pending;
-      else if (state == "RUNNING" || state == "COMPLETING" || state == "CONFIGURING") ++running;
-      else if (!state.empty()) ++other;
+    for (const auto& job : job_ids) {
+      std::string out;
+      // -r lists every array task on its own line; %T is its state. Asked one job at a time: a
+      // job that has left the controller's memory is an invalid id, which means done, and
+      // must not hide the others.
+      if (!Shell("squeue -h -r -j " + job + " -o %T", &out, error)) {
+        if (error->find("Invalid job id") != std::string::npos) continue;
+        return false;
+      }
+      std::istringstream lines(out);
+      for (std::string state; std::getline(lines, state);) {
+        if (state == "PENDING") ++pending;
+        else if (state == "RUNNING" || state == "COMPLETING" || state == "CONFIGURING") ++running;
+        else if (!state.empty()) ++other;
+      }
     }
+    error->clear();
     if (pending + running + other == 0) return true;
     const std::string now = "slurm: " + std::to_string(running) + " running, " +
                             std::to_string(pending) + " pending" +
