@@ -17,7 +17,7 @@ else()
   set(CMERL_ARCH_DEFAULT "native")
 endif()
 set(CMERL_ARCH "${CMERL_ARCH_DEFAULT}" CACHE STRING "-march= target: x86-64-v3 (portable) or native")
-set(CMAKE_CXX_FLAGS_RELEASE "-O2 -march=${CMERL_ARCH} -DNDEBUG")
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 
 option(WITH_CHOLMOD "Build the SuiteSparse CHOLMOD backend" ON)
 option(WITH_CERES "Build the Ceres least-squares backend" ON)
@@ -62,64 +62,135 @@ configure_file(${CMAKE_SOURCE_DIR}/pipelines/version.h.in ${CMAKE_BINARY_DIR}/ge
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-maybe-uninitialized)
 include_directories(${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 
+# Every layer is a static library named cmerl_<layer>, exported as cmerl::<layer>; the Python
+# module links them into a shared object, so their code is position-independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+include(GNUInstallDirs)
+# Headers install as <prefix>/include/cmerl/<layer>/…; the code includes them as "<layer>/…",
+# so both include/ (for <cmerl/…>) and include/cmerl are on an installed target's path.
+set(CMERL_INSTALL_INCLUDES ${CMAKE_INSTALL_INCLUDEDIR} ${CMAKE_INSTALL_INCLUDEDIR}/cmerl)
+function(cmerl_layer name)
+  add_library(cmerl_${name} ${ARGN})
+  add_library(cmerl::${name} ALIAS cmerl_${name})
+  set_target_properties(cmerl_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(cmerl_${name} PUBLIC
+      $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}> $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>
+      "$<INSTALL_INTERFACE:${CMERL_INSTALL_INCLUDES}>")
+endfunction()
+
 # --- backends: numerics behind small interfaces ---------------------------------------------
 file(GLOB BACKEND_SOURCES CONFIGURE_DEPENDS backends/*.cc)
-add_library(backends ${BACKEND_SOURCES})
-target_link_libraries(backends PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${LAPACKE_LIBRARY} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES})
+cmerl_layer(backends ${BACKEND_SOURCES})
+target_link_libraries(cmerl_backends PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${LAPACKE_LIBRARY} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES})
+# The ISA is part of the interface: Eigen's alignment of its objects follows the vector width
+# (32 bytes for AVX2, 16 for SSE2), so every translation unit that shares Eigen types with
+# cmerl, a consumer's included, must be compiled for the same -march (a consumer built for
+# SSE2 freed cmerl's 32-byte-aligned blocks as 16-byte ones: "double free or corruption").
+target_compile_options(cmerl_backends PUBLIC -march=${CMERL_ARCH})
 # Eigen's large products go to the system BLAS (OpenBLAS): measured 105 against 61 GFLOP/s for a
 # 4000² GEMM on two cores.
-target_compile_definitions(backends PUBLIC EIGEN_USE_BLAS)
+target_compile_definitions(cmerl_backends PUBLIC EIGEN_USE_BLAS)
 if(WITH_CHOLMOD)
   list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/Ceres)
   find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
   find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
-  target_include_directories(backends PUBLIC ${CHOLMOD_INCLUDE_DIR})
-  target_link_libraries(backends PUBLIC ${CHOLMOD_LIBRARY})
-  target_compile_definitions(backends PUBLIC CMERL_WITH_CHOLMOD=1)
+  target_include_directories(cmerl_backends PUBLIC ${CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(cmerl_backends PUBLIC ${CHOLMOD_LIBRARY})
+  target_compile_definitions(cmerl_backends PUBLIC CMERL_WITH_CHOLMOD=1)
 endif()
 # The neural-network layer (backends/neural_network.h) on libtorch; only torch_network.cc
 # includes its headers.
 find_package(Torch REQUIRED)
-target_link_libraries(backends PRIVATE ${TORCH_LIBRARIES})
+target_link_libraries(cmerl_backends PRIVATE ${TORCH_LIBRARIES})
 set_source_files_properties(backends/torch_network.cc PROPERTIES COMPILE_OPTIONS "-Wno-extra")
 if(WITH_CERES)
   find_package(Ceres REQUIRED)
-  target_link_libraries(backends PUBLIC Ceres::ceres)
-  target_compile_definitions(backends PUBLIC CMERL_WITH_CERES=1)
+  target_link_libraries(cmerl_backends PUBLIC Ceres::ceres)
+  target_compile_definitions(cmerl_backends PUBLIC CMERL_WITH_CERES=1)
 endif()
 
 # --- data: MDPs, rollouts, datasets ----------------------------------------------------------
 file(GLOB DATA_SOURCES CONFIGURE_DEPENDS data/*.cc data/mdps/*.cc)
-add_library(data ${DATA_SOURCES})
-target_link_libraries(data PUBLIC backends)
+cmerl_layer(data ${DATA_SOURCES})
+target_link_libraries(cmerl_data PUBLIC cmerl_backends)
 
 # --- algorithms: transition models and planners ----------------------------------------------
 file(GLOB_RECURSE ALGORITHM_SOURCES CONFIGURE_DEPENDS algorithms/*.cc)
-add_library(algorithms ${ALGORITHM_SOURCES})
-target_link_libraries(algorithms PUBLIC data)
+cmerl_layer(algorithms ${ALGORITHM_SOURCES})
+target_link_libraries(cmerl_algorithms PUBLIC cmerl_data)
 
 # --- reports: results files -> statistics, figures, tables -----------------------------------
 file(GLOB REPORT_SOURCES CONFIGURE_DEPENDS reports/*.cc)
-add_library(reports ${REPORT_SOURCES})
-target_link_libraries(reports PUBLIC data nlohmann_json::nlohmann_json)
+cmerl_layer(reports ${REPORT_SOURCES})
+target_link_libraries(cmerl_reports PUBLIC cmerl_data nlohmann_json::nlohmann_json)
 
 # --- pipelines: the loop, configs, experiments, the command line -----------------------------
 file(GLOB PIPELINE_SOURCES CONFIGURE_DEPENDS pipelines/*.cc)
 list(FILTER PIPELINE_SOURCES EXCLUDE REGEX ".*/main\\.cc$")
-add_library(pipelines ${PIPELINE_SOURCES})
-target_link_libraries(pipelines PUBLIC algorithms reports yaml-cpp nlohmann_json::nlohmann_json)
-target_compile_definitions(pipelines PUBLIC CMERL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+cmerl_layer(pipelines ${PIPELINE_SOURCES})
+target_link_libraries(cmerl_pipelines PUBLIC cmerl_algorithms cmerl_reports yaml-cpp
+                      nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+
+# cmerl::cmerl: everything, for a project that uses MDPs, models and the loop.
+add_library(cmerl_all INTERFACE)
+set_target_properties(cmerl_all PROPERTIES EXPORT_NAME cmerl)
+target_link_libraries(cmerl_all INTERFACE cmerl_pipelines)
+add_library(cmerl::cmerl ALIAS cmerl_all)
 
 add_executable(cmerl pipelines/main.cc)
-target_link_libraries(cmerl PRIVATE pipelines CLI11::CLI11)
+target_link_libraries(cmerl PRIVATE cmerl_pipelines CLI11::CLI11)
+
+# The data root (pipelines/data_root.h): the build tree's share/cmerl is a link to the sources,
+# an install's holds a copy of the experiments and the reference data.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share)
+file(CREATE_LINK ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/share/cmerl SYMBOLIC)
+
+# --- install: the executable, the libraries and headers, the data, a CMake package ----------
+install(TARGETS cmerl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS cmerl_backends cmerl_data cmerl_algorithms cmerl_reports cmerl_pipelines
+                cmerl_all
+        EXPORT cmerlTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+foreach(layer backends data algorithms reports pipelines)
+  install(DIRECTORY ${layer}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cmerl/${layer}
+          FILES_MATCHING PATTERN "*.h")
+endforeach()
+install(DIRECTORY pipelines/experiments/ DESTINATION ${CMAKE_INSTALL_DATADIR}/cmerl/pipelines/experiments)
+install(DIRECTORY data/reference/ DESTINATION ${CMAKE_INSTALL_DATADIR}/cmerl/data/reference)
+include(CMakePackageConfigHelpers)
+set(CMERL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/cmerl)
+install(EXPORT cmerlTargets NAMESPACE cmerl:: DESTINATION ${CMERL_CMAKE_DIR})
+configure_package_config_file(cmake/cmerlConfig.cmake.in ${CMAKE_BINARY_DIR}/cmerlConfig.cmake
+                              INSTALL_DESTINATION ${CMERL_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/cmerlConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/cmerlConfig.cmake ${CMAKE_BINARY_DIR}/cmerlConfigVersion.cmake
+        DESTINATION ${CMERL_CMAKE_DIR})
+
+# --- python: `import cmerl` (python/), when pybind11 and Python's headers are present -------
+option(WITH_PYTHON "Build the Python module (pybind11)" ON)
+if(WITH_PYTHON)
+  # Debian's interpreter, whose packages (python3-numpy, -pytest, -scipy, -pandas) the install
+  # script installs, before any other python3 on PATH (pyenv's has none of them).
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG)
+endif()
+if(WITH_PYTHON AND Python3_FOUND AND pybind11_FOUND)
+  add_subdirectory(python)
+  set(CMERL_HAVE_PYTHON ON)
+endif()
 
 if(BUILD_TESTING)
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cc)
   add_executable(cmerl_tests ${TEST_SOURCES})
-  target_link_libraries(cmerl_tests PRIVATE pipelines GTest::gtest_main)
-  target_compile_definitions(cmerl_tests PRIVATE CMERL_BINARY="$<TARGET_FILE:cmerl>")
+  target_link_libraries(cmerl_tests PRIVATE cmerl_pipelines GTest::gtest_main)
+  # Tests read fixtures from the sources; the libraries and the executable never do.
+  target_compile_definitions(cmerl_tests PRIVATE CMERL_BINARY="$<TARGET_FILE:cmerl>"
+                             CMERL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   # GCC 12 flags Eigen's AVX-512 packet loads when a fixed-size Vector2d/3d is assigned to a
   # dynamic vector (a dead branch for those sizes): a false positive, silenced for the tests.
   target_compile_options(cmerl_tests PRIVATE -Wno-array-bounds)
@@ -133,6 +204,19 @@ if(BUILD_TESTING)
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/local_cluster_test.sh $<TARGET_FILE:cmerl>)
   set_tests_properties(slurm_local_cluster PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
                        TIMEOUT 600)
+  # Issue 18: the installed CMake package, used by a consumer project (tests/package).
+  add_test(NAME package_consumer
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/package/consumer_test.sh ${CMAKE_BINARY_DIR}
+                   ${CMAKE_SOURCE_DIR})
+  set_tests_properties(package_consumer PROPERTIES TIMEOUT 600)
+  if(CMERL_HAVE_PYTHON)
+    # The Python module's tests (tests/python, pytest) against the command line's output.
+    add_test(NAME python_module
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_SOURCE_DIR}/tests/python)
+    set_tests_properties(python_module PROPERTIES TIMEOUT 600 ENVIRONMENT
+        "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CMERL_BINARY=$<TARGET_FILE:cmerl>")
+  endif()
 endif()
 
 if(BUILD_BENCHMARKS)
@@ -140,7 +224,7 @@ if(BUILD_BENCHMARKS)
   file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cc)
   if(BENCH_SOURCES)
     add_executable(cmerl_bench ${BENCH_SOURCES})
-    target_link_libraries(cmerl_bench PRIVATE pipelines benchmark::benchmark_main)
+    target_link_libraries(cmerl_bench PRIVATE cmerl_pipelines benchmark::benchmark_main)
   endif()
   add_executable(cmerl_bench_report bench/report/bench_report.cc)
   target_link_libraries(cmerl_bench_report PRIVATE nlohmann_json::nlohmann_json)

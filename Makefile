@@ -31,16 +31,21 @@ reproduce: build
 	$(BUILD)/cmerl reproduce --profile $(PROFILE) --jobs $(REPRODUCE_JOBS) --results results --reports out/reports
 
 # Regenerates data/reference/golden/*.csv from the current code (single-threaded: the command
-# re-executes itself so). Only after a deliberate change of returns; README says when.
+# re-executes itself so). Only after a deliberate change of returns; docs/reproduce.md says when.
 golden: build
 	$(BUILD)/cmerl golden --write
 
 # The JSON and the page (out/bench/index.html): each time beside its floor from this run's
 # GEMM peak and stream bandwidth. OpenBLAS's own core detection, as the tests use it.
-bench: build
+# Built for this CPU (-march=native) in its own folder: the default build is portable
+# (x86-64-v3), which is what installs and the goldens want.
+BENCH_BUILD ?= build-native
+bench: deps
+	@cmake -S . -B $(BENCH_BUILD) -DCMAKE_BUILD_TYPE=Release -DCMERL_ARCH=native -DBUILD_TESTING=OFF -DWITH_PYTHON=OFF $(CMAKE_FLAGS) > $(BENCH_BUILD).configure.log 2>&1 || (cat $(BENCH_BUILD).configure.log; exit 1)
+	@cmake --build $(BENCH_BUILD) -j $(JOBS) --target cmerl_bench cmerl_bench_report
 	@mkdir -p out/bench
-	$(BUILD)/cmerl_bench --benchmark_out=out/bench/bench.json --benchmark_out_format=json
-	$(BUILD)/cmerl_bench_report out/bench/bench.json out/bench
+	$(BENCH_BUILD)/cmerl_bench --benchmark_out=out/bench/bench.json --benchmark_out_format=json
+	$(BENCH_BUILD)/cmerl_bench_report out/bench/bench.json out/bench
 
 clean:
-	rm -rf $(BUILD) $(BUILD).configure.log
+	rm -rf $(BUILD) $(BUILD).configure.log $(BENCH_BUILD) $(BENCH_BUILD).configure.log

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "data/atomic_file.h"
+#include "pipelines/data_root.h"
 #include "pipelines/run_loop.h"
 #include "pipelines/run_output.h"
 #include "reports/csv_table.h"
@@ -28,7 +29,7 @@ namespace cmerl {
 
 namespace fs = std::filesystem;
 
-std::string GoldenDir() { return std::string(CMERL_SOURCE_DIR) + "/data/reference/golden"; }
+std::string GoldenDir() { return DataRoot() + "/data/reference/golden"; }
 
 bool LoadGoldenSpec(const std::string& dir, GoldenSpec* spec, std::string* error) {
   const fs::path file = fs::path(dir) / "runs.yaml";

@@ -32,7 +32,7 @@
 
 namespace cmerl {
 
-std::string GoldenDir();  // the source tree's data/reference/golden
+std::string GoldenDir();  // the data root's data/reference/golden (pipelines/data_root.h)
 
 struct GoldenGroup {
   std::string name;              // "<mdp>_<algorithm>", also the files' stem

@@ -18,6 +18,8 @@
 #include "data/rollout.h"
 #include "pipelines/config.h"
 #include "pipelines/golden.h"
+#include "pipelines/run_directory.h"
+#include "pipelines/run_log.h"
 #include "pipelines/basis_sparsification_demo.h"
 #include "pipelines/group_norms_demo.h"
 #include "pipelines/regression_demo.h"
@@ -180,29 +182,20 @@ int Run(const std::string& config_path, const std::vector<std::string>& sets,
   if (!LoadRunConfig(config_path, sets, &config, &error)) return Fail(error);
   if (!ValidateRunConfig(config, &error)) return Fail(config_path + ": " + error);
   if (!EnsureWritableDirectory(out, &error)) return Fail("--out: " + error);
-  RunResult result;
-  auto progress = [&](const IterationRecord& r) {
-    if (quiet) return;
-    std::fprintf(stderr,
-                 "%s %s seed %llu  iter %2d/%d  n=%5d  return %7.3f  model %.2fs  plan %.2fs "
-                 "(%d impr., %d sweeps)  bw %.3g\n",
-                 config.algorithm.c_str(), config.mdp.c_str(),
-                 static_cast<unsigned long long>(config.seed), r.iteration, config.loop.iterations,
-                 r.samples, r.mean_return, r.model_seconds, r.planning_seconds,
-                 r.plan.improvements, r.plan.total_sweeps, r.fit.bandwidth);
-  };
   // A run killed mid-way (kill -9, a time limit) resumes from its last finished iteration
   // when called again with the same config and --out.
-  Checkpointing checkpointing{CheckpointPath(out), CheckpointKey(config), [&](int k) {
-                                if (!quiet)
-                                  std::fprintf(stderr,
-                                               "resuming after iteration %d of %d from %s\n", k,
-                                               config.loop.iterations,
-                                               CheckpointPath(out).c_str());
-                              }};
-  if (!RunExplorativePseudoPi(config, progress, &result, &error, &checkpointing))
-    return Fail(error);
-  if (!WriteRunOutputs(out, config, result, &error)) return Fail(error);
+  RunDirectoryCallbacks callbacks;
+  if (!quiet) {
+    callbacks.on_iteration = [&](const IterationRecord& r) {
+      std::fprintf(stderr, "%s\n", IterationLine(config, r).c_str());
+    };
+    callbacks.on_resume = [&](int k) {
+      std::fprintf(stderr, "resuming after iteration %d of %d from %s\n", k,
+                   config.loop.iterations, CheckpointPath(out).c_str());
+    };
+  }
+  RunResult result;
+  if (!RunIntoDirectory(config, out, callbacks, &result, &error)) return Fail(error);
   return 0;
 }
 

@@ -11,7 +11,9 @@
 #include "pipelines/config.h"
 #include "pipelines/cost_model.h"
 #include "pipelines/dag.h"
+#include "pipelines/data_root.h"
 #include "pipelines/progress.h"
+#include "pipelines/run_directory.h"
 #include "pipelines/run_loop.h"
 #include "pipelines/run_output.h"
 #include "reports/report.h"
@@ -22,7 +24,7 @@ namespace fs = std::filesystem;
 
 std::string ExperimentsDir() {
   if (const char* env = std::getenv("CMERL_EXPERIMENTS")) return env;
-  return std::string(CMERL_SOURCE_DIR) + "/pipelines/experiments";
+  return DataRoot() + "/pipelines/experiments";
 }
 
 namespace {
@@ -302,26 +304,20 @@ struct DagBuilder {
     const std::string name = node.name;
     ProgressDisplay** progress_ptr = progress;
     node.build = [config, dir, name, progress_ptr](std::string* summary, std::string* err) {
-      const auto on_iteration = [&](const IterationRecord& it) {
+      // A node killed mid-run resumes from its checkpoint when built again.
+      RunDirectoryCallbacks callbacks;
+      callbacks.on_iteration = [&](const IterationRecord& it) {
         if (*progress_ptr)
           (*progress_ptr)->Update(name, "iteration " + std::to_string(it.iteration) + "/" +
                                             std::to_string(config->loop.iterations) +
                                             " return " + FormatNumber(it.mean_return));
       };
-      // A node killed mid-run resumes from its checkpoint when built again.
-      std::error_code ec;
-      fs::create_directories(dir, ec);
-      const Checkpointing checkpointing{CheckpointPath(dir.string()), CheckpointKey(*config),
-                                        [&](int k) {
-                                          if (*progress_ptr)
-                                            (*progress_ptr)->Update(
-                                                name, "resuming after iteration " +
-                                                          std::to_string(k));
-                                        }};
+      callbacks.on_resume = [&](int k) {
+        if (*progress_ptr)
+          (*progress_ptr)->Update(name, "resuming after iteration " + std::to_string(k));
+      };
       RunResult result;
-      if (!RunExplorativePseudoPi(*config, on_iteration, &result, err, &checkpointing) ||
-          !WriteRunOutputs(dir.string(), *config, result, err))
-        return false;
+      if (!RunIntoDirectory(*config, dir.string(), callbacks, &result, err)) return false;
       double seconds = 0.0;
       for (const auto& it : result.iterations) seconds += it.iteration_seconds;
       const auto& last = result.iterations.back();
@@ -406,7 +402,8 @@ struct DagBuilder {
     }
     node.inputs = std::move(inputs);
     node.stamp = (stamps / "index.key").string();
-    node.outputs = {(reports / "index.html").string(), (reports / "summary.html").string()};
+    node.outputs = {(reports / "index.html").string(), (reports / "summary.html").string(),
+                    (reports / "all_runs.csv").string(), (reports / "scores.json").string()};
     const std::string results = results_root.string(), reports_dir = options.reports_dir;
     node.build = [results, reports_dir](std::string* summary, std::string* err) {
       *summary = reports_dir + "/index.html";

@@ -53,7 +53,7 @@ struct Experiment {
   std::map<std::string, Profile> profiles;
 };
 
-std::string ExperimentsDir();  // $CMERL_EXPERIMENTS or the source tree's pipelines/experiments
+std::string ExperimentsDir();  // $CMERL_EXPERIMENTS, else the data root's pipelines/experiments
 bool LoadExperiments(const std::string& dir, std::vector<Experiment>* out, std::string* error);
 
 // The run `run_name` of experiment `id` (and that experiment), or null.

@@ -1,10 +1,9 @@
 #include "pipelines/run_loop.h"
 
-#include <filesystem>
-
 #include "data/mdps/registry.h"
 #include "data/rollout.h"
 #include "backends/stopwatch.h"
+#include "pipelines/data_root.h"
 #include "pipelines/run_checkpoint.h"
 
 namespace cmerl {
@@ -27,10 +26,8 @@ bool Build(const RunConfig& config, Parts* parts, std::string* error) {
   parts->initial = Dataset(parts->mdp->StateDim());
   if (!config.initial_data.empty()) {
     // A relative path is the repository's (experiments name data/reference/…): from the working
-    // directory when it is there, else from the source tree.
-    std::string path = config.initial_data;
-    if (std::filesystem::path(path).is_relative() && !std::filesystem::exists(path))
-      path = std::string(CMERL_SOURCE_DIR) + "/" + path;
+    // directory when it is there, else from the data root.
+    const std::string path = ResolveDataPath(config.initial_data);
     if (!Dataset::Load(path, parts->mdp->NumActions(), &parts->initial, error))
       return false;
     if (parts->initial.size() > 0 && parts->initial.state_dim() != parts->mdp->StateDim()) {

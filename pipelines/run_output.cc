@@ -73,8 +73,6 @@ std::string ResultsCsv(const RunConfig& c, const RunResult& r) {
   return out;
 }
 
-namespace {
-
 std::string TimingsCsv(const RunConfig& c, const RunResult& r) {
   std::string out = CsvRow::Header(TimingsColumns()) + "\n";
   for (const auto& it : r.iterations) {
@@ -93,6 +91,8 @@ std::string TimingsCsv(const RunConfig& c, const RunResult& r) {
   }
   return out;
 }
+
+namespace {
 
 nlohmann::ordered_json ParamsJson(const Params& p) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();

@@ -21,6 +21,8 @@ bool WriteRunOutputs(const std::string& dir, const RunConfig& config, const RunR
 
 // results.csv's text: the deterministic columns, a row per iteration.
 std::string ResultsCsv(const RunConfig& config, const RunResult& result);
+// timings.csv's text: the same rows' seconds per stage.
+std::string TimingsCsv(const RunConfig& config, const RunResult& result);
 
 // The manifest's description of this build and machine.
 std::string CodeVersion();

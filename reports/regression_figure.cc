@@ -61,7 +61,7 @@ bool DrawRegressionFigures(const std::string& dir, int train, int runs, double n
     std::ostringstream gp;
     gp << "set datafile separator ','\n";
     const int height = 100 + 420 * static_cast<int>(panels.size());
-    for (const std::string term : {"pngcairo size 1300," + std::to_string(height) + " font 'Sans,10'",
+    for (const std::string& term : {"pngcairo size 1300," + std::to_string(height) + " font 'Sans,10'",
                                    "svg size 1300," + std::to_string(height)}) {
       const std::string ext = term.rfind("png", 0) == 0 ? ".png" : ".svg";
       gp << "set terminal " << term << "\nset output "

@@ -13,6 +13,7 @@
 #include "reports/stage_seconds.h"
 #include "reports/complexity_table.h"
 #include "reports/csv_table.h"
+#include "reports/exports.h"
 #include "reports/summary_page.h"
 #include "reports/number_format.h"
 #include "reports/robust_statistics.h"
@@ -318,7 +319,7 @@ bool WriteGridFigure(const nlohmann::json& exp, const std::string& reports_dir,
   std::ostringstream gp;
   gp << "set datafile separator ','\n";
   const int height = 120 + 330 * static_cast<int>(rows.size());
-  for (const std::string term : {"pngcairo size 1400," + std::to_string(height) +
+  for (const std::string& term : {"pngcairo size 1400," + std::to_string(height) +
                                      " font 'Sans,10'",
                                  "svg size 1400," + std::to_string(height)}) {
     const std::string ext = term.rfind("png", 0) == 0 ? ".png" : ".svg";
@@ -720,7 +721,9 @@ bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
       comparisons.push_back(dir);
   }
   figures << ComplexityTable(comparisons);
-  if (!WriteSummaryPage(comparisons, reports_dir, error)) return false;
+  if (!WriteSummaryPage(comparisons, reports_dir, error) ||
+      !WriteExports(experiments, reports_dir, error))
+    return false;
   for (const auto& f : StandaloneFigures()) {
     if (!fs::exists(fs::path(reports_dir) / (f.id + ".png"))) continue;
     figures << "<h2>Thesis figure " << f.thesis_figure << ": " << Html(f.title) << "</h2><p>"
@@ -735,6 +738,9 @@ bool WriteIndex(const std::string& results_dir, const std::string& reports_dir,
           "<p><a href='summary.html'>Summary of chapter 7's comparison</a>: per task and "
           "method, the final return, the samples to the thesis's line, seconds per iteration and "
           "DQN's sample efficiency against each.</p>\n"
+          "<p>Every run in one long-format table, <a href='all_runs.csv'>all_runs.csv</a> "
+          "(<code>pandas.read_csv</code>), and chapter 7's final returns as rliable's score "
+          "dictionary, <a href='scores.json'>scores.json</a>.</p>\n"
        << "<p>Built from <code>" << Html(results_dir) << "</code>. Each figure's data are in "
           "<code>data/</code> (one CSV per run, the gnuplot script beside it).</p>\n"
        << returns.str() << "</table>\n" << AcrossTasksTable(normalised, normalised_tasks)

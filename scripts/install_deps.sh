@@ -16,6 +16,8 @@ PACKAGES=(
   libbenchmark-dev
   gnuplot-nox              # figures (PNG via pngcairo, SVG)
   libtorch-dev             # the neural-network layer (deep CMEs, DQN)
+  pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module (python/)
+  python3-scipy python3-pandas  # its sparse weights and DataFrames
   slurmctld slurmd slurm-client munge  # the local Slurm cluster of tests/slurm (issue 17)
 )
 

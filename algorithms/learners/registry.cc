@@ -90,37 +90,71 @@ std::vector<std::string> AlgorithmNames() {
   return names;
 }
 
-std::unique_ptr<Learner> MakeLearner(const std::string& name, const Mdp& mdp,
-                                     const LearnerSettings& settings,
-                                     EffectiveParameters* effective, std::string* error) {
-  for (const auto& e : kRegistry) {
-    if (name != e.name) continue;
-    EffectiveParameters local;
-    EffectiveParameters* eff = effective ? effective : &local;
-    *eff = EffectiveParameters();
-    eff->backend = "none";
-    if (!ValidateParams(KernelParamSpecs(), settings.kernel, "kernel", name, &eff->kernel, error) ||
-        !ValidateParams(e.model_params(), settings.model, "model", name, &eff->model, error))
-      return nullptr;
-    if (!e.make && !settings.backend_options.values().empty()) {
-      *error = name + " has no backend: remove the backend: options";
-      return nullptr;
-    }
-    if (!e.make)
-      return e.learner({name, mdp, eff->kernel, eff->model, settings.backend, settings.gamma,
-                        settings.planner},
-                       error);
-    auto model = e.make({name, mdp, eff->kernel, eff->model, settings.backend,
-                         settings.backend_options, &eff->backend, &eff->backend_options},
-                        error);
-    if (!model) return nullptr;
-    return std::make_unique<PseudoMdpLearner>(mdp, std::move(model), settings.gamma,
-                                              settings.planner);
-  }
+namespace {
+
+const Entry* Find(const std::string& name, std::string* error) {
+  for (const auto& e : kRegistry)
+    if (name == e.name) return &e;
   std::string known;
   for (const auto& n : AlgorithmNames()) known += (known.empty() ? "" : ", ") + n;
   *error = "unknown algorithm '" + name + "' (known: " + known + ")";
   return nullptr;
+}
+
+// Checks the kernel: and model: sections against the entry's declarations.
+bool Validate(const Entry& e, const LearnerSettings& settings, EffectiveParameters* eff,
+              std::string* error) {
+  *eff = EffectiveParameters();
+  eff->backend = "none";
+  return ValidateParams(KernelParamSpecs(), settings.kernel, "kernel", e.name, &eff->kernel,
+                        error) &&
+         ValidateParams(e.model_params(), settings.model, "model", e.name, &eff->model, error);
+}
+
+std::unique_ptr<TransitionModel> MakeModel(const Entry& e, const Mdp& mdp,
+                                           const LearnerSettings& settings,
+                                           EffectiveParameters* eff, std::string* error) {
+  return e.make({e.name, mdp, eff->kernel, eff->model, settings.backend,
+                 settings.backend_options, &eff->backend, &eff->backend_options},
+                error);
+}
+
+}  // namespace
+
+std::unique_ptr<Learner> MakeLearner(const std::string& name, const Mdp& mdp,
+                                     const LearnerSettings& settings,
+                                     EffectiveParameters* effective, std::string* error) {
+  const Entry* e = Find(name, error);
+  EffectiveParameters local;
+  EffectiveParameters* eff = effective ? effective : &local;
+  if (!e || !Validate(*e, settings, eff, error)) return nullptr;
+  if (!e->make && !settings.backend_options.values().empty()) {
+    *error = name + " has no backend: remove the backend: options";
+    return nullptr;
+  }
+  if (!e->make)
+    return e->learner({name, mdp, eff->kernel, eff->model, settings.backend, settings.gamma,
+                       settings.planner},
+                      error);
+  auto model = MakeModel(*e, mdp, settings, eff, error);
+  if (!model) return nullptr;
+  return std::make_unique<PseudoMdpLearner>(mdp, std::move(model), settings.gamma,
+                                            settings.planner);
+}
+
+std::unique_ptr<TransitionModel> MakeTransitionModel(const std::string& name, const Mdp& mdp,
+                                                     const LearnerSettings& settings,
+                                                     EffectiveParameters* effective,
+                                                     std::string* error) {
+  const Entry* e = Find(name, error);
+  EffectiveParameters local;
+  EffectiveParameters* eff = effective ? effective : &local;
+  if (!e || !Validate(*e, settings, eff, error)) return nullptr;
+  if (!e->make) {
+    *error = name + " has no transition model (it plans on its own, not on a pseudo-MDP)";
+    return nullptr;
+  }
+  return MakeModel(*e, mdp, settings, eff, error);
 }
 
 }  // namespace cmerl

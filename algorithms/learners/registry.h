@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "algorithms/learners/learner.h"
+#include "algorithms/models/transition_model.h"
 #include "algorithms/planning/finite_mdp.h"
 #include "backends/param_spec.h"
 #include "data/mdps/mdp.h"
@@ -43,5 +44,12 @@ std::vector<std::string> AlgorithmNames();
 std::unique_ptr<Learner> MakeLearner(const std::string& name, const Mdp& mdp,
                                      const LearnerSettings& settings,
                                      EffectiveParameters* effective, std::string* error);
+
+// The transition model alone (a learner planned as a pseudo-MDP), for users who fit and query
+// models themselves (the Python module). Learners of another shape (PCME, DQN) are an error.
+std::unique_ptr<TransitionModel> MakeTransitionModel(const std::string& name, const Mdp& mdp,
+                                                     const LearnerSettings& settings,
+                                                     EffectiveParameters* effective,
+                                                     std::string* error);
 
 }  // namespace cmerl

@@ -247,6 +247,21 @@ TEST_F(Cli, ARunKilledInsideAnIterationResumesWithTheSameBytes) {
                 .find("\"resumed_after_iteration\": 1"),
             std::string::npos);
   EXPECT_FALSE(fs::exists(killed / "checkpoint.bin"));  // complete: nothing left to resume
+  // run.log: both attempts, each iteration's line once, in order: 1 (killed run), the resume,
+  // 2, 3, and the end. The uninterrupted run's log has the same lines but the resume.
+  const std::string log = cmerl::ReadFileText((killed / "run.log").string());
+  const size_t first = log.find("iter  1/3"), resume = log.find("resuming after iteration 1 of 3"),
+               second = log.find("iter  2/3"), third = log.find("iter  3/3"),
+               done = log.find("\nfinished\n");
+  ASSERT_NE(first, std::string::npos) << log;
+  EXPECT_LT(first, resume) << log;
+  EXPECT_LT(resume, second) << log;
+  EXPECT_LT(second, third) << log;
+  EXPECT_LT(third, done) << log;
+  EXPECT_EQ(log.find("iter  1/3", first + 1), std::string::npos) << log;
+  const std::string straight_log = cmerl::ReadFileText((straight / "run.log").string());
+  EXPECT_EQ(straight_log.find("resuming"), std::string::npos) << straight_log;
+  EXPECT_NE(straight_log.find("iter  3/3"), std::string::npos) << straight_log;
 }
 
 TEST_F(Cli, RunBadInputIsOneLineAndNoResults) {

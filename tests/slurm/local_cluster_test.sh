@@ -149,7 +149,8 @@ while IFS= read -r f; do
   cmp -s "$T/local_results/$f" "$S/$f" || fail "$f differs between the local and Slurm executors"
   compared=$((compared + 1))
 done < <(cd "$T/local_results" && find . -name results.csv -o -name dataset.csv | sort)
-# The aggregates without their seconds columns (measured, so machine- and moment-dependent).
+# The aggregates and all_runs.csv without their seconds columns (measured, so machine- and
+# moment-dependent).
 deterministic() {
   awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) keep[i] = $i !~ /seconds/ }
            { out = ""; for (i = 1; i <= NF; ++i) if (keep[i]) out = out $i ","; print out }' "$1"
@@ -158,6 +159,6 @@ while IFS= read -r f; do
   cmp -s <(deterministic "$T/local_reports/$f") <(deterministic "$T/slurm_reports/$f") ||
     fail "$f differs between the executors"
   compared=$((compared + 1))
-done < <(cd "$T/local_reports" && find data -name '*.csv' | sort)
+done < <(cd "$T/local_reports" && { find data -name '*.csv' | sort; echo all_runs.csv; })
 [ "$compared" -ge 8 ] || fail "only $compared files compared"
 echo "PASS: $compared files byte-identical between the local and Slurm executors; $(( $(date +%s) - t0 )) s"

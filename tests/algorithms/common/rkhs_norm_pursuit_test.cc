@@ -61,7 +61,9 @@ TEST(RkhsNormPursuit, EveryChoiceIsTheBruteForceArgminOfTheRkhsResidual) {
     c.row(best) -= w;
     taken[best] = true;
     EXPECT_NEAR(fit.residual[l], Norm2(pr.K, c), 1e-9 * Norm2(pr.K, pr.W));
-    if (l > 0) EXPECT_LE(fit.residual[l], fit.residual[l - 1] + 1e-12);
+    if (l > 0) {
+      EXPECT_LE(fit.residual[l], fit.residual[l - 1] + 1e-12);
+    }
   }
 }
 
