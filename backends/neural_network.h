@@ -3,7 +3,7 @@
 // trained by Adam on minibatches, with no RL in it. Callers own their losses: they run Forward,
 // compute dL/d(outputs) themselves (the RKHS loss of eq. 6.2, a TD error), hand it to Backward,
 // and Step. Built on libtorch (Debian's libtorch-dev 1.13: autograd, Adam); the choice against a
-// hand-written Eigen layer was measured (bench/neural_network_bench.cc, README "Chapter 6").
+// hand-written Eigen layer was measured (bench/neural_network_bench.cc, docs/findings.md "Chapter 6").
 //
 // Weights are drawn from the run's Rng, N(0, init_std²), biases 0 (Table 6.1), so a seed
 // gives the same network on any build with the same libtorch. One intra-op thread: a run is

@@ -427,7 +427,7 @@ bool SubmitToSlurm(const ReproduceOptions& options, const std::vector<PlannedRun
     if (!n.is_run) continue;
     const PlannedRun& p = planned[k++];
     if (!IsCached(n)) {
-      SlurmTask t{ordinal, n.name, -1.0};
+      SlurmTask t{ordinal, -1.0};
       if (!PredictRunSeconds(model, p.algorithm, p.mdp, p.iterations, p.samples_per_iteration,
                              &t.estimated_seconds))
         t.estimated_seconds = -1.0;

@@ -48,6 +48,9 @@ void RunLog::Iteration(const IterationRecord& record) {
 }
 
 void RunLog::Finished(bool ok, const std::string& error) {
+  // A run that fails before its first iteration (a bad data file) leaves no file behind: the
+  // one-line error is the caller's to print.
+  if (!file_ && !ok) return;
   if (!file_) Open("w");
   Write(ok ? "finished" : "failed: " + error);
 }

@@ -146,11 +146,13 @@ bool RunLearnerLoop(const Mdp& mdp, Learner& learner, const LoopOptions& loop, D
     rec.return_std = eval.std_return;
     rec.iteration_seconds = iteration_start.Seconds();
     result->iterations.push_back(rec);
+    // Reported (run.log) before it is checkpointed, so a checkpointed iteration is always in the
+    // log; a kill between the two reruns it, and the log shows both.
+    if (progress) progress(rec);
     if (checkpointing &&
         !SaveRunCheckpoint(checkpointing->path,
                            {checkpointing->key, result->iterations, engines, rng, data}, error))
       return false;
-    if (progress) progress(rec);
   }
   result->data = std::move(data);
   result->backend = learner.Backend();

@@ -25,7 +25,6 @@ struct SlurmOptions {
 
 struct SlurmTask {
   int ordinal = 0;                 // --run-ordinal
-  std::string name;                // "fig3_1 ks seed 2"
   double estimated_seconds = -1;   // the cost model's; < 0 when it has no data
 };
 

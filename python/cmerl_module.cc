@@ -38,8 +38,11 @@ using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 YAML::Node ToYaml(const py::handle& h) {
   if (h.is_none()) return YAML::Node(YAML::NodeType::Null);
   if (py::isinstance<py::bool_>(h)) return YAML::Node(h.cast<bool>() ? "true" : "false");
-  if (py::isinstance<py::int_>(h) || py::isinstance<py::float_>(h))
-    return YAML::Node(py::repr(h).cast<std::string>());
+  // Through Python's own int and float, so that a numpy scalar (a float subclass) prints as one.
+  const auto object = py::reinterpret_borrow<py::object>(h);
+  if (py::isinstance<py::int_>(h)) return YAML::Node(py::repr(py::int_(object)).cast<std::string>());
+  if (py::isinstance<py::float_>(h))
+    return YAML::Node(py::repr(py::float_(object)).cast<std::string>());
   if (py::isinstance<py::str>(h)) return YAML::Node(h.cast<std::string>());
   if (py::isinstance<py::dict>(h)) {
     YAML::Node map(YAML::NodeType::Map);

@@ -1,4 +1,4 @@
-# Not a thesis figure: chapter 3's finding, measured (README "Where chapter 3 falls short").
+# Not a thesis figure: chapter 3's finding, measured (docs/findings.md, "Where chapter 3 falls short").
 # One planning step on fixed, good data: the 4000 cart-pole transitions that kernel smoothing
 # collected in explorative pseudo-PI (data/reference/offline/, its manifest beside it), plus 200
 # from π₀ (all −50 N); fit, plan, evaluate over 100 episodes. Each row fixes the CME at a point

@@ -22,7 +22,10 @@ namespace fs = std::filesystem;
 class Reproduce : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "cmerl_reproduce_test";
+    // One directory per test: ctest runs these tests at the same time.
+    dir_ = fs::temp_directory_path() /
+           ("cmerl_reproduce_test_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "experiments");
     // Two runs × two seeds of two iterations: a few seconds in all.

@@ -1,6 +1,6 @@
 # The CI regression on reported returns (tests/pipelines/golden_regression_test.cc, layers in
 # pipelines/golden.h): groups MDP × algorithm, each run for seeds 1..N, whose results.csv rows
-# are kept in <group>.csv beside this file; the band is computed from them. `make golden` regenerates them; see the README ("The regression on
+# are kept in <group>.csv beside this file; the band is computed from them. `make golden` regenerates them; see docs/reproduce.md ("The regression on
 # returns"). Settings are fig3_1's and fig3_2's, shortened to 8 iterations (1600 samples) and 10
 # evaluation episodes so a group of 8 seeds takes about a minute on one core.
 bases:

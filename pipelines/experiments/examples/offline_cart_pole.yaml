@@ -6,7 +6,7 @@
 #   cmerl run --config THIS --set algorithm=ks --out out/offline_ks
 #   cmerl run --config THIS --set model.bandwidth=0.13572088083 --set model.regulariser=1000 \
 #       --set planner.evaluation=direct --out out/offline_l1_nw
-# README "Where chapter 3 falls short" lists what each model earns here.
+# docs/findings.md ("Where chapter 3 falls short") lists what each model earns here.
 experiment: offline_cart_pole
 algorithm: cme_schur_l1proj
 seed: 1

@@ -69,7 +69,7 @@ TEST(GridDp, NoisyEstimateSitsBetweenThePolicyItImprovesOnAndTheNoiseFreeOptimum
   EXPECT_GT(sto.start_return, e.mean_return - 2.0 * e.std_return / std::sqrt(200.0));
   // The noisy DP's own policy does better on the noisy MDP than the noise-off one (same episodes:
   // common random numbers). Measured here: 40.39 against 34.78 over these 200 episodes; over
-  // 4000 episodes `cmerl optimum` gives 39.2 for this DP (README).
+  // 4000 episodes `cmerl optimum` gives 39.2 for this DP (docs/findings.md).
   Rng same(3);
   const EvaluationResult en =
       EvaluatePolicy(noisy, GridGreedyPolicy(clean, g, sto.values), 200, 100, 0.99, same);
