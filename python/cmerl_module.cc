@@ -23,6 +23,7 @@
 #include "pipelines/run_loop.h"
 #include "pipelines/run_output.h"
 #include "reports/csv_table.h"
+#include "reports/results_schema.h"
 
 namespace py = pybind11;
 
@@ -309,19 +310,6 @@ void AddColumns(const std::string& csv, const std::vector<std::string>& names, p
   }
 }
 
-std::vector<std::string> Names(const std::string& csv) {
-  std::vector<std::string> names;
-  const std::string header = csv.substr(0, csv.find('\n'));
-  size_t start = 0;
-  while (start <= header.size()) {
-    const size_t comma = header.find(',', start);
-    names.push_back(header.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return names;
-}
-
 py::dict Run(const py::object& config, std::optional<std::string> out, bool progress) {
   RunConfig c;
   std::string error;
@@ -350,9 +338,8 @@ py::dict Run(const py::object& config, std::optional<std::string> out, bool prog
   }
   if (!ok) Throw(error);
   py::dict columns;
-  const std::string results = ResultsCsv(c, result), timings = TimingsCsv(c, result);
-  AddColumns(results, Names(results), &columns);
-  AddColumns(timings, Names(timings), &columns);
+  AddColumns(ResultsCsv(c, result), ResultsColumns(), &columns);
+  AddColumns(TimingsCsv(c, result), TimingsColumns(), &columns);
   return columns;
 }
 
