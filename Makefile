@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: deps build test reproduce golden bench clean
+.PHONY: deps build test reproduce golden bench bench-peer clean
 
 deps:
 	@scripts/install_deps.sh
@@ -46,6 +46,16 @@ bench: deps
 	@mkdir -p out/bench
 	$(BENCH_BUILD)/cmerl_bench --benchmark_out=out/bench/bench.json --benchmark_out_format=json
 	$(BENCH_BUILD)/cmerl_bench_report out/bench/bench.json out/bench
+
+# cmerl against a NumPy/SciPy prototype of the same loop (bench/peer/), one thread each, one
+# after the other: seconds per iteration and stage, ratios, and both runs' returns.
+# PEER_ITERATIONS=35 reaches n = 7000 (the peer then takes hours).
+PEER_ITERATIONS ?= 14
+bench-peer: build
+	@rm -rf out/bench-peer && mkdir -p out/bench-peer
+	OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 $(BUILD)/cmerl run --config bench/peer/cart_pole_cme_schur.yaml --set iterations=$(PEER_ITERATIONS) --out out/bench-peer/cmerl
+	OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 PYTHONPATH=$(BUILD)/python /usr/bin/python3 bench/peer/cme_schur_peer.py bench/peer/cart_pole_cme_schur.yaml --iterations $(PEER_ITERATIONS) --out out/bench-peer/peer.csv
+	@/usr/bin/python3 bench/peer/compare.py out/bench-peer/cmerl out/bench-peer/peer.csv | tee out/bench-peer/comparison.txt
 
 clean:
 	rm -rf $(BUILD) $(BUILD).configure.log $(BENCH_BUILD) $(BENCH_BUILD).configure.log

@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 
+#include "algorithms/models/cme/growing_weights.h"
 #include "algorithms/planning/finite_mdp.h"
 #include "backends/kernel.h"
 #include "backends/kernel_system.h"
@@ -224,6 +225,53 @@ void BackendSizes(benchmark::internal::Benchmark* b, bool with_rhs) {
 BENCHMARK(BM_Factor)->Apply([](auto* b) { Sized(b); BackendSizes(b, false); });
 BENCHMARK(BM_Append)->Apply([](auto* b) { Sized(b); BackendSizes(b, false); });
 BENCHMARK(BM_Solve)->Apply([](auto* b) { Sized(b); BackendSizes(b, true); });
+
+// CME-Schur's raw support weights for 3 actions (n queries each) at n, growing from n − 200:
+// solved from scratch (range(1) = 0: the path before issue 19, 2n²·3n flops on the lapack
+// factor) or updated by the block inverse (1: growing_weights.h, BeforeAppend's E and S
+// included, the system's own append not: BM_Append times it). Update flops: Bᵀα and Eβ,
+// 2·2·m·n₀·q₀ per action, and the new queries' columns, 2n²m per action (m = 200, q₀ = n₀).
+std::vector<RowMatrix> SupportQueries(const RowMatrix& states) {
+  std::vector<RowMatrix> q(3, states);
+  for (int a = 0; a < 3; ++a) q[a].col(2).setConstant(0.5 * (a - 1));
+  return q;
+}
+
+void BM_SupportWeights(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0)), m = 200, n0 = n - m;
+  const bool update = state.range(1) == 1;
+  const RowMatrix all = CartPoleLikePoints(n, 1), support = CartPoleLikePoints(n, 2);
+  const std::vector<RowMatrix> queries = SupportQueries(support);
+  std::string error;
+  auto system = CreateKernelSystem(KernelSystemType::kLapack);
+  GrowingWeights growing(1LL << 30);
+  for (auto _ : state) {
+    state.PauseTiming();
+    if (!system->FactorKernel(kKernel, update ? all.topRows(n0) : all, kRidge, &error))
+      state.SkipWithError(error.c_str());
+    growing.Clear();
+    if (update) growing.Refresh(*system, SupportQueries(support.topRows(n0)));  // weights at n₀
+    state.ResumeTiming();
+    if (update) {
+      if (!growing.BeforeAppend(*system, kKernel, all.topRows(n0), all.bottomRows(m), kRidge, &error))
+        state.SkipWithError(error.c_str());
+      state.PauseTiming();
+      if (!system->AppendKernel(all.bottomRows(m), &error)) state.SkipWithError(error.c_str());
+      state.ResumeTiming();
+    }
+    growing.Refresh(*system, queries);
+    benchmark::DoNotOptimize(growing.Weights(2).data());
+  }
+  const double dn = n, dn0 = n0;
+  const double flops = update ? 3.0 * (4.0 * m * dn0 * dn0 + 2.0 * dn * dn * m) + 2.0 * dn0 * dn0 * m
+                              : 3.0 * 2.0 * dn * dn * dn;
+  Work(state, flops, 0.0);
+  state.SetLabel(update ? "block update" : "solved");
+}
+BENCHMARK(BM_SupportWeights)->Apply([](auto* b) {
+  Sized(b);
+  b->ArgsProduct({{1000, 2000, 4000, 7000}, {0, 1}});
+});
 
 // Projection of n-vectors onto the unit L1 ball (Condat): in cache, 16n bytes read and written.
 void BM_L1Projection(benchmark::State& state) {

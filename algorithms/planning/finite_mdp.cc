@@ -72,11 +72,14 @@ bool PolicyIterationOptions::IsValid(std::string* error) const {
 namespace {
 
 // out = T^π v. Each row is computed by one thread, so the result does not depend on threads.
+// `parallel` false runs it on the calling thread: a sweep of a sparse P^π is well under a
+// millisecond, and an OpenMP team waits milliseconds for a time slice when the other core is
+// busy (docs/performance.md: 7–11 ms a sweep under load, whatever the work).
 void ApplyBellman(const FiniteMdp& mdp, const FinitePolicy& policy, const Eigen::VectorXd& v,
-                  Eigen::VectorXd* out) {
+                  Eigen::VectorXd* out, bool parallel = true) {
   const int n = mdp.num_states();
   out->resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel)
   for (int s = 0; s < n; ++s) {
     const int a = policy[s];
     (*out)[s] = mdp.rewards(s, a) + mdp.gamma * mdp.transitions[a].RowDot(s, v);
@@ -101,6 +104,9 @@ double PolicyNonZeros(const FiniteMdp& mdp, const FinitePolicy& policy) {
   for (int s = 0; s < mdp.num_states(); ++s) nnz += mdp.transitions[policy[s]].RowNonZeros(s);
   return nnz;
 }
+
+// Sweeps with fewer multiply-adds than this (about a millisecond on one core) run serially.
+constexpr double kParallelSweepNonZeros = 1 << 20;
 
 // Below this density of P^π the direct solve uses sparse LU, above it dense LAPACK LU: on
 // near-dense rows (a CME at large λ stored sparse) sparse LU fills in completely, dense work
@@ -163,8 +169,9 @@ EvaluationSummary EvaluatePolicy(const FiniteMdp& mdp, const FinitePolicy& polic
   }
   Eigen::VectorXd next;
   const int limit = mode == EvaluationMode::kSweeps ? options.sweeps : options.max_sweeps;
+  const bool parallel = PolicyNonZeros(mdp, policy) >= kParallelSweepNonZeros;
   for (int i = 0; i < limit; ++i) {
-    ApplyBellman(mdp, policy, *v, &next);
+    ApplyBellman(mdp, policy, *v, &next, parallel);
     summary.residual = (next - *v).lpNorm<Eigen::Infinity>();
     v->swap(next);
     ++summary.sweeps;

@@ -27,7 +27,10 @@ bool CmeOptions::IsValid(int state_dim, int action_dim, std::string* error) cons
 
 CmeModel::CmeModel(const Mdp& mdp, std::string name, const CmeOptions& options)
     : mdp_(mdp), name_(std::move(name)), options_(options),
-      system_(CreateKernelSystem(options.system)) {}
+      system_(CreateKernelSystem(options.system)),
+      use_growing_(options.incremental && options.incremental_weights &&
+                   IsExact(options.system.type)),
+      growing_(options.max_cached_doubles) {}
 
 namespace {
 
@@ -118,10 +121,16 @@ bool CmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::stri
       summary->cv_seconds = start.Seconds();
     }
     ridge_ = n * lambda_;
+    growing_.Clear();
     if (!system_->FactorKernel({options_.kernel.state_action_scaling, bandwidth_}, X, ridge_, error))
       return false;
   } else {
-    if (!system_->AppendKernel(X.bottomRows(n - n_old), error)) return false;
+    const RowMatrix X_new = X.bottomRows(n - n_old);
+    if (use_growing_ &&
+        !growing_.BeforeAppend(*system_, {options_.kernel.state_action_scaling, bandwidth_},
+                               train_, X_new, ridge_, error))
+      return false;
+    if (!system_->AppendKernel(X_new, error)) return false;
   }
   train_ = X;
   support_ = data.NextStates();
@@ -145,11 +154,23 @@ std::vector<WeightMatrix> CmeModel::WeightsAllActions(const RowMatrix& states, i
                                                       RowNorms* raw) const {
   // Several actions' kernel columns side by side: one solve reads the system once per chunk of
   // actions, whose right-hand side (n × q per action) stays under options_.max_rhs_doubles.
+  std::vector<WeightMatrix> out;
+  if (use_growing_ && states.rows() == support_.rows() && states == support_) {
+    std::vector<RowMatrix> queries;
+    for (int a = 0; a < num_actions; ++a) queries.push_back(StateActionRows(mdp_, states, a));
+    if (growing_.Refresh(*system_, queries)) {
+      for (int a = 0; a < num_actions; ++a) {
+        auto alpha = growing_.Scratch();
+        alpha = growing_.Weights(a);
+        out.push_back(Contract(alpha, raw));
+      }
+      return out;
+    }
+  }
   const Eigen::Index q = states.rows(), n = std::max<Eigen::Index>(1, train_.rows());
   const Eigen::Index max_rhs = options_.max_rhs_doubles;
   const int per_chunk = static_cast<int>(std::clamp<Eigen::Index>(
       max_rhs / std::max<Eigen::Index>(1, n * q), 1, num_actions));
-  std::vector<WeightMatrix> out;
   for (int first = 0; first < num_actions; first += per_chunk) {
     const int count = std::min(per_chunk, num_actions - first);
     RowMatrix queries(q * count, train_.cols());
@@ -205,6 +226,9 @@ ParamSpecs CmeParamSpecs() {
                    "λ (the ridge is κ = nλ); with bandwidth, fixes both"}};
   for (auto& cv : CrossValidationParamSpecs(true)) s.push_back(cv);
   s.push_back(RelearnParamSpec());
+  s.push_back({"incremental_weights", ParamKind::kFlag, {1}, 0, false, 1,
+               "CME-Schur, exact backends: between relearns update the support's weights by the "
+               "block inverse (O(n²m) for m new rows) instead of solving them again (O(n³))"});
   return s;
 }
 
@@ -216,6 +240,7 @@ bool MakeCmeOptions(const Mdp& mdp, const Params& kernel, const Params& model, C
          model.Get("regulariser", &o->regulariser, error) &&
          ReadCrossValidationOptions(model, true, &o->cv, error) &&
          ReadRelearnSchedule(model, &o->relearn, error) &&
+         model.Get("incremental_weights", &o->incremental_weights, error) &&
          o->IsValid(mdp.StateDim(), action_dim, error);
 }
 

@@ -30,6 +30,7 @@
 #include "algorithms/common/cross_validation.h"
 #include "algorithms/common/kernel_config.h"
 #include "algorithms/common/relearn_schedule.h"
+#include "algorithms/models/cme/growing_weights.h"
 #include "algorithms/models/model_factory.h"
 #include "algorithms/models/transition_model.h"
 #include "backends/kernel_system.h"
@@ -48,12 +49,18 @@ struct CmeOptions {
   Contraction contraction = Contraction::kNormalise;
   bool incremental = false;  // CME-Schur
   RelearnSchedule relearn;   // incremental: the fits that relearn with CV
+  // incremental, exact backends: between relearns update the support's weights by the block
+  // inverse (growing_weights.h) instead of solving them again.
+  bool incremental_weights = true;
   KernelSystemOptions system;  // backend by name and its options (`cmerl list backends`)
   // Memory budget of one solve's right-hand sides in WeightsAllActions: 2^28 doubles (2 GiB;
   // the solve's peak is a small multiple: the solution and its copy exist beside them)
   // lets the quadrocopter's 81 or 169 actions run at n = 7000; every quick-profile size of
   // the 2-D tasks is a single chunk.
   long long max_rhs_doubles = 1LL << 28;
+  // The support weights GrowingWeights may hold (2^28 doubles: 2 GiB, 1.25× that with its
+  // capacity): cart-pole's 3 actions to n ≈ 8000, the quadrocopter's 81 to n ≈ 1800.
+  long long max_cached_doubles = 1LL << 28;
   bool IsValid(int state_dim, int action_dim, std::string* error) const;
 };
 
@@ -76,6 +83,8 @@ class CmeModel final : public TransitionModel {
 
   double bandwidth() const { return bandwidth_; }
   double ridge() const { return ridge_; }
+  // Columns of the last support weights updated by the block inverse rather than solved.
+  Eigen::Index updated_weight_columns() const { return growing_.updated_columns(); }
   // Raw α (before contraction) of each row of `states` for action a, as columns (n × q).
   Eigen::MatrixXd RawWeights(const RowMatrix& states, int a) const;
 
@@ -91,6 +100,9 @@ class CmeModel final : public TransitionModel {
   std::string name_;
   CmeOptions options_;
   std::unique_ptr<KernelSystem> system_;
+  // The support's raw weights between appends; a cache behind the const WeightsAllActions.
+  bool use_growing_ = false;
+  mutable GrowingWeights growing_;
   double bandwidth_ = 0.0, lambda_ = 0.0, ridge_ = 0.0;
   int fits_ = 0;
   RowMatrix train_;    // n × (d + action dims)

@@ -1,0 +1,99 @@
+#include "algorithms/models/cme/growing_weights.h"
+
+#include <algorithm>
+
+namespace cmerl {
+
+namespace {
+
+Eigen::MatrixXd Gram(const GaussianKernel& k, const RowMatrix& X, const RowMatrix& Y) {
+  RowMatrix g;
+  GramMatrix(k, X, Y, &g);
+  return g;  // column-major for the products
+}
+
+}  // namespace
+
+void GrowingWeights::Clear() {
+  rows_ = cols_ = 0;
+  pending_.valid = false;
+}
+
+bool GrowingWeights::BeforeAppend(const KernelSystem& system, const GaussianKernel& kernel,
+                                  const RowMatrix& X, const RowMatrix& X_new, double ridge,
+                                  std::string* error) {
+  pending_.valid = false;
+  if (rows_ == 0 || rows_ != X.rows() || system.size() != X.rows()) return true;
+  Pending& p = pending_;
+  p.kernel = kernel;
+  p.X_new = X_new;
+  p.B = Gram(kernel, X, X_new);
+  system.SolveKernel(X_new, &p.E);  // E = A⁻¹B with the system's own solve
+  Eigen::MatrixXd S = Gram(kernel, X_new, X_new);
+  S.diagonal().array() += ridge;
+  S.noalias() -= p.B.transpose() * p.E;
+  p.schur.compute(S);
+  if (p.schur.info() != Eigen::Success) {
+    *error = "CME-Schur: the Schur complement of the grown kernel system is not positive definite";
+    return false;
+  }
+  p.from_rows = rows_;
+  p.valid = true;
+  return true;
+}
+
+void GrowingWeights::Reserve(Eigen::MatrixXd* m, Eigen::Index rows, Eigen::Index cols) {
+  if (m->rows() >= rows && m->cols() >= cols) return;
+  const auto grow = [](Eigen::Index have, Eigen::Index need) {
+    return have >= need ? have : std::max(need, have + have / 4);
+  };
+  Eigen::MatrixXd bigger(grow(m->rows(), rows), grow(m->cols(), cols));
+  const Eigen::Index r = std::min(m->rows(), rows), c = std::min(m->cols(), cols);
+  bigger.topLeftCorner(r, c) = m->topLeftCorner(r, c);
+  m->swap(bigger);
+}
+
+Eigen::Block<Eigen::MatrixXd> GrowingWeights::Scratch() {
+  Reserve(&scratch_, rows_, cols_);
+  return scratch_.topLeftCorner(rows_, cols_);
+}
+
+bool GrowingWeights::Refresh(const KernelSystem& system, const std::vector<RowMatrix>& queries) {
+  const Eigen::Index n = system.size(), q = queries.front().rows();
+  const auto actions = static_cast<Eigen::Index>(queries.size());
+  if (static_cast<double>(n) * q * (actions + 1) > static_cast<double>(max_doubles_)) {
+    Clear();
+    return false;
+  }
+  const Pending& p = pending_;
+  const bool update = p.valid && p.from_rows == rows_ && n == rows_ + p.X_new.rows() &&
+                      q >= cols_ && static_cast<Eigen::Index>(alpha_.size()) == actions;
+  const Eigen::Index old_rows = update ? rows_ : 0, old_cols = update ? cols_ : 0;
+  alpha_.resize(actions);
+  Eigen::MatrixXd solved;
+  for (Eigen::Index a = 0; a < actions; ++a) {
+    Eigen::MatrixXd& alpha = alpha_[a];
+    Reserve(&alpha, n, q);
+    if (old_cols > 0) {
+      const RowMatrix old_queries = queries[a].topRows(old_cols);
+      auto top = alpha.topLeftCorner(old_rows, old_cols);
+      // β = S⁻¹(k(X_new, Q) − Bᵀα), then α ← α − Eβ.
+      Eigen::MatrixXd beta = Gram(p.kernel, p.X_new, old_queries);
+      beta.noalias() -= p.B.transpose() * top;
+      p.schur.solveInPlace(beta);
+      top.noalias() -= p.E * beta;
+      alpha.block(old_rows, 0, n - old_rows, old_cols) = beta;
+    }
+    if (q > old_cols) {
+      system.SolveKernel(queries[a].bottomRows(q - old_cols), &solved);
+      alpha.block(0, old_cols, n, q - old_cols) = solved;
+    }
+  }
+  rows_ = n;
+  cols_ = q;
+  updated_columns_ = old_cols;
+  pending_.valid = false;
+  return true;
+}
+
+}  // namespace cmerl

@@ -1,0 +1,135 @@
+#include "algorithms/models/cme/growing_weights.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "algorithms/models/cme/cme.h"
+#include "data/mdps/cart_pole.h"
+#include "data/rollout.h"
+
+namespace cmerl {
+namespace {
+
+// Cart-pole data: ε-greedy constant policies, one rollout of `steps` per block.
+Dataset CartPoleData(const CartPole& mdp, int blocks, int steps, Rng& rng) {
+  Dataset data(2);
+  for (int b = 0; b < blocks; ++b) Rollout(mdp, ConstantPolicy(b % 3), 0.5, steps, 0.99, rng, &data);
+  return data;
+}
+
+class GrowingWeightsTest : public ::testing::TestWithParam<KernelSystemType> {};
+
+// The block update over many appends against K + κI assembled and factored from scratch.
+// Bandwidth and ridge as the CV picks them on cart-pole (σ_SA 0.4, λ = 1e-5 at n = 30: κ =
+// 3e-4), 19 appends of 30 rows. The schur backend's grown inverse is itself off by ~1e-9 after
+// them, and E = A⁻¹B inherits it: the bound is 1e-10 beyond the backend's own solve's error.
+TEST_P(GrowingWeightsTest, UpdatedWeightsEqualAFreshSolveOverManyAppends) {
+  const CartPole mdp{CartPoleOptions{}};
+  Rng rng(11);
+  const Dataset data = CartPoleData(mdp, 20, 30, rng);
+  const RowMatrix X = data.StateActions(mdp), S1 = data.NextStates();
+  const GaussianKernel kernel{Eigen::VectorXd{{1, 0.25, 1e-4}}, 0.4};
+  const double ridge = 30 * 1e-5;
+  auto system = CreateKernelSystem(GetParam());
+  std::string error;
+  ASSERT_TRUE(system->FactorKernel(kernel, X.topRows(30), ridge, &error)) << error;
+  GrowingWeights growing(1LL << 26);
+  double worst = 0.0, worst_own = 0.0;  // the update's and the backend's own solve's error
+  for (int n = 30; n <= X.rows(); n += 30) {
+    if (n > 30) {
+      ASSERT_TRUE(growing.BeforeAppend(*system, kernel, X.topRows(n - 30),
+                                       X.middleRows(n - 30, 30), ridge, &error)) << error;
+      ASSERT_TRUE(system->AppendKernel(X.middleRows(n - 30, 30), &error)) << error;
+    }
+    std::vector<RowMatrix> queries;
+    for (int a = 0; a < 3; ++a) queries.push_back(StateActionRows(mdp, S1.topRows(n), a));
+    ASSERT_TRUE(growing.Refresh(*system, queries));
+    EXPECT_EQ(growing.updated_columns(), n - 30);  // every old column updated, none re-solved
+    // The reference: K + κI assembled and factored from scratch (dense LLT).
+    RowMatrix K;
+    GramMatrix(kernel, X.topRows(n), X.topRows(n), &K);
+    Eigen::MatrixXd A = K;
+    A.diagonal().array() += ridge;
+    const Eigen::LLT<Eigen::MatrixXd> llt(A);
+    for (int a = 0; a < 3; ++a) {
+      RowMatrix k;
+      GramMatrix(kernel, X.topRows(n), queries[a], &k);
+      const Eigen::MatrixXd truth = llt.solve(Eigen::MatrixXd(k));
+      Eigen::MatrixXd own;
+      system->SolveKernel(queries[a], &own);
+      const Eigen::MatrixXd got = growing.Weights(a);
+      ASSERT_EQ(got.rows(), n);
+      ASSERT_EQ(got.cols(), n);
+      worst = std::max(worst, (got - truth).norm() / truth.norm());
+      worst_own = std::max(worst_own, (own - truth).norm() / truth.norm());
+    }
+  }
+  ASSERT_EQ(X.rows(), 600);
+  EXPECT_LT(worst, 1e-10 + worst_own) << ToString(GetParam());
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3g (the backend's own solve: %.3g)", worst, worst_own);
+  RecordProperty("worst_relative_error", text);
+}
+
+// Nothing is cached beyond the budget; the caller then solves from scratch.
+TEST_P(GrowingWeightsTest, DeclinesBeyondItsMemoryBudget) {
+  const CartPole mdp{CartPoleOptions{}};
+  Rng rng(2);
+  const Dataset data = CartPoleData(mdp, 2, 40, rng);
+  auto system = CreateKernelSystem(GetParam());
+  std::string error;
+  ASSERT_TRUE(system->FactorKernel({Eigen::VectorXd{{1, 0.25, 1e-4}}, 0.5},
+                                   data.StateActions(mdp), 1e-3, &error));
+  std::vector<RowMatrix> queries(3, StateActionRows(mdp, data.NextStates(), 0));
+  GrowingWeights small(80LL * 80 * 4 - 1), enough(80LL * 80 * 4);
+  EXPECT_FALSE(small.Refresh(*system, queries));
+  EXPECT_TRUE(enough.Refresh(*system, queries));
+}
+
+// Through the model: CME-Schur-L1ProjSparse's contracted weights with the update equal those
+// solved from scratch each fit, across a relearn (fit 3) that must drop the cache.
+TEST_P(GrowingWeightsTest, CmeSchurWeightsMatchTheSolvedOnes) {
+  const CartPole mdp{CartPoleOptions{}};
+  CmeOptions o;
+  o.kernel.state_action_scaling = Eigen::VectorXd{{1, 0.25, 1e-4}};
+  o.kernel.state_scaling = Eigen::VectorXd{{1, 0.25}};
+  o.system.type = GetParam();
+  o.incremental = true;
+  o.relearn.at = {1, 3};
+  o.cv.bandwidth_count = 3;
+  o.cv.lambda_count = 4;
+  o.contraction = Contraction::kL1Projection;
+  CmeOptions solved_options = o;
+  solved_options.incremental_weights = false;
+  CmeModel updated(mdp, "cme_schur_l1proj", o), solved(mdp, "cme_schur_l1proj", solved_options);
+  Rng data_rng(5), rng_a(9), rng_b(9);
+  Dataset data(2);
+  std::string error;
+  for (int fit = 1; fit <= 6; ++fit) {
+    Rollout(mdp, ConstantPolicy(fit % 3), 0.5, 50, 0.99, data_rng, &data);
+    FitSummary sa, sb;
+    ASSERT_TRUE(updated.Fit(data, rng_a, &sa, &error)) << error;
+    ASSERT_TRUE(solved.Fit(data, rng_b, &sb, &error)) << error;
+    ASSERT_EQ(updated.bandwidth(), solved.bandwidth());
+    const auto wa = updated.WeightsAllActions(updated.Support(), 3, nullptr);
+    const auto wb = solved.WeightsAllActions(solved.Support(), 3, nullptr);
+    // Fits 2, 4, 5 and 6 extend the last one: all but the 50 new columns per action are updated.
+    const bool extends = fit != 1 && fit != 3;
+    EXPECT_EQ(updated.updated_weight_columns(), extends ? data.size() - 50 : 0) << fit;
+    EXPECT_EQ(solved.updated_weight_columns(), 0);
+    for (int a = 0; a < 3; ++a) {
+      const RowMatrix da = wa[a].sparse().toDense(), db = wb[a].sparse().toDense();
+      EXPECT_LT((da - db).cwiseAbs().maxCoeff(), 1e-9) << "fit " << fit << " action " << a;
+      for (Eigen::Index i = 0; i < da.rows(); ++i) EXPECT_LE(da.row(i).lpNorm<1>(), 1 + 1e-12);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(ExactBackends, GrowingWeightsTest,
+                         ::testing::Values(KernelSystemType::kEigen, KernelSystemType::kLapack,
+                                           KernelSystemType::kSchur),
+                         [](const auto& info) { return ToString(info.param); });
+
+}  // namespace
+}  // namespace cmerl
