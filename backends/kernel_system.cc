@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "backends/capacity.h"
 #include "backends/cholmod_system.h"
 #include "backends/incomplete_cholesky.h"
 
@@ -147,36 +148,41 @@ bool CholeskyInPlace(bool lapack, Eigen::Ref<Eigen::MatrixXd> a) {
   return llt.info() == Eigen::Success;
 }
 
-// A = L Lᵀ with L kept in the lower triangle of `factor_`.
+// A factorisation's storage starts with room for appends up to 1.25 n (its pages untouched
+// until an append writes them).
+Eigen::Index Headroom(Eigen::Index n) { return n + n / 4; }
+
+// A = L Lᵀ with L kept in the lower triangle of the top-left n × n of `storage_`, which keeps
+// capacity across appends (backends/capacity.h): an append writes its rows in place.
 class CholeskySystem final : public KernelSystem {
  public:
   explicit CholeskySystem(bool lapack) : lapack_(lapack) {}
   KernelSystemType type() const override {
     return lapack_ ? KernelSystemType::kLapack : KernelSystemType::kEigen;
   }
-  int size() const override { return static_cast<int>(factor_.rows()); }
+  int size() const override { return static_cast<int>(n_); }
 
   bool Factor(const Eigen::MatrixXd& K, double ridge, std::string* error) override {
     ridge_ = ridge;
-    factor_ = K;
-    factor_.diagonal().array() += ridge;
-    if (!CholeskyInPlace(lapack_, factor_)) {
-      factor_.resize(0, 0);
+    n_ = 0;
+    ReserveTopLeft(&storage_, Headroom(K.rows()), Headroom(K.rows()));
+    auto l = storage_.topLeftCorner(K.rows(), K.rows());
+    l = K;
+    l.diagonal().array() += ridge;
+    if (!CholeskyInPlace(lapack_, l)) {
       *error = kNotPd;
       return false;
     }
-    factor_.triangularView<Eigen::StrictlyUpper>().setZero();
+    l.triangularView<Eigen::StrictlyUpper>().setZero();
+    n_ = K.rows();
     return true;
   }
 
   bool Append(const Eigen::MatrixXd& B, const Eigen::MatrixXd& D, std::string* error) override {
-    const Eigen::Index n = factor_.rows(), k = D.rows();
-    Eigen::MatrixXd grown = Eigen::MatrixXd::Zero(n + k, n + k);
-    grown.topLeftCorner(n, n) = factor_;
+    const Eigen::Index n = n_, k = D.rows();
     // L21ᵀ = L11⁻¹ B, then the Schur complement's factor L22 = chol(D + κI − L21 L21ᵀ).
     Eigen::MatrixXd l21t = B;
-    factor_.triangularView<Eigen::Lower>().solveInPlace(l21t);
-    grown.bottomLeftCorner(k, n) = l21t.transpose();
+    Factor11().triangularView<Eigen::Lower>().solveInPlace(l21t);
     Eigen::MatrixXd s = D;
     s.diagonal().array() += ridge_;
     s.selfadjointView<Eigen::Lower>().rankUpdate(l21t.transpose(), -1.0);
@@ -184,50 +190,63 @@ class CholeskySystem final : public KernelSystem {
       *error = kNotPd;
       return false;
     }
-    grown.bottomRightCorner(k, k) = s.triangularView<Eigen::Lower>();
-    factor_ = std::move(grown);
+    ReserveTopLeft(&storage_, n + k, n + k);
+    storage_.block(n, 0, k, n) = l21t.transpose();
+    storage_.block(0, n, n, k).setZero();
+    storage_.block(n, n, k, k) = s.triangularView<Eigen::Lower>();
+    n_ = n + k;
     return true;
   }
 
   void Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X) const override {
     *X = B;
     if (lapack_) {
-      LAPACKE_dpotrs(LAPACK_COL_MAJOR, 'L', size(), static_cast<int>(B.cols()),
-                     factor_.data(), size(), X->data(), static_cast<int>(X->outerStride()));
+      LAPACKE_dpotrs(LAPACK_COL_MAJOR, 'L', size(), static_cast<int>(B.cols()), storage_.data(),
+                     static_cast<int>(storage_.outerStride()), X->data(),
+                     static_cast<int>(X->outerStride()));
       return;
     }
-    factor_.triangularView<Eigen::Lower>().solveInPlace(*X);
-    factor_.triangularView<Eigen::Lower>().transpose().solveInPlace(*X);
+    const auto L = Factor11().triangularView<Eigen::Lower>();
+    L.solveInPlace(*X);
+    L.transpose().solveInPlace(*X);
   }
 
  private:
+  Eigen::Block<const Eigen::MatrixXd> Factor11() const { return storage_.topLeftCorner(n_, n_); }
+
   bool lapack_;
-  Eigen::MatrixXd factor_;
+  Eigen::MatrixXd storage_;
+  Eigen::Index n_ = 0;
 };
 
-// The thesis's explicit inverse W = A⁻¹, grown by the block formula (App. B.2).
+// The thesis's explicit inverse W = A⁻¹, grown by the block formula (App. B.2), in the top-left
+// n × n of `storage_` (with capacity, as above).
 class SchurInverseSystem final : public KernelSystem {
  public:
   KernelSystemType type() const override { return KernelSystemType::kSchur; }
-  int size() const override { return static_cast<int>(inverse_.rows()); }
+  int size() const override { return static_cast<int>(n_); }
 
   bool Factor(const Eigen::MatrixXd& K, double ridge, std::string* error) override {
     ridge_ = ridge;
+    n_ = 0;
     Eigen::MatrixXd l = K;
     l.diagonal().array() += ridge;
     if (!CholeskyInPlace(true, l)) {
       *error = kNotPd;
       return false;
     }
-    inverse_ = Eigen::MatrixXd::Identity(K.rows(), K.cols());
-    LAPACKE_dpotrs(LAPACK_COL_MAJOR, 'L', size(), size(), l.data(), size(), inverse_.data(),
-                   size());
+    const Eigen::Index n = K.rows();
+    ReserveTopLeft(&storage_, Headroom(n), Headroom(n));
+    storage_.topLeftCorner(n, n).setIdentity();
+    LAPACKE_dpotrs(LAPACK_COL_MAJOR, 'L', static_cast<int>(n), static_cast<int>(n), l.data(),
+                   static_cast<int>(n), storage_.data(), static_cast<int>(storage_.outerStride()));
+    n_ = n;
     return true;
   }
 
   bool Append(const Eigen::MatrixXd& B, const Eigen::MatrixXd& D, std::string* error) override {
-    const Eigen::Index n = inverse_.rows(), k = D.rows();
-    const Eigen::MatrixXd E = inverse_ * B;  // A⁻¹ B, n × k
+    const Eigen::Index n = n_, k = D.rows();
+    const Eigen::MatrixXd E = Inverse() * B;  // A⁻¹ B, n × k
     Eigen::MatrixXd S = D - B.transpose() * E;
     S.diagonal().array() += ridge_;
     Eigen::MatrixXd s_inv = Eigen::MatrixXd::Identity(k, k);
@@ -239,18 +258,17 @@ class SchurInverseSystem final : public KernelSystem {
     LAPACKE_dpotrs(LAPACK_COL_MAJOR, 'L', static_cast<int>(k), static_cast<int>(k), l.data(),
                    static_cast<int>(k), s_inv.data(), static_cast<int>(k));
     const Eigen::MatrixXd es = E * s_inv;  // A⁻¹ B S⁻¹
-    Eigen::MatrixXd grown(n + k, n + k);
-    grown.topLeftCorner(n, n) = inverse_;
-    grown.topLeftCorner(n, n).noalias() += es * E.transpose();
-    grown.topRightCorner(n, k) = -es;
-    grown.bottomLeftCorner(k, n) = -es.transpose();
-    grown.bottomRightCorner(k, k) = s_inv;
-    inverse_ = std::move(grown);
+    ReserveTopLeft(&storage_, n + k, n + k);
+    storage_.topLeftCorner(n, n).noalias() += es * E.transpose();
+    storage_.block(0, n, n, k) = -es;
+    storage_.block(n, 0, k, n) = -es.transpose();
+    storage_.block(n, n, k, k) = s_inv;
+    n_ = n + k;
     return true;
   }
 
   void Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X) const override {
-    X->noalias() = inverse_ * B;
+    X->noalias() = Inverse() * B;
   }
   double FactorFlops() const override {  // potrf, then potrs on the identity
     const double n = size();
@@ -258,7 +276,10 @@ class SchurInverseSystem final : public KernelSystem {
   }
 
  private:
-  Eigen::MatrixXd inverse_;
+  Eigen::Block<const Eigen::MatrixXd> Inverse() const { return storage_.topLeftCorner(n_, n_); }
+
+  Eigen::MatrixXd storage_;
+  Eigen::Index n_ = 0;
 };
 
 }  // namespace

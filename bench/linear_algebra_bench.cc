@@ -79,17 +79,27 @@ const GaussianKernel kKernel{Eigen::Vector3d(1, 1, 1), 0.5};
 constexpr double kRidge = 1e-2;
 
 // The symmetric n × n Gram (lower triangle computed, mirrored): floor = writing 8n² bytes.
+// range(1) = 0: into a buffer touched before (as the kernel systems and CME-Schur's weights
+// keep theirs, backends/capacity.h); 1: into a fresh one each time, whose first touch (page
+// faults, ~2.3 s/GiB here) the time then includes.
 void BM_Gram(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
+  const bool fresh = state.range(1) == 1;
   const RowMatrix x = CartPoleLikePoints(n, 1);
-  RowMatrix g(n, n);  // reused across iterations, as the CV reuses its buffers
+  RowMatrix g = RowMatrix::Zero(n, n);
   for (auto _ : state) {
+    if (fresh) {
+      state.PauseTiming();
+      g = RowMatrix();
+      state.ResumeTiming();
+    }
     GramMatrix(kKernel, x, x, &g);
     benchmark::DoNotOptimize(g.data());
   }
   Work(state, 0.0, 8.0 * n * n);
+  state.SetLabel(fresh ? "fresh buffer" : "reused buffer");
 }
-BENCHMARK(BM_Gram)->Arg(1000)->Arg(2000)->Arg(4000)->Arg(8000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Gram)->ArgsProduct({{1000, 2000, 4000, 8000}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_GramFloat(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
@@ -154,14 +164,14 @@ void BM_Append(benchmark::State& state) {
   }
   const double dn = n;
   switch (Type(state)) {
-    case KernelSystemType::kSchur:  // E = A⁻¹B, A⁻¹ += E S⁻¹ Eᵀ; copies the n² inverse
+    case KernelSystemType::kSchur:  // E = A⁻¹B (reads A⁻¹), A⁻¹ += E S⁻¹ Eᵀ in place (reads, writes)
       flops = 4.0 * dn * dn * k;
       bytes = 3.0 * 8.0 * dn * dn;
       break;
     case KernelSystemType::kEigen:
-    case KernelSystemType::kLapack:  // L⁻¹B; copies the n² factor into the grown one
+    case KernelSystemType::kLapack:  // L⁻¹B, reading L's lower triangle; the rows go in place
       flops = dn * dn * k;
-      bytes = 2.0 * 8.0 * dn * dn;
+      bytes = 4.0 * dn * dn;
       break;
     default:  // refactorisation (cholmod) or extension (incomplete_cholesky)
       flops = system->FactorFlops();

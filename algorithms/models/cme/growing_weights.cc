@@ -1,6 +1,6 @@
 #include "algorithms/models/cme/growing_weights.h"
 
-#include <algorithm>
+#include "backends/capacity.h"
 
 namespace cmerl {
 
@@ -42,19 +42,8 @@ bool GrowingWeights::BeforeAppend(const KernelSystem& system, const GaussianKern
   return true;
 }
 
-void GrowingWeights::Reserve(Eigen::MatrixXd* m, Eigen::Index rows, Eigen::Index cols) {
-  if (m->rows() >= rows && m->cols() >= cols) return;
-  const auto grow = [](Eigen::Index have, Eigen::Index need) {
-    return have >= need ? have : std::max(need, have + have / 4);
-  };
-  Eigen::MatrixXd bigger(grow(m->rows(), rows), grow(m->cols(), cols));
-  const Eigen::Index r = std::min(m->rows(), rows), c = std::min(m->cols(), cols);
-  bigger.topLeftCorner(r, c) = m->topLeftCorner(r, c);
-  m->swap(bigger);
-}
-
 Eigen::Block<Eigen::MatrixXd> GrowingWeights::Scratch() {
-  Reserve(&scratch_, rows_, cols_);
+  ReserveTopLeft(&scratch_, rows_, cols_);
   return scratch_.topLeftCorner(rows_, cols_);
 }
 
@@ -73,7 +62,7 @@ bool GrowingWeights::Refresh(const KernelSystem& system, const std::vector<RowMa
   Eigen::MatrixXd solved;
   for (Eigen::Index a = 0; a < actions; ++a) {
     Eigen::MatrixXd& alpha = alpha_[a];
-    Reserve(&alpha, n, q);
+    ReserveTopLeft(&alpha, n, q);
     if (old_cols > 0) {
       const RowMatrix old_queries = queries[a].topRows(old_cols);
       auto top = alpha.topLeftCorner(old_rows, old_cols);

@@ -50,9 +50,6 @@ class GrowingWeights {
   Eigen::Index updated_columns() const { return updated_columns_; }
 
  private:
-  // Grows *m to at least rows × cols, keeping its top-left block.
-  static void Reserve(Eigen::MatrixXd* m, Eigen::Index rows, Eigen::Index cols);
-
   long long max_doubles_;
   std::vector<Eigen::MatrixXd> alpha_;  // per action, capacity ≥ rows_ × cols_
   Eigen::MatrixXd scratch_;
