@@ -139,6 +139,19 @@ bool CmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::stri
   return true;
 }
 
+bool CmeModel::Replay(const Dataset& data, Rng& rng, const FitSummary&, std::string* error) {
+  FitSummary summary;
+  if (!Fit(data, rng, &summary, error)) return false;
+  if (use_growing_) RefreshSupportWeights(mdp_.NumActions());
+  return true;
+}
+
+bool CmeModel::RefreshSupportWeights(int num_actions) const {
+  std::vector<RowMatrix> queries;
+  for (int a = 0; a < num_actions; ++a) queries.push_back(StateActionRows(mdp_, support_, a));
+  return growing_.Refresh(*system_, queries);
+}
+
 Eigen::MatrixXd CmeModel::RawWeights(const RowMatrix& states, int a) const {
   Eigen::MatrixXd alpha;
   system_->SolveKernel(StateActionRows(mdp_, states, a), &alpha);
@@ -156,9 +169,7 @@ std::vector<WeightMatrix> CmeModel::WeightsAllActions(const RowMatrix& states, i
   // actions, whose right-hand side (n × q per action) stays under options_.max_rhs_doubles.
   std::vector<WeightMatrix> out;
   if (use_growing_ && states.rows() == support_.rows() && states == support_) {
-    std::vector<RowMatrix> queries;
-    for (int a = 0; a < num_actions; ++a) queries.push_back(StateActionRows(mdp_, states, a));
-    if (growing_.Refresh(*system_, queries)) {
+    if (RefreshSupportWeights(num_actions)) {
       for (int a = 0; a < num_actions; ++a) {
         auto alpha = growing_.Scratch();
         alpha = growing_.Weights(a);

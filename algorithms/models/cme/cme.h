@@ -76,6 +76,11 @@ class CmeModel final : public TransitionModel {
   CmeModel(const Mdp& mdp, std::string name, const CmeOptions& options);
   std::string Name() const override { return name_; }
   bool Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::string* error) override;
+  // Fits, and with the block update also refreshes the support weights as the planner did
+  // after that fit: the next fit's weights are computed from them, so a resumed run's bits
+  // depend on it.
+  bool Replay(const Dataset& data, Rng& rng, const FitSummary& recorded,
+              std::string* error) override;
   const RowMatrix& Support() const override { return support_; }
   std::vector<WeightMatrix> WeightsAllActions(const RowMatrix& states, int num_actions,
                                               RowNorms* raw) const override;
@@ -93,6 +98,8 @@ class CmeModel final : public TransitionModel {
 
  private:
   WeightMatrix ComputeWeights(const RowMatrix& states, int a, RowNorms* raw) const override;
+  // GrowingWeights::Refresh for the support's state-actions under every action.
+  bool RefreshSupportWeights(int num_actions) const;
   // Contracts raw α (one column per query) and stores it dense or CSR.
   WeightMatrix Contract(Eigen::Ref<Eigen::MatrixXd> alpha, RowNorms* raw) const;
 
