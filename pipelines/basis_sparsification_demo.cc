@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "backends/column_major_gram.h"
 #include "algorithms/common/cross_validation.h"
 #include "algorithms/common/kernel_config.h"
 #include "algorithms/common/matching_pursuit.h"
@@ -24,12 +25,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-Eigen::MatrixXd Gram(const GaussianKernel& k, const RowMatrix& X, const RowMatrix& Y) {
-  RowMatrix g;
-  GramMatrix(k, X, Y, &g);
-  return g;
-}
-
 // The incomplete-Cholesky coordinates of L over `train` (rank ≤ rank), and the same
 // coordinates of `test` through the pivots: L ≈ G Gᵀ with G_I lower triangular on the pivots I,
 // so p(s) = G_I⁻¹ l_I(s) (exact at the training points in exact arithmetic).
@@ -40,7 +35,7 @@ bool CholeskyTargets(const GaussianKernel& L, const RowMatrix& train, const RowM
   if (!IncompleteCholeskyFeatures(L, train, rank, P_train, &pivots, error)) return false;
   const Eigen::MatrixXd G_I = (*P_train)(pivots, Eigen::all);
   const RowMatrix centres = train(pivots, Eigen::all);
-  *P_test = G_I.triangularView<Eigen::Lower>().solve(Gram(L, centres, test)).transpose();
+  *P_test = G_I.triangularView<Eigen::Lower>().solve(ColumnMajorGram(L, centres, test)).transpose();
   return true;
 }
 
@@ -137,7 +132,7 @@ bool RunBasisSparsification(const SparsificationTask& task,
       const Eigen::VectorXd sigmas = cv.Bandwidths();
       std::vector<Eigen::MatrixXd> dictionaries;
       for (double s : sigmas)
-        dictionaries.push_back(Gram({kernel.state_action_scaling, s}, X_train, X_train));
+        dictionaries.push_back(ColumnMajorGram({kernel.state_action_scaling, s}, X_train, X_train));
       mp.max_basis = task.dense_size;
       Eigen::Index best;
       CrossValidateDictionaries(dictionaries, P_train, AssignFolds(options.train, cv.folds, rng),
@@ -146,7 +141,8 @@ bool RunBasisSparsification(const SparsificationTask& task,
       out->bandwidth = sigmas[best];
     }
     const GaussianKernel K{kernel.state_action_scaling, out->bandwidth};
-    const Eigen::MatrixXd G_train = Gram(K, X_train, X_train), G_test = Gram(K, X_test, X_train);
+    const Eigen::MatrixXd G_train = ColumnMajorGram(K, X_train, X_train),
+                          G_test = ColumnMajorGram(K, X_test, X_train);
     // Regression MP: one pursuit to the largest size; each size is its prefix, backfitted.
     mp.max_basis = largest;
     const MatchingPursuitFit direct = VectorMatchingPursuit(G_train, P_train, mp);

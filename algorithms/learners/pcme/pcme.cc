@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "backends/column_major_gram.h"
 #include "algorithms/common/kernel_basis.h"
 #include "backends/kernel.h"
 #include "backends/stopwatch.h"
@@ -9,12 +10,6 @@
 namespace cmerl {
 
 namespace {
-
-Eigen::MatrixXd Gram(const GaussianKernel& k, const RowMatrix& X, const RowMatrix& Y) {
-  RowMatrix g;
-  GramMatrix(k, X, Y, &g);
-  return g;
-}
 
 // The tensor grid of `points` values per coordinate over [lower, upper], first coordinate
 // slowest.
@@ -81,11 +76,12 @@ PcmeLearner::PcmeLearner(const Mdp& mdp, std::string name, const PcmeOptions& op
 }
 
 Eigen::MatrixXd PcmeLearner::Psi(const RowMatrix& state_actions) const {
-  return Gram({options_.kernel.state_action_scaling, psi_bandwidth_}, state_actions, psi_centres_);
+  return ColumnMajorGram({options_.kernel.state_action_scaling, psi_bandwidth_}, state_actions,
+                         psi_centres_);
 }
 
 Eigen::MatrixXd PcmeLearner::StateFeatures(const RowMatrix& states) const {
-  return Gram({options_.kernel.state_scaling, phi_bandwidth_}, states, phi_centres_);
+  return ColumnMajorGram({options_.kernel.state_scaling, phi_bandwidth_}, states, phi_centres_);
 }
 
 Eigen::MatrixXd PcmeLearner::ExpectedNextFeatures(const RowMatrix& states,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "backends/column_major_gram.h"
 #include "algorithms/common/kernel_basis.h"
 #include "algorithms/models/ccme/primal_weights.h"
 #include "backends/blas_threads.h"
@@ -12,16 +13,6 @@
 #include "backends/stopwatch.h"
 
 namespace cmerl {
-
-namespace {
-
-Eigen::MatrixXd Gram(const GaussianKernel& k, const RowMatrix& X, const RowMatrix& Y) {
-  RowMatrix g;
-  GramMatrix(k, X, Y, &g);
-  return g;
-}
-
-}  // namespace
 
 bool CcmeOptions::IsValid(int state_dim, int action_dim, std::string* error) const {
   if (!kernel.IsValid(state_dim, action_dim, error) || !cv.IsValid(error) ||
@@ -99,11 +90,11 @@ bool CcmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::str
   const GaussianKernel K{options_.kernel.state_action_scaling, bandwidth_};
   PrimalProblem p;
   p.factor = compression_.factor();
-  p.cross = Gram(L, compression_.states(), S1);
+  p.cross = ColumnMajorGram(L, compression_.states(), S1);
   p.projected = p.factor.triangularView<Eigen::Lower>().solve(p.cross);
   p.factor.triangularView<Eigen::Lower>().transpose().solveInPlace(p.projected);
-  p.features = Gram(K, X, basis_);
-  p.basis_gram = Gram(K, basis_, basis_);
+  p.features = ColumnMajorGram(K, X, basis_);
+  p.basis_gram = ColumnMajorGram(K, basis_, basis_);
   // Near-duplicate centres (consecutive states of one trajectory) leave K_BB numerically
   // singular: the ridge Lemma 6 puts on L_CC goes on K_BB too.
   p.basis_gram.diagonal().array() += CompressionSet::kRidge;
@@ -143,7 +134,7 @@ bool CcmeModel::SetUpContraction(std::string* error) {
 
 Eigen::MatrixXd CcmeModel::RawWeights(const RowMatrix& states, int a) const {
   const GaussianKernel K{options_.kernel.state_action_scaling, bandwidth_};
-  return W_ * Gram(K, StateActionRows(mdp_, states, a), basis_).transpose();
+  return W_ * ColumnMajorGram(K, StateActionRows(mdp_, states, a), basis_).transpose();
 }
 
 WeightMatrix CcmeModel::ComputeWeights(const RowMatrix& states, int a, RowNorms* raw) const {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "backends/column_major_gram.h"
 #include "backends/kernel.h"
 #include "backends/l1_projection.h"
 #include "backends/stopwatch.h"
@@ -34,12 +35,6 @@ CmeModel::CmeModel(const Mdp& mdp, std::string name, const CmeOptions& options)
 
 namespace {
 
-Eigen::MatrixXd Gram(const GaussianKernel& k, const RowMatrix& X, const RowMatrix& Y) {
-  RowMatrix g;
-  GramMatrix(k, X, Y, &g);
-  return g;  // column-major for the solvers
-}
-
 // Symmetric eigendecomposition by LAPACK's divide and conquer: A = U diag(w) Uᵀ.
 bool SymmetricEigen(Eigen::MatrixXd* A, Eigen::VectorXd* w) {
   const int n = static_cast<int>(A->rows());
@@ -63,18 +58,19 @@ bool CmeModel::CrossValidate(const Dataset& data, const std::vector<int>& fold_o
     for (int i = 0; i < n; ++i) (fold_of[i] == f ? te : tr).push_back(i);
     if (te.empty() || tr.empty()) continue;
     const RowMatrix Xtr = X(tr, Eigen::all), Xte = X(te, Eigen::all);
-    const Eigen::MatrixXd Ltr = Gram(L, S1(tr, Eigen::all), S1(tr, Eigen::all));
-    const Eigen::MatrixXd Lte = Gram(L, S1(tr, Eigen::all), S1(te, Eigen::all));  // tr × te
+    const Eigen::MatrixXd Ltr = ColumnMajorGram(L, S1(tr, Eigen::all), S1(tr, Eigen::all));
+    const Eigen::MatrixXd Lte =
+        ColumnMajorGram(L, S1(tr, Eigen::all), S1(te, Eigen::all));  // tr × te
     const double ntr = static_cast<double>(tr.size());
     for (Eigen::Index g = 0; g < grid->bandwidths.size(); ++g) {
       const GaussianKernel k{options_.kernel.state_action_scaling, grid->bandwidths[g]};
-      Eigen::MatrixXd U = Gram(k, Xtr, Xtr);
+      Eigen::MatrixXd U = ColumnMajorGram(k, Xtr, Xtr);
       Eigen::VectorXd eig;
       if (!SymmetricEigen(&U, &eig)) {
         *error = "cross-validation: eigendecomposition failed";
         return false;
       }
-      const Eigen::MatrixXd B = U.transpose() * Gram(k, Xtr, Xte);  // tr × te
+      const Eigen::MatrixXd B = U.transpose() * ColumnMajorGram(k, Xtr, Xte);  // tr × te
       const Eigen::MatrixXd C = U.transpose() * Lte;
       const Eigen::MatrixXd M = U.transpose() * Ltr * U;
       Eigen::MatrixXd H(B.rows(), B.rows());

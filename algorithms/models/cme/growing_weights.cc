@@ -1,18 +1,9 @@
 #include "algorithms/models/cme/growing_weights.h"
 
+#include "backends/column_major_gram.h"
 #include "backends/capacity.h"
 
 namespace cmerl {
-
-namespace {
-
-Eigen::MatrixXd Gram(const GaussianKernel& k, const RowMatrix& X, const RowMatrix& Y) {
-  RowMatrix g;
-  GramMatrix(k, X, Y, &g);
-  return g;  // column-major for the products
-}
-
-}  // namespace
 
 void GrowingWeights::Clear() {
   rows_ = cols_ = 0;
@@ -27,9 +18,9 @@ bool GrowingWeights::BeforeAppend(const KernelSystem& system, const GaussianKern
   Pending& p = pending_;
   p.kernel = kernel;
   p.X_new = X_new;
-  p.B = Gram(kernel, X, X_new);
+  p.B = ColumnMajorGram(kernel, X, X_new);
   system.SolveKernel(X_new, &p.E);  // E = A⁻¹B with the system's own solve
-  Eigen::MatrixXd S = Gram(kernel, X_new, X_new);
+  Eigen::MatrixXd S = ColumnMajorGram(kernel, X_new, X_new);
   S.diagonal().array() += ridge;
   S.noalias() -= p.B.transpose() * p.E;
   p.schur.compute(S);
@@ -67,7 +58,7 @@ bool GrowingWeights::Refresh(const KernelSystem& system, const std::vector<RowMa
       const RowMatrix old_queries = queries[a].topRows(old_cols);
       auto top = alpha.topLeftCorner(old_rows, old_cols);
       // β = S⁻¹(k(X_new, Q) − Bᵀα), then α ← α − Eβ.
-      Eigen::MatrixXd beta = Gram(p.kernel, p.X_new, old_queries);
+      Eigen::MatrixXd beta = ColumnMajorGram(p.kernel, p.X_new, old_queries);
       beta.noalias() -= p.B.transpose() * top;
       p.schur.solveInPlace(beta);
       top.noalias() -= p.E * beta;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "backends/column_major_gram.h"
 #include "algorithms/learners/registry.h"
 #include "data/mdps/mountain_car.h"
 #include "data/mdps/registry.h"
@@ -40,12 +41,6 @@ Dataset RandomData(const Mdp& mdp, std::uint64_t seed) {
   return data;
 }
 
-Eigen::MatrixXd Gram(const GaussianKernel& k, const RowMatrix& X, const RowMatrix& Y) {
-  RowMatrix g;
-  GramMatrix(k, X, Y, &g);
-  return g;
-}
-
 TEST(Pcme, TheModelIsTheRidgeRegressionSolvedDirectly) {
   MountainCar mdp{MountainCarOptions{}};
   for (bool delta : {false, true}) {
@@ -63,8 +58,8 @@ TEST(Pcme, TheModelIsTheRidgeRegressionSolvedDirectly) {
     // Ψ over the data at the learnt basis, targets φ(s′) (− φ(s)), λ as reported: solve the
     // normal equations (ΨᵀΨ + λI) W = ΨᵀT by LDLᵀ (the learner uses an eigendecomposition).
     const Eigen::MatrixXd Psi =
-        Gram({Eigen::Vector3d(1, 100, 0.04), pcme->basis_bandwidth()}, data.StateActions(mdp),
-             pcme->basis());
+        ColumnMajorGram({Eigen::Vector3d(1, 100, 0.04), pcme->basis_bandwidth()},
+                        data.StateActions(mdp), pcme->basis());
     const RowMatrix S = data.States();
     Eigen::MatrixXd T = pcme->StateFeatures(data.NextStates());
     if (delta) T -= pcme->StateFeatures(S);

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "algorithms/common/kernel_config.h"
+#include "backends/column_major_gram.h"
 #include "algorithms/models/ccme/ccme.h"
 #include "algorithms/models/ccme/compression_set.h"
 #include "algorithms/models/ccme/primal_weights.h"
@@ -23,19 +24,13 @@ RowMatrix Points(int n, int dim, unsigned seed) {
   return x;
 }
 
-Eigen::MatrixXd Gram(const GaussianKernel& k, const RowMatrix& X, const RowMatrix& Y) {
-  RowMatrix g;
-  GramMatrix(k, X, Y, &g);
-  return g;
-}
-
 // Reference distance: the kernel matrix over C ∪ {s} by its symmetric eigen square root
 // (a different factorisation from the set's Cholesky), then the lasso on those features.
 double ReferenceDistance(const GaussianKernel& k, const RowMatrix& C, const Eigen::VectorXd& s) {
   const int m = static_cast<int>(C.rows());
   RowMatrix all(m + 1, C.cols());
   all << C, s.transpose();
-  Eigen::MatrixXd K = Gram(k, all, all);
+  Eigen::MatrixXd K = ColumnMajorGram(k, all, all);
   K.topLeftCorner(m, m).diagonal().array() += CompressionSet::kRidge;
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(K);
   const Eigen::MatrixXd root =
@@ -61,7 +56,7 @@ TEST(CompressionSetTest, DistancesMatchALassoOnTheKernelsSquareRoot) {
   ASSERT_GT(set.size(), 3);
   ASSERT_LT(set.size(), 40);
   // The factor is the Cholesky factor of L_CC + εI.
-  Eigen::MatrixXd L = Gram(k, set.states(), set.states());
+  Eigen::MatrixXd L = ColumnMajorGram(k, set.states(), set.states());
   L.diagonal().array() += CompressionSet::kRidge;
   EXPECT_LT((set.factor() * set.factor().transpose() - L).cwiseAbs().maxCoeff(), 1e-12);
   const RowMatrix probes = Points(10, 2, 2);
@@ -110,13 +105,13 @@ PrimalProblem RandomProblem(int m, int n, int d, unsigned seed, Eigen::MatrixXd*
   const RowMatrix C = Points(m, 2, seed), S1 = Points(n, 2, seed + 1),
                   Z = Points(n, 3, seed + 2), B = Points(d, 3, seed + 3);
   PrimalProblem p;
-  *Lcc = Gram(L, C, C);
+  *Lcc = ColumnMajorGram(L, C, C);
   Lcc->diagonal().array() += CompressionSet::kRidge;
   p.factor = Lcc->llt().matrixL();
-  p.cross = Gram(L, C, S1);
+  p.cross = ColumnMajorGram(L, C, S1);
   p.projected = Lcc->llt().solve(p.cross);
-  p.features = Gram(K, Z, B);
-  p.basis_gram = Gram(K, B, B);
+  p.features = ColumnMajorGram(K, Z, B);
+  p.basis_gram = ColumnMajorGram(K, B, B);
   return p;
 }
 
