@@ -30,7 +30,6 @@ double GaussianKernel::operator()(const Eigen::Ref<const Eigen::VectorXd>& x,
 namespace {
 
 constexpr Eigen::Index kTile = 256;
-constexpr Eigen::Index kDirectMaxDim = 16;
 
 // Scaled squared distances (or, with c ≠ 0, exp(c · distance)) of one tile, row by row.
 template <typename Scalar>
@@ -110,7 +109,7 @@ void DistancesByGemm(const RowMatrix& X, const RowMatrix& Y, const Eigen::Vector
 
 void ScaledSquaredDistances(const RowMatrix& X, const RowMatrix& Y,
                             const Eigen::VectorXd& scaling, RowMatrix* D) {
-  if (X.cols() > kDirectMaxDim) return DistancesByGemm(X, Y, scaling, D);
+  if (X.cols() > kDirectDistanceMaxDim) return DistancesByGemm(X, Y, scaling, D);
   Blocks<double>(scaling, 0.0, X, Y, &X == &Y, D);
 }
 
@@ -123,7 +122,7 @@ double KernelExp(double exponent) {
 void GramMatrix(const GaussianKernel& kernel, const RowMatrix& X, const RowMatrix& Y,
                 RowMatrix* G) {
   const double c = -1.0 / (2.0 * kernel.bandwidth * kernel.bandwidth);
-  if (X.cols() <= kDirectMaxDim) return Blocks<double>(kernel.scaling, c, X, Y, &X == &Y, G);
+  if (X.cols() <= kDirectDistanceMaxDim) return Blocks<double>(kernel.scaling, c, X, Y, &X == &Y, G);
   DistancesByGemm(X, Y, kernel.scaling, G);
   double* g = G->data();
   const Eigen::Index size = G->size();

@@ -23,8 +23,11 @@ struct GaussianKernel {
 // The Gram builders work in 256 × 256 tiles (OpenMP over row tiles), computing each distance by
 // direct differences Σ_k M_k (x_ik − y_jk)², vectorised along j: no cancellation, so no clamp.
 // When X and Y are the same object only the lower triangle is computed and then mirrored.
-// Above 16 coordinates one GEMM (|x|² + |y|² − 2xᵀy, clamped at 0) is cheaper and is used instead.
+// Above kDirectDistanceMaxDim coordinates one GEMM (|x|² + |y|² − 2xᵀy, clamped at 0) is
+// cheaper and is used instead.
 // *G (or *D) is resized only when its shape changes, so a caller can reuse its buffer.
+
+constexpr Eigen::Index kDirectDistanceMaxDim = 16;
 
 // D(i, j) = (x_i - y_j)ᵀ M (x_i - y_j).
 void ScaledSquaredDistances(const RowMatrix& X, const RowMatrix& Y,

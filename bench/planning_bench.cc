@@ -37,19 +37,20 @@ void BM_KsNavigationPlanning(benchmark::State& state) {
   if (!model.Fit(data, rng, &fit, &error)) state.SkipWithError(error.c_str());
   PolicyIterationOptions planner;
   planner.max_improvements = 10;
-  planner.evaluation.mode = EvaluationMode::kAuto;
+  planner.evaluation.mode = state.range(1) ? EvaluationMode::kKrylov : EvaluationMode::kAuto;
   planner.evaluation.tolerance = 1e-6;
   PlanSummary summary;
   for (auto _ : state) summary = PlanPseudoMdp(*mdp, model, 0.99, planner).summary;
   state.counters["weights_s"] = summary.build_seconds;
+  state.counters["evaluation_s"] = summary.evaluation_seconds;
+  state.counters["nonzeros"] = summary.nonzeros;
   state.counters["sweeps"] = summary.total_sweeps;
   state.SetLabel(std::to_string(summary.improvements) + " improvements, " +
                  std::to_string(summary.total_sweeps) + " sweeps");
 }
+// Second argument: 0 sweeps to the tolerance (`auto` on sparse rows), 1 the Krylov solve.
 BENCHMARK(BM_KsNavigationPlanning)
-    ->Arg(1000)
-    ->Arg(2000)
-    ->Arg(4000)
+    ->ArgsProduct({{1000, 2000, 4000}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime()

@@ -252,7 +252,7 @@ bool ParsePlannerSection(const YAML::Node& root, RunConfig* c, std::string* erro
   if (planner && planner["evaluation"]) {
     const std::string mode = planner["evaluation"].as<std::string>();
     if (!FromString(mode, &c->planner.evaluation.mode)) {
-      *error = "planner.evaluation must be sweeps, tolerance, direct or auto, got '" + mode + "'";
+      *error = "planner.evaluation must be sweeps, tolerance, direct, krylov or auto, got '" + mode + "'";
       return false;
     }
   }

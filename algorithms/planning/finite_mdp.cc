@@ -3,6 +3,7 @@
 #include <lapacke.h>
 
 #include <Eigen/SparseLU>
+#include <algorithm>
 #include <cmath>
 
 #include "backends/stopwatch.h"
@@ -32,6 +33,7 @@ std::string ToString(EvaluationMode mode) {
     case EvaluationMode::kSweeps: return "sweeps";
     case EvaluationMode::kTolerance: return "tolerance";
     case EvaluationMode::kDirect: return "direct";
+    case EvaluationMode::kKrylov: return "krylov";
     case EvaluationMode::kAuto: return "auto";
   }
   return "?";
@@ -39,7 +41,7 @@ std::string ToString(EvaluationMode mode) {
 
 bool FromString(const std::string& s, EvaluationMode* mode) {
   for (auto m : {EvaluationMode::kSweeps, EvaluationMode::kTolerance, EvaluationMode::kDirect,
-                 EvaluationMode::kAuto}) {
+                 EvaluationMode::kKrylov, EvaluationMode::kAuto}) {
     if (s == ToString(m)) {
       *mode = m;
       return true;
@@ -53,7 +55,8 @@ bool EvaluationOptions::IsValid(std::string* error) const {
     *error = "planner: sweeps must be >= 1";
     return false;
   }
-  if ((mode == EvaluationMode::kTolerance || mode == EvaluationMode::kAuto) &&
+  if ((mode == EvaluationMode::kTolerance || mode == EvaluationMode::kKrylov ||
+       mode == EvaluationMode::kAuto) &&
       (!(tolerance > 0.0) || max_sweeps < 1)) {
     *error = "planner: tolerance must be > 0 and max_sweeps >= 1";
     return false;
@@ -146,6 +149,94 @@ Eigen::VectorXd SolveDirect(const FiniteMdp& mdp, const FinitePolicy& policy) {
   return x;
 }
 
+// out = (I − γP^π) x, the operator of the Krylov solve; rows as in ApplyBellman.
+void ApplyEvaluationOperator(const FiniteMdp& mdp, const FinitePolicy& policy,
+                             const Eigen::VectorXd& x, Eigen::VectorXd* out, bool parallel) {
+  const int n = mdp.num_states();
+  out->resize(n);
+#pragma omp parallel for schedule(static) if (parallel)
+  for (int s = 0; s < n; ++s)
+    (*out)[s] = x[s] - mdp.gamma * mdp.transitions[policy[s]].RowDot(s, x);
+}
+
+// BiCGSTAB (van der Vorst 1992) on (I − γP^π) v = r^π from *v. The residual b − Av of this
+// system is exactly T^π v − v, so the stop is the sweeps' own: ‖T^π v − v‖∞ ≤ tolerance,
+// confirmed on the true residual (the recursive one drifts) and restarted from there if not.
+// Each sweep of γ < 1 contracts the error only by γ (≈ 700 sweeps per decade at γ = 0.99);
+// Krylov steps use the spectrum of P^π, in a disc of radius γ about 1. Two products per step.
+// Returns false on breakdown (a vanishing or non-finite ρ, α or ω), leaving *v at its last
+// iterate for the sweeps to go on from.
+bool SolveKrylov(const FiniteMdp& mdp, const FinitePolicy& policy, double tolerance,
+                 int max_products, bool parallel, Eigen::VectorXd* v,
+                 EvaluationSummary* summary) {
+  const Eigen::VectorXd b = PolicyRewards(mdp, policy);
+  Eigen::VectorXd r(v->size()), p, q, s, t;
+  const auto true_residual = [&] {
+    ApplyEvaluationOperator(mdp, policy, *v, &t, parallel);
+    ++summary->sweeps;
+    r = b - t;
+    return summary->residual = r.lpNorm<Eigen::Infinity>();
+  };
+  if (true_residual() <= tolerance) return true;
+  while (summary->sweeps < max_products) {
+    const Eigen::VectorXd r0 = r;
+    double rho = 1.0, alpha = 1.0, omega = 1.0;
+    p = Eigen::VectorXd::Zero(v->size());
+    q = Eigen::VectorXd::Zero(v->size());
+    bool converged = false;
+    while (!converged && summary->sweeps + 3 <= max_products) {
+      const double rho_next = r0.dot(r);
+      if (rho_next == 0.0 || omega == 0.0) return false;
+      p = r + (rho_next / rho) * (alpha / omega) * (p - omega * q);
+      rho = rho_next;
+      ApplyEvaluationOperator(mdp, policy, p, &q, parallel);
+      ++summary->sweeps;
+      alpha = rho / r0.dot(q);
+      if (!std::isfinite(alpha)) return false;
+      s = r - alpha * q;
+      if (s.lpNorm<Eigen::Infinity>() <= tolerance) {
+        *v += alpha * p;
+        converged = true;
+        break;
+      }
+      ApplyEvaluationOperator(mdp, policy, s, &t, parallel);
+      ++summary->sweeps;
+      omega = t.dot(s) / t.squaredNorm();
+      if (!std::isfinite(omega)) return false;
+      *v += alpha * p + omega * s;
+      r = s - omega * t;
+      converged = r.lpNorm<Eigen::Infinity>() <= tolerance;
+    }
+    if (true_residual() <= tolerance) return true;
+    if (!converged) return true;  // out of products: report the residual, as the sweeps do
+  }
+  return true;
+}
+
+// The one-action MDP of P^π and r^π gathered into one CSR matrix. Each product then streams one
+// array, where P^π's rows taken from |A| matrices (81 on the quadrocopter) each start a new
+// stream; the rows and their sums are the same, so the values are too.
+FiniteMdp GatherPolicy(const FiniteMdp& mdp, const FinitePolicy& policy) {
+  const int n = mdp.num_states();
+  FiniteMdp out;
+  out.gamma = mdp.gamma;
+  out.rewards = PolicyRewards(mdp, policy);
+  SparseRowMatrix p(n, mdp.transitions[0].cols());
+  p.resizeNonZeros(static_cast<Eigen::Index>(PolicyNonZeros(mdp, policy)));
+  int* outer = p.outerIndexPtr();
+  outer[0] = 0;
+  for (int s = 0; s < n; ++s) outer[s + 1] = outer[s] + mdp.transitions[policy[s]].RowNonZeros(s);
+#pragma omp parallel for schedule(static)
+  for (int s = 0; s < n; ++s) {
+    const SparseRowMatrix& from = mdp.transitions[policy[s]].sparse();
+    const int begin = from.outerIndexPtr()[s], count = outer[s + 1] - outer[s];
+    std::copy_n(from.innerIndexPtr() + begin, count, p.innerIndexPtr() + outer[s]);
+    std::copy_n(from.valuePtr() + begin, count, p.valuePtr() + outer[s]);
+  }
+  out.transitions.emplace_back(std::move(p));
+  return out;
+}
+
 }  // namespace
 
 double BellmanResidual(const FiniteMdp& mdp, const FinitePolicy& policy,
@@ -161,21 +252,30 @@ EvaluationSummary EvaluatePolicy(const FiniteMdp& mdp, const FinitePolicy& polic
   if (v->size() != mdp.num_states()) *v = Eigen::VectorXd::Zero(mdp.num_states());
   EvaluationMode mode = options.mode;
   if (mode == EvaluationMode::kAuto)
-    mode = AllSparse(mdp) ? EvaluationMode::kTolerance : EvaluationMode::kDirect;
+    mode = AllSparse(mdp) ? EvaluationMode::kKrylov : EvaluationMode::kDirect;
   if (mode == EvaluationMode::kDirect) {
     *v = SolveDirect(mdp, policy);
     summary.residual = BellmanResidual(mdp, policy, *v);
     return summary;
   }
+  if (mdp.num_actions() > 1 && AllSparse(mdp)) {
+    EvaluationOptions resolved = options;
+    resolved.mode = mode;
+    return EvaluatePolicy(GatherPolicy(mdp, policy), FinitePolicy(policy.size(), 0), resolved, v);
+  }
+  const bool parallel = PolicyNonZeros(mdp, policy) >= kParallelSweepNonZeros;
+  if (mode == EvaluationMode::kKrylov &&
+      SolveKrylov(mdp, policy, options.tolerance, options.max_sweeps, parallel, v, &summary))
+    return summary;
+  // Sweeps, or after a Krylov breakdown, sweeps from where it stopped.
   Eigen::VectorXd next;
   const int limit = mode == EvaluationMode::kSweeps ? options.sweeps : options.max_sweeps;
-  const bool parallel = PolicyNonZeros(mdp, policy) >= kParallelSweepNonZeros;
-  for (int i = 0; i < limit; ++i) {
+  for (int i = summary.sweeps; i < limit; ++i) {
     ApplyBellman(mdp, policy, *v, &next, parallel);
     summary.residual = (next - *v).lpNorm<Eigen::Infinity>();
     v->swap(next);
     ++summary.sweeps;
-    if (mode == EvaluationMode::kTolerance && summary.residual <= options.tolerance) break;
+    if (mode != EvaluationMode::kSweeps && summary.residual <= options.tolerance) break;
   }
   return summary;
 }

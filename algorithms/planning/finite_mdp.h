@@ -29,7 +29,8 @@ enum class EvaluationMode {
   kSweeps,     // exactly `sweeps` applications of T^π (the thesis: J_eval = 4000 from v = 0)
   kTolerance,  // apply T^π until ‖v_new − v‖∞ ≤ tolerance (or max_sweeps)
   kDirect,     // solve (I − γP^π) v = r^π by LU (dense, LAPACK) or sparse LU
-  kAuto,       // kDirect when any transition matrix is dense, else kTolerance (cheap sweeps)
+  kKrylov,     // BiCGSTAB on (I − γP^π) v = r^π until ‖T^π v − v‖∞ ≤ tolerance (or max_sweeps)
+  kAuto,       // kDirect when any transition matrix is dense, else kKrylov (sparse products)
 };
 std::string ToString(EvaluationMode mode);
 bool FromString(const std::string& s, EvaluationMode* mode);
@@ -37,13 +38,13 @@ bool FromString(const std::string& s, EvaluationMode* mode);
 struct EvaluationOptions {
   EvaluationMode mode = EvaluationMode::kTolerance;
   int sweeps = 4000;          // kSweeps: the thesis's J_eval
-  double tolerance = 1e-6;    // kTolerance: sup-norm change at which to stop
-  int max_sweeps = 100000;    // kTolerance: give up (and report the residual) beyond this
+  double tolerance = 1e-6;    // kTolerance, kKrylov: sup-norm Bellman residual at which to stop
+  int max_sweeps = 100000;    // kTolerance, kKrylov: give up (and report the residual) beyond this
   bool IsValid(std::string* error) const;
 };
 
 struct EvaluationSummary {
-  int sweeps = 0;          // applications of T^π (0 for a direct solve)
+  int sweeps = 0;          // applications of P^π (0 for a direct solve)
   double residual = 0.0;   // ‖T^π v − v‖∞ at the returned v
 };
 

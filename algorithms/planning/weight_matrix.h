@@ -16,8 +16,28 @@ class WeightMatrix {
  public:
   WeightMatrix() = default;
   explicit WeightMatrix(RowMatrix dense) : dense_(std::move(dense)), is_sparse_(false) {}
-  explicit WeightMatrix(SparseRowMatrix sparse) : sparse_(std::move(sparse)), is_sparse_(true) {
+  // Eigen 3.4's SparseMatrix has no move constructor: std::move of one copies every entry (on
+  // the quadrocopter's pseudo-MDP, 1.9 GB per plan, and again at each regrowth of a vector of
+  // them). Its swap exchanges pointers, so taking it and moving a WeightMatrix go through swap.
+  explicit WeightMatrix(SparseRowMatrix&& sparse) : is_sparse_(true) {
+    sparse_.swap(sparse);
     sparse_.makeCompressed();
+  }
+  explicit WeightMatrix(const SparseRowMatrix& sparse) : sparse_(sparse), is_sparse_(true) {
+    sparse_.makeCompressed();
+  }
+  WeightMatrix(const WeightMatrix&) = default;
+  WeightMatrix& operator=(const WeightMatrix&) = default;
+  WeightMatrix(WeightMatrix&& other) noexcept
+      : dense_(std::move(other.dense_)), is_sparse_(other.is_sparse_) {
+    sparse_.swap(other.sparse_);
+  }
+  WeightMatrix& operator=(WeightMatrix&& other) noexcept {
+    dense_ = std::move(other.dense_);
+    sparse_.swap(other.sparse_);
+    other.sparse_.resize(0, 0);
+    is_sparse_ = other.is_sparse_;
+    return *this;
   }
 
   bool is_sparse() const { return is_sparse_; }

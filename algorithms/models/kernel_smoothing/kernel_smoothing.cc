@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "backends/stopwatch.h"
 
@@ -121,6 +123,112 @@ WeightMatrix KernelSmoothingModel::ComputeWeights(const RowMatrix& states, int a
   Distances(StateActionRows(mdp_, states, a), std::vector<int>(states.rows(), a), train_, actions_, &W);
   NormaliseRows(bandwidth_, &W);
   return WeightMatrix(SparseRowMatrix(W.sparseView()));
+}
+
+std::vector<WeightMatrix> KernelSmoothingModel::WeightsAllActions(const RowMatrix& states,
+                                                                  int num_actions,
+                                                                  RowNorms* raw) const {
+  const int d = mdp_.StateDim();
+  const Eigen::Index q = states.rows(), n = train_.rows(), da = train_.cols() - d;
+  // Distances sums Σ_k (√m_k y_jk − √m_k x_ik)² coordinate by coordinate, states first; the
+  // state block's partial sums are the same for every action, so they are computed once and
+  // each action's terms added after, in the same order: the same bits. Above the direct
+  // path's dimension Distances takes a GEMM instead, whose sums do not split this way.
+  if (train_.cols() > kDirectDistanceMaxDim)
+    return TransitionModel::WeightsAllActions(states, num_actions, raw);
+  const Eigen::VectorXd root = options_.kernel.state_action_scaling.cwiseSqrt();
+  const Eigen::VectorXd action_root =
+      options_.delta_action_kernel ? Eigen::VectorXd::Zero(da) : Eigen::VectorXd(root.tail(da));
+  RowMatrix DS;
+  ScaledSquaredDistances(states, RowMatrix(train_.leftCols(d)),
+                         options_.kernel.state_action_scaling.head(d), &DS);
+  const RowMatrix ya = (train_.rightCols(da) * action_root.asDiagonal()).transpose();  // da × n
+  RowMatrix xa(num_actions, da);
+  for (int a = 0; a < num_actions; ++a)
+    xa.row(a) = mdp_.ActionValue(a).cwiseProduct(action_root).transpose();
+  const double c = 1.0 / (2.0 * bandwidth_ * bandwidth_);
+
+  // The exponents of row i of α(·, a), relative to its nearest admissible point; false when
+  // there is none (a zero row).
+  const auto exponents = [&](Eigen::Index i, int a, Eigen::ArrayXd* x) {
+    *x = DS.row(i).transpose().array();
+    for (Eigen::Index k = 0; k < da; ++k) *x += (ya.row(k).transpose().array() - xa(a, k)).square();
+    if (options_.delta_action_kernel)
+      for (Eigen::Index j = 0; j < n; ++j)
+        if (actions_[j] != a) (*x)[j] = INFINITY;
+    const double dmin = x->minCoeff();
+    if (!std::isfinite(dmin)) return false;
+    *x = -(*x - dmin) * c;
+    return true;
+  };
+  // Kept iff KernelExp(x) ≥ kRelativeCutoff = 1e-16 (ln 1e-16 = −36.84): surely above −36.8,
+  // never below −37, and exp decides between; so counting needs almost no exp.
+  const auto kept = [](double x) {
+    return x >= -36.8 || (x >= -37.0 && KernelExp(x) >= kRelativeCutoff);
+  };
+  const auto count_kept = [&](const Eigen::ArrayXd& x) {
+    int count = static_cast<int>((x >= -36.8).count());
+    if (((x >= -37.0) && (x < -36.8)).any())
+      for (double e : x) count += e < -36.8 && kept(e);
+    return count;
+  };
+
+  // Two passes, counting then filling, so each action's CSR arrays are allocated once at their
+  // size: per-row buffers grown by appending cost more in copies and page faults than the
+  // distances themselves (2.5 GB at n = 4000 on the quadrocopter).
+  std::vector<SparseRowMatrix> csr(num_actions, SparseRowMatrix(q, n));
+  {
+    std::vector<std::vector<int>> counts(num_actions, std::vector<int>(q, 0));
+#pragma omp parallel
+    {
+      Eigen::ArrayXd x(n);
+#pragma omp for schedule(static)
+      for (Eigen::Index i = 0; i < q; ++i)
+        for (int a = 0; a < num_actions; ++a)
+          if (exponents(i, a, &x))
+            counts[a][i] = count_kept(x);
+    }
+    for (int a = 0; a < num_actions; ++a) {
+      int* outer = csr[a].outerIndexPtr();
+      outer[0] = 0;
+      for (Eigen::Index i = 0; i < q; ++i) outer[i + 1] = outer[i] + counts[a][i];
+      csr[a].resizeNonZeros(outer[q]);
+    }
+  }
+#pragma omp parallel
+  {
+    Eigen::ArrayXd x(n);
+    std::vector<int> scratch_index(n + 1);
+#pragma omp for schedule(static)
+    for (Eigen::Index i = 0; i < q; ++i) {
+      for (int a = 0; a < num_actions; ++a) {
+        if (!exponents(i, a, &x)) continue;
+        const int begin = csr[a].outerIndexPtr()[i];
+        int* inner = csr[a].innerIndexPtr() + begin;
+        double* w = csr[a].valuePtr() + begin;
+        // Compaction without a branch per entry (12% kept, scattered: a branch mispredicts),
+        // into the thread's scratch, which has room for the write past the last kept entry.
+        int k = 0;
+        for (Eigen::Index j = 0; j < n; ++j) {
+          scratch_index[k] = static_cast<int>(j);
+          k += x[j] >= -37.0;
+        }
+        double total = 0.0;
+        int kept_count = 0;
+        for (int l = 0; l < k; ++l) {
+          const double e = x[scratch_index[l]];
+          if (!kept(e)) continue;
+          inner[kept_count] = scratch_index[l];
+          total += w[kept_count++] = KernelExp(e);
+        }
+        for (int l = 0; l < kept_count; ++l) w[l] /= total;
+      }
+    }
+  }
+  std::vector<WeightMatrix> out;
+  out.reserve(num_actions);
+  for (auto& m : csr) out.emplace_back(std::move(m));
+  return out;
 }
 
 ParamSpecs KernelSmoothingParamSpecs() {

@@ -38,6 +38,10 @@ class KernelSmoothingModel final : public TransitionModel {
   bool Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::string* error) override;
   const RowMatrix& Support() const override { return support_; }
   double bandwidth() const { return bandwidth_; }
+  // Every action's weights from one state-block distance matrix (the same bits as asking per
+  // action): the planner's n × n × |A| kernel entries, 81 actions on the quadrocopter.
+  std::vector<WeightMatrix> WeightsAllActions(const RowMatrix& states, int num_actions,
+                                              RowNorms* raw) const override;
   // The mean held-out RKHS loss of each bandwidth over the folds given by fold_of (exposed for
   // tests against a brute-force loop).
   Eigen::VectorXd CrossValidationLosses(const Dataset& data, const Eigen::VectorXd& bandwidths,

@@ -50,7 +50,7 @@ TEST(FiniteMdp, EvaluationMatchesTheClosedForm) {
   const double g = 0.9;
   const FiniteMdp m = Alternating(g);
   const FinitePolicy pi{0, 0};
-  for (auto mode : {EvaluationMode::kDirect, EvaluationMode::kTolerance}) {
+  for (auto mode : {EvaluationMode::kDirect, EvaluationMode::kTolerance, EvaluationMode::kKrylov}) {
     EvaluationOptions o;
     o.mode = mode;
     o.tolerance = 1e-13;
@@ -102,6 +102,69 @@ TEST(FiniteMdp, DirectSolveOfSparseRows) {
   Eigen::VectorXd v;
   EvaluatePolicy(m, FinitePolicy(n, 0), o, &v);
   EXPECT_LT((v.array() - 1.0 / (1 - 0.495)).abs().maxCoeff(), 1e-12);
+}
+
+// A KS-like pseudo-MDP: each row a few dozen successors near the state on a ring, γ = 0.99
+// (the sweeps' slow case: ~690 sweeps per decade of residual).
+FiniteMdp LocalRing(int n, std::uint64_t seed) {
+  Rng rng(seed);
+  FiniteMdp m;
+  m.gamma = 0.99;
+  m.rewards.resize(n, 1);
+  std::vector<Eigen::Triplet<double>> t;
+  for (int s = 0; s < n; ++s) {
+    m.rewards(s, 0) = std::sin(0.01 * s) + Uniform(rng, 0.0, 0.1);
+    std::vector<double> w(40);
+    double total = 0.0;
+    for (double& x : w) total += x = Uniform(rng, 0.0, 1.0);
+    for (int k = 0; k < 40; ++k) t.emplace_back(s, (s + 3 * k + n - 20) % n, w[k] / total);
+  }
+  SparseRowMatrix p(n, n);
+  p.setFromTriplets(t.begin(), t.end());
+  m.transitions.emplace_back(std::move(p));
+  return m;
+}
+
+// The Krylov solve stops on the sweeps' criterion, ‖T^π v − v‖∞ ≤ tolerance, checked here on
+// an independently computed residual; the error bound it implies, tolerance/(1 − γ), holds
+// against the direct solve; and it needs far fewer passes over P^π than the sweeps.
+TEST(FiniteMdp, KrylovEvaluationMeetsTheSweepsCriterionInFewerProducts) {
+  const int n = 1500;
+  const FiniteMdp m = LocalRing(n, 3);
+  const FinitePolicy pi(n, 0);
+  EvaluationOptions direct, sweeps, krylov;
+  direct.mode = EvaluationMode::kDirect;
+  sweeps.mode = EvaluationMode::kTolerance;
+  krylov.mode = EvaluationMode::kKrylov;
+  sweeps.tolerance = krylov.tolerance = 1e-8;
+  Eigen::VectorXd exact, v_sweeps, v_krylov;
+  EvaluatePolicy(m, pi, direct, &exact);
+  const auto s = EvaluatePolicy(m, pi, sweeps, &v_sweeps);
+  const auto k = EvaluatePolicy(m, pi, krylov, &v_krylov);
+  EXPECT_LE(k.residual, 1e-8);
+  // The same residual computed as (r + γPv) − v instead of r − (v − γPv): values near 100, so a
+  // few ulps of 100 apart.
+  EXPECT_NEAR(BellmanResidual(m, pi, v_krylov), k.residual, 1e-13);
+  EXPECT_LT((v_krylov - exact).lpNorm<Eigen::Infinity>(), 1e-8 / (1 - 0.99));
+  EXPECT_LT((v_sweeps - exact).lpNorm<Eigen::Infinity>(), 1e-8 / (1 - 0.99));
+  EXPECT_LT(5 * k.sweeps, s.sweeps) << k.sweeps << " products against " << s.sweeps << " sweeps";
+  // Warm-started at the answer, it only checks: one product.
+  const auto again = EvaluatePolicy(m, pi, krylov, &v_krylov);
+  EXPECT_EQ(again.sweeps, 1);
+}
+
+// Out of products it stops and reports the residual it reached, as the sweeps do.
+TEST(FiniteMdp, KrylovEvaluationReportsTheResidualWhenOutOfProducts) {
+  const FiniteMdp m = LocalRing(500, 4);
+  EvaluationOptions o;
+  o.mode = EvaluationMode::kKrylov;
+  o.tolerance = 1e-12;
+  o.max_sweeps = 6;
+  Eigen::VectorXd v;
+  const auto k = EvaluatePolicy(m, FinitePolicy(500, 0), o, &v);
+  EXPECT_LE(k.sweeps, 7);
+  EXPECT_GT(k.residual, 1e-12);
+  EXPECT_NEAR(BellmanResidual(m, FinitePolicy(500, 0), v), k.residual, 1e-12);
 }
 
 TEST(FiniteMdp, FixedSweepsFromZeroGiveTheTruncatedSeries) {
@@ -200,6 +263,8 @@ TEST(FiniteMdp, OptionsValidation) {
   EvaluationMode mode;
   EXPECT_TRUE(FromString("direct", &mode));
   EXPECT_EQ(mode, EvaluationMode::kDirect);
+  EXPECT_TRUE(FromString("krylov", &mode));
+  EXPECT_EQ(mode, EvaluationMode::kKrylov);
   EXPECT_FALSE(FromString("exact", &mode));
 }
 

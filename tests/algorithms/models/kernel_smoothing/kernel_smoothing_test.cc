@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "algorithms/learners/registry.h"
+#include "backends/params.h"
+#include "data/mdps/registry.h"
 #include "data/mdps/mountain_car.h"
 #include "data/rollout.h"
 
@@ -72,6 +74,67 @@ TEST_F(KernelSmoothingTest, WeightsMatchTheNadarayaWatsonFormula) {
       }
     }
   }
+}
+
+// WeightsAllActions (the planner's and the rollouts' path: one state-block distance matrix for
+// every action) against Weights asked per action: the same sparsity and the same bits.
+void ExpectSameWeightsAllActions(const KernelSmoothingModel& model, const RowMatrix& queries,
+                                 int num_actions) {
+  const std::vector<WeightMatrix> all = model.WeightsAllActions(queries, num_actions, nullptr);
+  ASSERT_EQ(static_cast<int>(all.size()), num_actions);
+  for (int a = 0; a < num_actions; ++a) {
+    const SparseRowMatrix one = model.Weights(queries, a).sparse();
+    const SparseRowMatrix& fused = all[a].sparse();
+    ASSERT_EQ(fused.nonZeros(), one.nonZeros()) << "action " << a;
+    for (Eigen::Index i = 0; i <= queries.rows(); ++i)
+      ASSERT_EQ(fused.outerIndexPtr()[i], one.outerIndexPtr()[i]) << "action " << a;
+    for (Eigen::Index k = 0; k < one.nonZeros(); ++k) {
+      ASSERT_EQ(fused.innerIndexPtr()[k], one.innerIndexPtr()[k]) << "action " << a;
+      ASSERT_EQ(fused.valuePtr()[k], one.valuePtr()[k]) << "action " << a << " entry " << k;
+    }
+  }
+}
+
+TEST_F(KernelSmoothingTest, AllActionsAtOnceGiveTheSameBitsAsEachAction) {
+  for (bool delta : {false, true}) {
+    KernelSmoothingOptions o = options_;
+    o.delta_action_kernel = delta;
+    o.bandwidth = 0.05;
+    KernelSmoothingModel model(mdp_, o);
+    Rng rng(1);
+    FitSummary summary;
+    std::string error;
+    Dataset two_actions(2);  // KBRL's action 2 then has no training pair: a zero row
+    for (int i = 0; i < data_.size(); ++i)
+      if (data_.actions()[i] != 2)
+        two_actions.Append(data_.state(i), data_.actions()[i], data_.rewards()[i],
+                           data_.next_state(i));
+    ASSERT_TRUE(model.Fit(two_actions, rng, &summary, &error)) << error;
+    RowMatrix queries = data_.States().topRows(50);
+    ASSERT_EQ(queries.rows(), 50);
+    queries.row(0) << 50.0, 3.0;  // far from every point
+    ExpectSameWeightsAllActions(model, queries, 3);
+  }
+}
+
+// The quadrocopter: 13 state and 3 action coordinates, 81 actions, at the direct path's limit.
+TEST(KernelSmoothingQuadrocopter, AllActionsAtOnceGiveTheSameBitsAsEachAction) {
+  std::string error;
+  const auto mdp = MakeMdp("quad_navigation", true, Params{}, &error);
+  ASSERT_TRUE(mdp) << error;
+  Rng rng(2);
+  Dataset data(mdp->StateDim());
+  const RewardGreedyPolicy any(*mdp);
+  while (data.size() < 300) RolloutEpisodes(*mdp, any, {1.0, 1.0}, 100, 0.99, rng, &data);
+  KernelSmoothingOptions o;
+  o.kernel.state_scaling = Eigen::VectorXd{{0.2, 0.2, 0.2, 0.01, 0.01, 0.01, 1, 1, 1, 0.01, 0.01, 0.01, 0}};
+  o.kernel.state_action_scaling.resize(16);
+  o.kernel.state_action_scaling << o.kernel.state_scaling, 0.01, 0.01, 0.01;
+  o.bandwidth = 0.1357;
+  KernelSmoothingModel model(*mdp, o);
+  FitSummary summary;
+  ASSERT_TRUE(model.Fit(data, rng, &summary, &error)) << error;
+  ExpectSameWeightsAllActions(model, data.States().topRows(60), mdp->NumActions());
 }
 
 TEST_F(KernelSmoothingTest, FarAwayStatesStillGetADistribution) {
