@@ -37,7 +37,7 @@ void BM_KsNavigationPlanning(benchmark::State& state) {
   if (!model.Fit(data, rng, &fit, &error)) state.SkipWithError(error.c_str());
   PolicyIterationOptions planner;
   planner.max_improvements = 10;
-  planner.evaluation.mode = state.range(1) ? EvaluationMode::kKrylov : EvaluationMode::kAuto;
+  planner.evaluation.mode = state.range(1) ? EvaluationMode::kKrylov : EvaluationMode::kTolerance;
   planner.evaluation.tolerance = 1e-6;
   PlanSummary summary;
   for (auto _ : state) summary = PlanPseudoMdp(*mdp, model, 0.99, planner).summary;
@@ -48,7 +48,8 @@ void BM_KsNavigationPlanning(benchmark::State& state) {
   state.SetLabel(std::to_string(summary.improvements) + " improvements, " +
                  std::to_string(summary.total_sweeps) + " sweeps");
 }
-// Second argument: 0 sweeps to the tolerance (`auto` on sparse rows), 1 the Krylov solve.
+// Second argument: 0 sweeps to the tolerance (what `auto` took for sparse rows before issue
+// 19), 1 the Krylov solve (what it takes now).
 BENCHMARK(BM_KsNavigationPlanning)
     ->ArgsProduct({{1000, 2000, 4000}, {0, 1}})
     ->Unit(benchmark::kMillisecond)

@@ -198,7 +198,7 @@ std::vector<WeightMatrix> KernelSmoothingModel::WeightsAllActions(const RowMatri
 #pragma omp parallel
   {
     Eigen::ArrayXd x(n);
-    std::vector<int> scratch_index(n + 1);
+    std::vector<int> scratch_index(n);
 #pragma omp for schedule(static)
     for (Eigen::Index i = 0; i < q; ++i) {
       for (int a = 0; a < num_actions; ++a) {
@@ -206,8 +206,8 @@ std::vector<WeightMatrix> KernelSmoothingModel::WeightsAllActions(const RowMatri
         const int begin = csr[a].outerIndexPtr()[i];
         int* inner = csr[a].innerIndexPtr() + begin;
         double* w = csr[a].valuePtr() + begin;
-        // Compaction without a branch per entry (12% kept, scattered: a branch mispredicts),
-        // into the thread's scratch, which has room for the write past the last kept entry.
+        // Compaction without a branch per entry (12% kept, scattered: a branch mispredicts)
+        // into the thread's scratch; every entry is written, and k ≤ j keeps it in bounds.
         int k = 0;
         for (Eigen::Index j = 0; j < n; ++j) {
           scratch_index[k] = static_cast<int>(j);
