@@ -142,51 +142,115 @@ std::vector<WeightMatrix> KernelSmoothingModel::WeightsAllActions(const RowMatri
   RowMatrix DS;
   ScaledSquaredDistances(states, RowMatrix(train_.leftCols(d)),
                          options_.kernel.state_action_scaling.head(d), &DS);
-  const RowMatrix ya = (train_.rightCols(da) * action_root.asDiagonal()).transpose();  // da × n
+  const double c = 1.0 / (2.0 * bandwidth_ * bandwidth_);
+
+  // Pruning, exact (the same entries and bits as Distances, tested). The training points taken
+  // with one action share their action coordinates, so a row of α(·, a) adds the same terms
+  // t_agk = (√m_k (y_gk − x_ak))² to the state distance of every point of group g; fl(x + t)
+  // is monotone in x, so the row's nearest point is found from each group's nearest in the
+  // state block alone. And the terms are ≥ 0, so no point whose state distance alone exceeds
+  // the row's nearest by 37/c can reach the cutoff: each row lists the points within that
+  // radius once and visits only those, for every action (12% of the n² × 81 entries are kept
+  // on the quadrocopter).
+  const int groups = num_actions;
+  const RowMatrix ya = train_.rightCols(da) * action_root.asDiagonal();  // n × da
   RowMatrix xa(num_actions, da);
   for (int a = 0; a < num_actions; ++a)
     xa.row(a) = mdp_.ActionValue(a).cwiseProduct(action_root).transpose();
-  const double c = 1.0 / (2.0 * bandwidth_ * bandwidth_);
+  // Differences as Distances forms them (scaled, stored, then subtracted), added as x += t·t as
+  // it adds them: the compiler may contract that into one fma there, and then does so here.
+  const Eigen::Index terms = std::max<Eigen::Index>(da, 1);  // KBRL may have no action term
+  RowMatrix differences = RowMatrix::Zero(num_actions * groups, terms);
+  std::vector<char> present(groups, 0);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const int g = actions_[j];
+    if (present[g]) continue;
+    present[g] = 1;
+    for (int a = 0; a < num_actions; ++a)
+      for (Eigen::Index k = 0; k < da; ++k) differences(a * groups + g, k) = ya(j, k) - xa(a, k);
+  }
+  // KBRL admits only the points taken with a: the others' terms are infinite.
+  if (options_.delta_action_kernel)
+    for (int a = 0; a < num_actions; ++a)
+      for (int g = 0; g < groups; ++g)
+        if (g != a) differences(a * groups + g, 0) = INFINITY;
+  const auto with_action_terms = [&](double x, int a, int g) {
+    const double* t = &differences(a * groups + g, 0);
+    for (Eigen::Index k = 0; k < terms; ++k) x += t[k] * t[k];
+    return x;
+  };
+  // An entry is kept iff KernelExp(e) ≥ kRelativeCutoff = 1e-16 (ln 1e-16 = −36.84) for its
+  // exponent e = −(x − dmin)·c: surely when e ≥ −36.8, never below −37, and exp decides between.
+  // So a kept entry has x − dmin ≤ 37/c up to rounding, which 37.001/c covers.
+  const double radius = 37.001 / c;
 
-  // The exponents of row i of α(·, a), relative to its nearest admissible point; false when
-  // there is none (a zero row).
-  const auto exponents = [&](Eigen::Index i, int a, Eigen::ArrayXd* x) {
-    *x = DS.row(i).transpose().array();
-    for (Eigen::Index k = 0; k < da; ++k) *x += (ya.row(k).transpose().array() - xa(a, k)).square();
-    if (options_.delta_action_kernel)
-      for (Eigen::Index j = 0; j < n; ++j)
-        if (actions_[j] != a) (*x)[j] = INFINITY;
-    const double dmin = x->minCoeff();
-    if (!std::isfinite(dmin)) return false;
-    *x = -(*x - dmin) * c;
-    return true;
+  // Calls visit(a, count, candidates, exponent) for each row i of each action with an
+  // admissible point: the first `count` entries of `candidates` and `exponent`, in index order,
+  // are the entries with exponent ≥ −37, every kept one among them.
+  struct Scratch {
+    std::vector<double> nearest, dmin, exponent;
+    std::vector<int> within, candidates;
   };
-  // Kept iff KernelExp(x) ≥ kRelativeCutoff = 1e-16 (ln 1e-16 = −36.84): surely above −36.8,
-  // never below −37, and exp decides between; so counting needs almost no exp.
-  const auto kept = [](double x) {
-    return x >= -36.8 || (x >= -37.0 && KernelExp(x) >= kRelativeCutoff);
+  const auto make_scratch = [&] {
+    return Scratch{std::vector<double>(groups), std::vector<double>(num_actions),
+                   std::vector<double>(n), std::vector<int>(n), std::vector<int>(n)};
   };
-  const auto count_kept = [&](const Eigen::ArrayXd& x) {
-    int count = static_cast<int>((x >= -36.8).count());
-    if (((x >= -37.0) && (x < -36.8)).any())
-      for (double e : x) count += e < -36.8 && kept(e);
-    return count;
+  const auto for_each_row = [&](Eigen::Index i, Scratch& s, auto&& visit) {
+    const double* ds = &DS(i, 0);
+    std::fill(s.nearest.begin(), s.nearest.end(), INFINITY);
+    for (Eigen::Index j = 0; j < n; ++j) s.nearest[actions_[j]] = std::min(s.nearest[actions_[j]], ds[j]);
+    double farthest = -INFINITY;  // the largest of the actions' nearest sums
+    for (int a = 0; a < num_actions; ++a) {
+      double dmin = INFINITY;
+      for (int g = 0; g < groups; ++g)
+        if (present[g]) dmin = std::min(dmin, with_action_terms(s.nearest[g], a, g));
+      s.dmin[a] = dmin;
+      if (std::isfinite(dmin)) farthest = std::max(farthest, dmin);
+    }
+    if (!std::isfinite(farthest)) return;  // no admissible point for any action: zero rows
+    int near = 0;  // the points that may be kept for some action, in index order
+    for (Eigen::Index j = 0; j < n; ++j) {
+      s.within[near] = static_cast<int>(j);
+      near += ds[j] <= farthest + radius;
+    }
+    for (int a = 0; a < num_actions; ++a) {
+      const double dmin = s.dmin[a];
+      if (!std::isfinite(dmin)) continue;  // no admissible point: a zero row
+      // Without a branch per entry (most are kept, unpredictably): every candidate is written,
+      // and the count advances past those that may be kept.
+      int count = 0;
+      for (int l = 0; l < near; ++l) {
+        const int j = s.within[l];
+        const double e = -(with_action_terms(ds[j], a, actions_[j]) - dmin) * c;
+        s.candidates[count] = j;
+        s.exponent[count] = e;
+        count += e >= -37.0;
+      }
+      visit(a, count, s.candidates.data(), s.exponent.data());
+    }
+  };
+  const auto count_kept = [&](int count, const double* exponent) {
+    int kept_count = 0;
+    for (int l = 0; l < count; ++l) {
+      const double e = exponent[l];
+      kept_count += e >= -36.8 || KernelExp(e) >= kRelativeCutoff;  // exp only on [−37, −36.8)
+    }
+    return kept_count;
   };
 
   // Two passes, counting then filling, so each action's CSR arrays are allocated once at their
-  // size: per-row buffers grown by appending cost more in copies and page faults than the
-  // distances themselves (2.5 GB at n = 4000 on the quadrocopter).
+  // size (158 M entries, 1.9 GB at n = 4000 on the quadrocopter).
   std::vector<SparseRowMatrix> csr(num_actions, SparseRowMatrix(q, n));
   {
     std::vector<std::vector<int>> counts(num_actions, std::vector<int>(q, 0));
 #pragma omp parallel
     {
-      Eigen::ArrayXd x(n);
+      Scratch scratch = make_scratch();
 #pragma omp for schedule(static)
       for (Eigen::Index i = 0; i < q; ++i)
-        for (int a = 0; a < num_actions; ++a)
-          if (exponents(i, a, &x))
-            counts[a][i] = count_kept(x);
+        for_each_row(i, scratch, [&](int a, int count, const int*, const double* exponent) {
+          counts[a][i] = count_kept(count, exponent);
+        });
     }
     for (int a = 0; a < num_actions; ++a) {
       int* outer = csr[a].outerIndexPtr();
@@ -197,32 +261,23 @@ std::vector<WeightMatrix> KernelSmoothingModel::WeightsAllActions(const RowMatri
   }
 #pragma omp parallel
   {
-    Eigen::ArrayXd x(n);
-    std::vector<int> scratch_index(n);
+    Scratch scratch = make_scratch();
 #pragma omp for schedule(static)
     for (Eigen::Index i = 0; i < q; ++i) {
-      for (int a = 0; a < num_actions; ++a) {
-        if (!exponents(i, a, &x)) continue;
+      for_each_row(i, scratch, [&](int a, int count, const int* candidates, const double* exponent) {
         const int begin = csr[a].outerIndexPtr()[i];
         int* inner = csr[a].innerIndexPtr() + begin;
         double* w = csr[a].valuePtr() + begin;
-        // Compaction without a branch per entry (12% kept, scattered: a branch mispredicts)
-        // into the thread's scratch; every entry is written, and k ≤ j keeps it in bounds.
-        int k = 0;
-        for (Eigen::Index j = 0; j < n; ++j) {
-          scratch_index[k] = static_cast<int>(j);
-          k += x[j] >= -37.0;
-        }
-        double total = 0.0;
         int kept_count = 0;
-        for (int l = 0; l < k; ++l) {
-          const double e = x[scratch_index[l]];
-          if (!kept(e)) continue;
-          inner[kept_count] = scratch_index[l];
+        double total = 0.0;
+        for (int l = 0; l < count; ++l) {
+          const double e = exponent[l];
+          if (e < -36.8 && KernelExp(e) < kRelativeCutoff) continue;
+          inner[kept_count] = candidates[l];
           total += w[kept_count++] = KernelExp(e);
         }
         for (int l = 0; l < kept_count; ++l) w[l] /= total;
-      }
+      });
     }
   }
   std::vector<WeightMatrix> out;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "algorithms/learners/registry.h"
 #include "backends/params.h"
@@ -96,10 +97,13 @@ void ExpectSameWeightsAllActions(const KernelSmoothingModel& model, const RowMat
 }
 
 TEST_F(KernelSmoothingTest, AllActionsAtOnceGiveTheSameBitsAsEachAction) {
-  for (bool delta : {false, true}) {
+  // At σ_SA = 0.02 adjacent actions' term is 0.04 / (2 · 0.02²) = 50 > 37: whole action groups
+  // are skipped; at 0.05 (8 and 32) none is.
+  for (const auto& [delta, bandwidth] : {std::pair{false, 0.05}, std::pair{true, 0.05},
+                                         std::pair{false, 0.02}, std::pair{true, 0.02}}) {
     KernelSmoothingOptions o = options_;
     o.delta_action_kernel = delta;
-    o.bandwidth = 0.05;
+    o.bandwidth = bandwidth;
     KernelSmoothingModel model(mdp_, o);
     Rng rng(1);
     FitSummary summary;
