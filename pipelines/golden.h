@@ -16,7 +16,8 @@
 //
 // Layer 2, the band, always compared. Per seed, each band statistic is averaged over the run's
 // iterations: the return, the contracted weights' median mass Σα (the pseudo-MDP's effective
-// discount) and the planner's sweeps (its effective horizon). The seed mean of each must lie
+// discount), the planner's sweeps (its solver's work, growing with the horizon) and the mean
+// planned value (the solution's scale, whatever solver found it). The seed mean of each must lie
 // within the band around the golden's seed mean, both computed from the CSV rows: half-width
 // t_{1−α/2, N−1} · √2 · sd/√N (sd over the golden's N seeds with N − 1), the two-sided 1 − α
 // interval of the difference of two independent N-seed means, with α = 1e-4 per statistic, at
@@ -41,7 +42,8 @@ struct GoldenGroup {
 
 struct GoldenSpec {
   std::vector<GoldenGroup> groups;
-  std::vector<std::string> band_statistics = {"return", "mass_median", "sweeps"};  // columns
+  std::vector<std::string> band_statistics = {"return", "mass_median", "sweeps",
+                                              "value_mean"};  // columns
   double band_alpha = 1e-4;  // a sound build falls outside the band with this probability
 };
 bool LoadGoldenSpec(const std::string& dir, GoldenSpec* spec, std::string* error);

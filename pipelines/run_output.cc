@@ -63,7 +63,8 @@ std::string ResultsCsv(const RunConfig& c, const RunResult& r) {
     row.Set("improvements", std::to_string(it.plan.improvements));
     row.Set("policy_stable", std::to_string(it.plan.stable));
     row.Set("sweeps", std::to_string(it.plan.total_sweeps));
-    row.Set("residual", G(it.plan.max_residual)).Set("nonzeros", std::to_string(it.plan.nonzeros));
+    row.Set("residual", G(it.plan.max_residual)).Set("value_mean", G(it.plan.value_mean));
+    row.Set("nonzeros", std::to_string(it.plan.nonzeros));
     row.Set("raw_mass_median", G(raw.mass_median)).Set("raw_mass_p10", G(raw.mass_p10));
     row.Set("raw_l1_median", G(raw.l1_median)).Set("raw_l1_p10", G(raw.l1_p10));
     row.Set("mass_median", G(w.mass_median)).Set("mass_p10", G(w.mass_p10));

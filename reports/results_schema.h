@@ -31,6 +31,7 @@ inline const std::vector<std::string>& ResultsColumns() {
                                              "policy_stable",
                                              "sweeps",
                                              "residual",
+                                             "value_mean",
                                              "nonzeros",
                                              "raw_mass_median",
                                              "raw_mass_p10",

@@ -64,6 +64,7 @@ PlanResult PlanPseudoMdp(const Mdp& mdp, const TransitionModel& model, double ga
   out.summary.stable = pi.stable;
   out.summary.total_sweeps = pi.total_sweeps;
   out.summary.max_residual = pi.max_residual;
+  out.summary.value_mean = pi.values.size() > 0 ? pi.values.mean() : 0.0;
   out.policy = std::make_unique<PseudoMdpGreedyPolicy>(mdp, model, std::move(pi.values), gamma);
   return out;
 }

@@ -39,6 +39,8 @@ struct PlanSummary {
   bool stable = false;         // the policy stopped changing before J_imp
   int total_sweeps = 0;        // applications of T^π over all evaluations
   double max_residual = 0.0;   // worst ‖T^π v − v‖∞ at the end of an evaluation
+  double value_mean = 0.0;     // mean of the final v over the support: the solution's scale,
+                               // about r̄/(1 − γ·mass), whatever solver found it
   long long nonzeros = 0;      // stored weights over all actions
   WeightStats weights;         // mass and L1 norm of the support rows, all actions pooled
   WeightStats raw_weights;     // the same before the model's contraction step

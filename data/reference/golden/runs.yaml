@@ -19,6 +19,7 @@ algorithms: [ks, cme_schur_l1proj]
 seeds: 8                # each group runs seeds 1..8
 # The band (pipelines/golden.h): per seed the mean over iterations of each column, then the seed
 # mean within t_{1-α/2,7} · √2 · sd/√8 of the golden's: return, the contracted weights' median
-# mass (the effective discount) and the planner's sweeps (its effective horizon).
-band_statistics: [return, mass_median, sweeps]
+# mass (the effective discount), the planner's sweeps (its solver's work, which grows with the
+# horizon) and the planned values' mean (the solution's scale, about r̄/(1 − γ·mass)).
+band_statistics: [return, mass_median, sweeps, value_mean]
 band_alpha: 1.0e-4

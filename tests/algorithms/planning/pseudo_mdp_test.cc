@@ -68,6 +68,7 @@ TEST_F(PseudoMdpTest, GreedyPolicyAtContinuousStatesMatchesABruteForceArgmax) {
   const Eigen::VectorXd& v = plan.policy->values();
   ASSERT_EQ(v.size(), data_.size());
   EXPECT_LE(plan.summary.max_residual, 1e-9);
+  EXPECT_EQ(plan.summary.value_mean, v.mean());  // the band's value statistic
   EXPECT_NEAR(plan.summary.weights.mass_median, 1.0, 1e-12);  // KS rows are distributions
   Rng rng(4);
   for (int t = 0; t < 50; ++t) {
