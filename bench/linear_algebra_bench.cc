@@ -13,6 +13,7 @@
 #include "backends/l1_projection.h"
 #include "backends/least_squares.h"
 #include "backends/random.h"
+#include "bench/work_counters.h"
 
 namespace cmerl {
 namespace {
@@ -22,19 +23,6 @@ Eigen::MatrixXd RandomMatrix(int r, int c, std::uint64_t seed = 1) {
   Eigen::MatrixXd m(r, c);
   for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = StandardNormal(rng);
   return m;
-}
-
-// Zero counters are left out: their aggregates would be 0/0.
-void Work(benchmark::State& state, double flops, double bytes) {
-  if (flops > 0) state.counters["flops"] = flops;
-  if (bytes > 0) state.counters["bytes"] = bytes;
-}
-
-// One iteration for the large sizes: at n = 8000 a factorisation is seconds, and `make bench`
-// must stay under ~10 minutes on two shared cores.
-template <typename B>
-B* Sized(B* b) {
-  return b->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->Iterations(1);
 }
 
 // The peak: C = A B for n × n matrices, 2n³ flops.

@@ -1,0 +1,151 @@
+// The loop's remaining steps at the sizes the full profile reaches (issue 19), each at
+// n ∈ {1000, 2000, 4000, 7000} with its work as `flops` / `bytes` for the report's floor:
+//   BM_RolloutQuery       one lockstep step of the 20 evaluation episodes: CME-Schur-L1ProjSparse's
+//                         greedy action at 20 states (α(s, a) for 3 actions, projected, then
+//                         r + γ αᵀv);
+//   BM_CmeCvFold          one (fold, σ) cell of the plain CME's cross-validation, which serves
+//                         its whole λ grid (cme.cc); the CV is folds × |σ| of these;
+//   BM_Improvement        one greedy improvement on a 3-action pseudo-MDP (CSR rows of 30);
+//   BM_KrylovEvaluation   one policy evaluation to 1e-6 by BiCGSTAB on the same pseudo-MDP.
+// Data: cart-pole transitions of uniformly random actions, the settings of bench/peer.
+#include <benchmark/benchmark.h>
+
+#include "algorithms/learners/registry.h"
+#include "algorithms/models/cme/cme.h"
+#include "algorithms/planning/finite_mdp.h"
+#include "algorithms/planning/pseudo_mdp.h"
+#include "backends/params.h"
+#include "data/mdps/registry.h"
+#include "bench/work_counters.h"
+#include "data/rollout.h"
+
+namespace cmerl {
+namespace {
+
+// The issue's sizes: the full profile's cart-pole runs reach n = 7000. Steps of seconds run once;
+// the sub-millisecond ones as often as Google Benchmark needs.
+template <typename B>
+B* AtLoopSizes(B* b) {
+  return b->Arg(1000)->Arg(2000)->Arg(4000)->Arg(7000);
+}
+
+Dataset CartPoleData(const Mdp& mdp, int n) {
+  Rng rng(1);
+  Dataset all(mdp.StateDim());
+  const RewardGreedyPolicy any(mdp);
+  while (all.size() < n) RolloutEpisodes(mdp, any, {1.0, 1.0}, 100, 0.99, rng, &all);
+  return all.Head(n);
+}
+
+LearnerSettings PeerSettings() {
+  LearnerSettings s;
+  s.kernel.Set("state_scaling", std::vector<double>{1, 0.25});
+  s.kernel.Set("state_action_scaling", std::vector<double>{1, 0.25, 0.0001});
+  s.kernel.Set("state_bandwidth", 0.5);
+  s.model.Set("bandwidth", 0.4);
+  s.model.Set("regulariser", 1e-5);
+  return s;
+}
+
+// Floor: the default schur backend multiplies its n × n inverse by 20 columns per action
+// (2n²·20 flops, 3 actions); the kernel columns and the projections are O(n) per column.
+void BM_RolloutQuery(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  std::string error;
+  const auto mdp = MakeMdp("cart_pole", true, Params{}, &error);
+  const Dataset data = CartPoleData(*mdp, n);
+  auto model = MakeTransitionModel("cme_schur_l1proj", *mdp, PeerSettings(), nullptr, &error);
+  Rng rng(2);
+  FitSummary fit;
+  if (!model || !model->Fit(data, rng, &fit, &error)) return state.SkipWithError(error.c_str());
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) v[i] = Uniform(rng, 0.0, 50.0);
+  const PseudoMdpGreedyPolicy policy(*mdp, *model, v, 0.99);
+  const RowMatrix states = data.States().topRows(20);
+  for (auto _ : state) benchmark::DoNotOptimize(policy.ActMany(states).data());
+  Work(state, 3.0 * 2.0 * n * double(n) * 20, 3.0 * 8.0 * n * double(n));
+  state.SetLabel(model->Backend());
+}
+BENCHMARK(BM_RolloutQuery)->Apply([](auto* b) { AtLoopSizes(Sized(b)); });
+
+// Floor, m = 0.8n training and t = 0.2n held-out points: the eigendecomposition's tridiagonal
+// reduction and back-transformation (4/3 m³ + 2m³; divide and conquer adds its own), Uᵀ L_tr U
+// (4m³), Uᵀ K_{tr,te} and Uᵀ L_te (2m²t each), B Bᵀ (m²t).
+void BM_CmeCvFold(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  std::string error;
+  const auto mdp = MakeMdp("cart_pole", true, Params{}, &error);
+  const Dataset data = CartPoleData(*mdp, n);
+  CmeOptions o;
+  o.kernel.state_scaling = Eigen::VectorXd{{1, 0.25}};
+  o.kernel.state_action_scaling = Eigen::VectorXd{{1, 0.25, 0.0001}};
+  o.kernel.state_bandwidth = 0.5;
+  o.cv.bandwidth_count = 1;
+  o.cv.bandwidth_min = o.cv.bandwidth_max = 0.4;
+  const CmeModel model(*mdp, "cme", o);
+  std::vector<int> fold_of(n, 1);  // fold 0 held out; the other folds hold no point
+  for (int i = 0; i < n; i += 5) fold_of[i] = 0;
+  CmeCvGrid grid;
+  for (auto _ : state)
+    if (!model.CrossValidate(data, fold_of, &grid, &error)) state.SkipWithError(error.c_str());
+  const double m = n - (n + 4) / 5, t = (n + 4) / 5;
+  Work(state, (4.0 / 3 + 2 + 4) * m * m * m + 5.0 * m * m * t, 0.0);
+}
+BENCHMARK(BM_CmeCvFold)->Apply([](auto* b) { AtLoopSizes(Sized(b)); });
+
+FiniteMdp SparsePseudoMdp(int n) {
+  Rng rng(5);
+  FiniteMdp mdp;
+  mdp.rewards = RowMatrix(n, 3);
+  for (Eigen::Index i = 0; i < mdp.rewards.size(); ++i) mdp.rewards.data()[i] = Uniform(rng, 0, 1);
+  for (int a = 0; a < 3; ++a) {
+    std::vector<Eigen::Triplet<double>> t;
+    for (int i = 0; i < n; ++i)
+      for (int e = 0; e < 30; ++e) t.emplace_back(i, UniformInt(rng, 0, n - 1), 0.9 / 30);
+    SparseRowMatrix p(n, n);
+    p.setFromTriplets(t.begin(), t.end());
+    mdp.transitions.emplace_back(std::move(p));
+  }
+  return mdp;
+}
+
+double StoredBytes(const FiniteMdp& mdp) {
+  double nnz = 0.0;
+  for (const auto& p : mdp.transitions) nnz += p.NonZeros();
+  return 12.0 * nnz;  // a value and a column index per entry
+}
+
+// Floor: every action's rows read once (12 bytes per stored entry).
+void BM_Improvement(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const FiniteMdp mdp = SparsePseudoMdp(n);
+  Rng rng(3);
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) v[i] = Uniform(rng, 0.0, 50.0);
+  for (auto _ : state) benchmark::DoNotOptimize(GreedyPolicy(mdp, v).data());
+  Work(state, 0.0, StoredBytes(mdp));
+}
+BENCHMARK(BM_Improvement)->Apply([](auto* b) { AtLoopSizes(b->Unit(benchmark::kMillisecond)->UseRealTime()); });
+
+// Floor: the policy's rows read once per product with P^π (a third of the stored entries).
+void BM_KrylovEvaluation(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const FiniteMdp mdp = SparsePseudoMdp(n);
+  FinitePolicy policy(n);
+  for (int i = 0; i < n; ++i) policy[i] = i % 3;
+  EvaluationOptions o;
+  o.mode = EvaluationMode::kKrylov;
+  o.tolerance = 1e-6;
+  EvaluationSummary summary;
+  for (auto _ : state) {
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(n);
+    summary = EvaluatePolicy(mdp, policy, o, &v);
+    benchmark::DoNotOptimize(v.data());
+  }
+  state.counters["products"] = summary.sweeps;
+  Work(state, 0.0, summary.sweeps * StoredBytes(mdp) / 3.0);
+}
+BENCHMARK(BM_KrylovEvaluation)->Apply([](auto* b) { AtLoopSizes(b->Unit(benchmark::kMillisecond)->UseRealTime()); });
+
+}  // namespace
+}  // namespace cmerl
