@@ -28,7 +28,7 @@ QUAD = dict(mdp="{name: quad_navigation, noise: true}",
 
 FIGURES = [
     ("fig4_3", "4.3", "Mountain car: PCME with fixed state features", MC, False,
-     "quick: {seeds: 1, iterations: 10}   # 2000 samples (the claim: the line by 1000)"),
+     "quick: {seeds: 3, iterations: 10}   # 2000 samples (the claim: the line by 1000); 3 seeds: one seed's pairs share its data (issue 14)"),
     ("fig4_4", "4.4", "Cart-pole: PCME with fixed state features", CP, False,
      "quick: {seeds: 1, iterations: 10}   # 2000 samples (the claim: the line by 2000)"),
     ("fig4_5", "4.5", "Mountain car: PCME with learnt state features", MC, True,
@@ -61,8 +61,8 @@ def write(fid, number, title, task, learnt, quick):
         "  updates 1, 3, 5), %s; W by ridge (lambda CV over 20" % phi,
         "  log-spaced values in [1e-7, 1000]); value weights by BRM or LSTD with lambda CV over",
         "  1e-7..1 (one per decade) at gamma_fit; J_imp = 10 conservative improvements with omega",
-        "  (colours); the delta model solid, the vanilla model dashed. The quick profile runs one",
-        "  seed.",
+        "  (colours); the delta model solid, the vanilla model dashed. The quick profile runs %s"
+        % ("one\n  seed." if "seeds: 1," in quick else "three\n  seeds."),
         "reference_return: %d" % task["line"],
     ]
     if task["extra"]:
