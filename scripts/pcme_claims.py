@@ -36,6 +36,50 @@ def runs_of(exp_dir):
     return out
 
 
+def seed_rows(exp_dir):
+    """{run name: {seed directory: results.csv rows}} for the finished seeds."""
+    out = defaultdict(dict)
+    for name in sorted(os.listdir(exp_dir)):
+        run = os.path.join(exp_dir, name)
+        if not os.path.isdir(run):
+            continue
+        for s in sorted(os.listdir(run)):
+            if s.startswith("seed_") and os.path.exists(os.path.join(run, s, "manifest.json")):
+                with open(os.path.join(run, s, "results.csv")) as f:
+                    out[name][s] = list(csv.DictReader(f))
+    return out
+
+
+def delta_by_seed(exp_dir):
+    """Delta against vanilla seed by seed, and their models' held-out error at the first fit.
+
+    At iteration 1 a pair's two runs fit the same data (π₀'s) with the same ψ and folds, and the
+    delta model's error of φ(s') − φ(s) is its error of φ(s'): so the CV losses compare the two
+    models on equal terms, which later iterations (on each policy's own data) do not."""
+    rows = seed_rows(exp_dir)
+    wins, lower, ratios = defaultdict(lambda: [0, 0]), 0, []
+    for n, seeds in rows.items():
+        if not n.endswith("_delta") or n[:-6] + "_vanilla" not in rows:
+            continue
+        other = rows[n[:-6] + "_vanilla"]
+        for s, r in seeds.items():
+            if s not in other:
+                continue
+            mean = lambda rs: sum(float(x["return"]) for x in rs) / len(rs)
+            wins[s][0] += mean(r) > mean(other[s])
+            wins[s][1] += 1
+            d, v = float(r[0]["cv_loss"]), float(other[s][0]["cv_loss"])
+            lower += d < v
+            ratios.append(d / v)
+    if not ratios:
+        return
+    print("  delta > vanilla by seed: " + ", ".join(
+        "%s %d of %d" % (s, w, t) for s, (w, t) in sorted(wins.items())))
+    ratios.sort()
+    print("  the model's held-out error at the first fit (same data): delta lower in %d of %d "
+          "(pair, seed), median ratio delta/vanilla %.3f" % (lower, len(ratios), ratios[len(ratios) // 2]))
+
+
 def key(name):  # brm_g96_w01_delta -> dict
     fit, g, w, model = name.split("_")
     return {"fit": fit, "gamma": g, "omega": w, "model": model}
@@ -68,6 +112,7 @@ for exp in experiments:
 
     print("  " + pairs("fit", "lstd", "brm"))
     print("  " + pairs("model", "delta", "vanilla"))
+    delta_by_seed(d)
     print("  " + pairs("omega", "w01", "w10"))
     rows = defaultdict(list)
     for n, v in auc.items():
