@@ -334,6 +334,43 @@ BENCHMARK(BM_EvaluationSweeps)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// The planner's other steps on the same pseudo-MDP (CSR), at the loop's sizes: one greedy
+// improvement (floor: every action's rows read once, 12 bytes per stored entry) and one policy
+// evaluation to 1e-6 by BiCGSTAB (floor: the policy's rows read once per product).
+double StoredBytes(const FiniteMdp& mdp) {
+  double nnz = 0.0;
+  for (const auto& p : mdp.transitions) nnz += p.NonZeros();
+  return 12.0 * nnz;
+}
+
+void BM_Improvement(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const FiniteMdp mdp = RandomPseudoMdp(n, true);
+  const Eigen::VectorXd v = RandomMatrix(n, 1, 3);
+  for (auto _ : state) benchmark::DoNotOptimize(GreedyPolicy(mdp, v).data());
+  Work(state, 0.0, StoredBytes(mdp));
+}
+BENCHMARK(BM_Improvement)->Arg(1000)->Arg(2000)->Arg(4000)->Arg(7000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_KrylovEvaluation(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const FiniteMdp mdp = RandomPseudoMdp(n, true);
+  FinitePolicy policy(n);
+  for (int i = 0; i < n; ++i) policy[i] = i % 3;
+  EvaluationOptions o;
+  o.mode = EvaluationMode::kKrylov;
+  o.tolerance = 1e-6;
+  EvaluationSummary summary;
+  for (auto _ : state) {
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(n);
+    summary = EvaluatePolicy(mdp, policy, o, &v);
+    benchmark::DoNotOptimize(v.data());
+  }
+  state.counters["products"] = summary.sweeps;
+  Work(state, 0.0, summary.sweeps * StoredBytes(mdp) / 3.0);
+}
+BENCHMARK(BM_KrylovEvaluation)->Arg(1000)->Arg(2000)->Arg(4000)->Arg(7000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // The FLAM F step (Solve after Setup): F = T Aᵀ (A Aᵀ + ridge I)⁻¹ with d = N = m = n:
 // eigen forms A Tᵀ (2n³) and two triangular solves (2n³). ceres solves each of the m rows as its
 // own dense-QR problem (≈ m · 2(N + d)d² flops per Gauss–Newton step): only at n = 100 here

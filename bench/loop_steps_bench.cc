@@ -1,18 +1,16 @@
-// The loop's remaining steps at the sizes the full profile reaches (issue 19), each at
+// The loop's steps on real models at the sizes the full profile reaches (issue 19), each at
 // n ∈ {1000, 2000, 4000, 7000} with its work as `flops` / `bytes` for the report's floor:
-//   BM_RolloutQuery       one lockstep step of the 20 evaluation episodes: CME-Schur-L1ProjSparse's
-//                         greedy action at 20 states (α(s, a) for 3 actions, projected, then
-//                         r + γ αᵀv);
-//   BM_CmeCvFold          one (fold, σ) cell of the plain CME's cross-validation, which serves
-//                         its whole λ grid (cme.cc); the CV is folds × |σ| of these;
-//   BM_Improvement        one greedy improvement on a 3-action pseudo-MDP (CSR rows of 30);
-//   BM_KrylovEvaluation   one policy evaluation to 1e-6 by BiCGSTAB on the same pseudo-MDP.
+//   BM_RolloutQuery   one lockstep step of the 20 evaluation episodes: CME-Schur-L1ProjSparse's
+//                     greedy action at 20 states (α(s, a) for 3 actions, projected, then
+//                     r + γ αᵀv);
+//   BM_CmeCvFold      one (fold, σ) cell of the plain CME's cross-validation, which serves its
+//                     whole λ grid (cme.cc); the CV is folds × |σ| of these.
+// (The planner's improvement and BiCGSTAB evaluation are in linear_algebra_bench.cc.)
 // Data: cart-pole transitions of uniformly random actions, the settings of bench/peer.
 #include <benchmark/benchmark.h>
 
 #include "algorithms/learners/registry.h"
 #include "algorithms/models/cme/cme.h"
-#include "algorithms/planning/finite_mdp.h"
 #include "algorithms/planning/pseudo_mdp.h"
 #include "backends/params.h"
 #include "data/mdps/registry.h"
@@ -22,11 +20,11 @@
 namespace cmerl {
 namespace {
 
-// The issue's sizes: the full profile's cart-pole runs reach n = 7000. Steps of seconds run once;
-// the sub-millisecond ones as often as Google Benchmark needs.
+// The issue's sizes, each run once (seconds each): the full profile's cart-pole runs reach
+// n = 7000.
 template <typename B>
 B* AtLoopSizes(B* b) {
-  return b->Arg(1000)->Arg(2000)->Arg(4000)->Arg(7000);
+  return Sized(b)->Arg(1000)->Arg(2000)->Arg(4000)->Arg(7000);
 }
 
 Dataset CartPoleData(const Mdp& mdp, int n) {
@@ -66,7 +64,7 @@ void BM_RolloutQuery(benchmark::State& state) {
   Work(state, 3.0 * 2.0 * n * double(n) * 20, 3.0 * 8.0 * n * double(n));
   state.SetLabel(model->Backend());
 }
-BENCHMARK(BM_RolloutQuery)->Apply([](auto* b) { AtLoopSizes(Sized(b)); });
+BENCHMARK(BM_RolloutQuery)->Apply([](auto* b) { AtLoopSizes(b); });
 
 // Floor, m = 0.8n training and t = 0.2n held-out points: the eigendecomposition's tridiagonal
 // reduction and back-transformation (4/3 m³ + 2m³; divide and conquer adds its own), Uᵀ L_tr U
@@ -91,61 +89,7 @@ void BM_CmeCvFold(benchmark::State& state) {
   const double m = n - (n + 4) / 5, t = (n + 4) / 5;
   Work(state, (4.0 / 3 + 2 + 4) * m * m * m + 5.0 * m * m * t, 0.0);
 }
-BENCHMARK(BM_CmeCvFold)->Apply([](auto* b) { AtLoopSizes(Sized(b)); });
-
-FiniteMdp SparsePseudoMdp(int n) {
-  Rng rng(5);
-  FiniteMdp mdp;
-  mdp.rewards = RowMatrix(n, 3);
-  for (Eigen::Index i = 0; i < mdp.rewards.size(); ++i) mdp.rewards.data()[i] = Uniform(rng, 0, 1);
-  for (int a = 0; a < 3; ++a) {
-    std::vector<Eigen::Triplet<double>> t;
-    for (int i = 0; i < n; ++i)
-      for (int e = 0; e < 30; ++e) t.emplace_back(i, UniformInt(rng, 0, n - 1), 0.9 / 30);
-    SparseRowMatrix p(n, n);
-    p.setFromTriplets(t.begin(), t.end());
-    mdp.transitions.emplace_back(std::move(p));
-  }
-  return mdp;
-}
-
-double StoredBytes(const FiniteMdp& mdp) {
-  double nnz = 0.0;
-  for (const auto& p : mdp.transitions) nnz += p.NonZeros();
-  return 12.0 * nnz;  // a value and a column index per entry
-}
-
-// Floor: every action's rows read once (12 bytes per stored entry).
-void BM_Improvement(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  const FiniteMdp mdp = SparsePseudoMdp(n);
-  Rng rng(3);
-  Eigen::VectorXd v(n);
-  for (int i = 0; i < n; ++i) v[i] = Uniform(rng, 0.0, 50.0);
-  for (auto _ : state) benchmark::DoNotOptimize(GreedyPolicy(mdp, v).data());
-  Work(state, 0.0, StoredBytes(mdp));
-}
-BENCHMARK(BM_Improvement)->Apply([](auto* b) { AtLoopSizes(b->Unit(benchmark::kMillisecond)->UseRealTime()); });
-
-// Floor: the policy's rows read once per product with P^π (a third of the stored entries).
-void BM_KrylovEvaluation(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  const FiniteMdp mdp = SparsePseudoMdp(n);
-  FinitePolicy policy(n);
-  for (int i = 0; i < n; ++i) policy[i] = i % 3;
-  EvaluationOptions o;
-  o.mode = EvaluationMode::kKrylov;
-  o.tolerance = 1e-6;
-  EvaluationSummary summary;
-  for (auto _ : state) {
-    Eigen::VectorXd v = Eigen::VectorXd::Zero(n);
-    summary = EvaluatePolicy(mdp, policy, o, &v);
-    benchmark::DoNotOptimize(v.data());
-  }
-  state.counters["products"] = summary.sweeps;
-  Work(state, 0.0, summary.sweeps * StoredBytes(mdp) / 3.0);
-}
-BENCHMARK(BM_KrylovEvaluation)->Apply([](auto* b) { AtLoopSizes(b->Unit(benchmark::kMillisecond)->UseRealTime()); });
+BENCHMARK(BM_CmeCvFold)->Apply([](auto* b) { AtLoopSizes(b); });
 
 }  // namespace
 }  // namespace cmerl
