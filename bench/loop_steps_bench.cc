@@ -13,8 +13,8 @@
 #include "algorithms/models/cme/cme.h"
 #include "algorithms/planning/pseudo_mdp.h"
 #include "backends/params.h"
-#include "data/mdps/registry.h"
 #include "bench/work_counters.h"
+#include "data/mdps/registry.h"
 #include "data/rollout.h"
 
 namespace cmerl {

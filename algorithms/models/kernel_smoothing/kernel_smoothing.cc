@@ -208,10 +208,11 @@ std::vector<WeightMatrix> KernelSmoothingModel::WeightsAllActions(const RowMatri
       if (std::isfinite(dmin)) farthest = std::max(farthest, dmin);
     }
     if (!std::isfinite(farthest)) return;  // no admissible point for any action: zero rows
+    const double reach = farthest + radius;
     int near = 0;  // the points that may be kept for some action, in index order
     for (Eigen::Index j = 0; j < n; ++j) {
       s.within[near] = static_cast<int>(j);
-      near += ds[j] <= farthest + radius;
+      near += ds[j] <= reach;
     }
     for (int a = 0; a < num_actions; ++a) {
       const double dmin = s.dmin[a];
