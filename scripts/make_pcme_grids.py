@@ -30,7 +30,7 @@ FIGURES = [
     ("fig4_3", "4.3", "Mountain car: PCME with fixed state features", MC, False,
      "quick: {seeds: 3, iterations: 10}   # 2000 samples (the claim: the line by 1000); 3 seeds: one seed's pairs share its data (issue 14)"),
     ("fig4_4", "4.4", "Cart-pole: PCME with fixed state features", CP, False,
-     "quick: {seeds: 1, iterations: 10}   # 2000 samples (the claim: the line by 2000)"),
+     "quick: {seeds: 3, iterations: 10}   # 2000 samples (the claim: the line by 2000); 3 seeds as fig4_3"),
     ("fig4_5", "4.5", "Mountain car: PCME with learnt state features", MC, True,
      "quick: {seeds: 1, iterations: 10}"),
     ("fig4_6", "4.6", "Cart-pole: PCME with learnt state features", CP, True,

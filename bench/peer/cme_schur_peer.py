@@ -147,6 +147,7 @@ def main():
     parser.add_argument("config")
     parser.add_argument("--out", required=True, help="per-iteration CSV")
     parser.add_argument("--iterations", type=int)
+    parser.add_argument("--seed", type=int, help="the config's seed otherwise")
     args = parser.parse_args()
     with open(args.config) as f:
         cfg = yaml.safe_load(f)
@@ -160,7 +161,7 @@ def main():
     gamma, horizon = loop["gamma"], loop["horizon"]
     model = Model(env, np.asarray(kernel["state_action_scaling"], dtype=np.float64),
                   cfg["model"]["bandwidth"], cfg["model"]["regulariser"], (1, 2, 5))
-    rng = np.random.default_rng(cfg["seed"])
+    rng = np.random.default_rng(cfg["seed"] if args.seed is None else args.seed)
     collect_envs, eval_envs = [make(), make()], [make() for _ in range(loop["eval_episodes"])]
     greedy = lambda states: np.zeros(len(states), dtype=int)  # π₀: reward-greedy, all tied
     S = np.zeros((0, env.observation_space.shape[0]))

@@ -1,53 +1,82 @@
 #!/usr/bin/env python3
-"""Prints cmerl's run beside the NumPy/SciPy peer's (`make bench-peer`): seconds per iteration
-and stage, their ratios, and both runs' returns with 95 % t-intervals over the evaluation
-episodes, so the comparison is seen to be of the same work.
+"""Prints cmerl's runs beside the NumPy/SciPy peer's (`make bench-peer`): seconds per iteration
+and stage, summed over seeds, their ratios, and the returns of both sides as means over seeds
+with 95 % t-intervals over seeds. The two sides draw from different random streams (and break
+the greedy argmax's ties differently), so one seed's trajectories are different draws; the
+seed means are what should agree if the work is the same.
 
-    python3 bench/peer/compare.py CMERL_RUN_DIR PEER_CSV
+    python3 bench/peer/compare.py DIR    (DIR/cmerl_seedS/ and DIR/peer_seedS.csv, S = 1, 2, ...)
 """
 import csv
+import glob
 import math
+import os
+import re
+import statistics
 import sys
 
-T975 = 2.093  # Student's t, 19 degrees of freedom (20 evaluation episodes)
+T975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306,
+        9: 2.262}  # Student's t quantiles by degrees of freedom
 
 
 def read(path):
     with open(path) as f:
-        return list(csv.DictReader(f))
+        return {int(r["iteration"]): r for r in csv.DictReader(f)}
 
 
-def interval(mean, std, episodes=20):
-    half = T975 * std / math.sqrt(episodes)
+def interval(values):
+    mean = statistics.fmean(values)
+    if len(values) < 2:
+        return f"{mean:6.2f}"
+    half = T975.get(len(values) - 1, 1.96) * statistics.stdev(values) / math.sqrt(len(values))
     return f"{mean:6.2f} [{mean - half:6.2f}, {mean + half:6.2f}]"
 
 
 def main():
-    run_dir, peer_csv = sys.argv[1], sys.argv[2]
-    timings = {int(r["iteration"]): r for r in read(f"{run_dir}/timings.csv")}
-    results = {int(r["iteration"]): r for r in read(f"{run_dir}/results.csv")}
-    peer = {int(r["iteration"]): r for r in read(peer_csv)}
+    root = sys.argv[1]
+    seeds = sorted(int(re.search(r"(\d+)$", d).group(1))
+                   for d in glob.glob(os.path.join(root, "cmerl_seed*")))
+    seeds = [s for s in seeds if os.path.exists(os.path.join(root, f"peer_seed{s}.csv"))]
+    if not seeds:
+        raise SystemExit(f"{root}: no (cmerl_seedS, peer_seedS.csv) pair")
+    runs = {s: (read(os.path.join(root, f"cmerl_seed{s}", "timings.csv")),
+                read(os.path.join(root, f"cmerl_seed{s}", "results.csv")),
+                read(os.path.join(root, f"peer_seed{s}.csv"))) for s in seeds}
+    iterations = sorted(set.intersection(*[set(t) & set(p) for t, _, p in runs.values()]))
     stages = ("model_seconds", "planning_seconds", "iteration_seconds")
+    print(f"seeds {', '.join(map(str, seeds))}; seconds summed over seeds, returns as seed means")
     print(f"{'iter':>4} {'n':>5} | {'cmerl return [95%]':>25} {'peer return [95%]':>25} | "
           + " | ".join(f"{s.split('_')[0]:>8} s cmerl/peer ratio" for s in stages))
     totals = {s: [0.0, 0.0] for s in stages}
-    for k in sorted(set(timings) & set(peer)):
-        t, r, p = timings[k], results[k], peer[k]
+    for k in iterations:
         cells = []
         for s in stages:
-            a, b = float(t[s]), float(p[s])
+            a = sum(float(t[k][s]) for t, _, _ in runs.values())
+            b = sum(float(p[k][s]) for _, _, p in runs.values())
             totals[s][0] += a
             totals[s][1] += b
             cells.append(f"{a:7.2f} {b:7.2f} {b / a if a > 0 else math.inf:6.1f}×")
-        print(f"{k:4d} {t['samples']:>5} | "
-              f"{interval(float(r['return']), float(r['return_std'])):>25} "
-              f"{interval(float(p['return']), float(p['return_std'])):>25} | " + " | ".join(cells))
+        ours = [float(r[k]["return"]) for _, r, _ in runs.values()]
+        peer = [float(p[k]["return"]) for _, _, p in runs.values()]
+        print(f"{k:4d} {runs[seeds[0]][0][k]['samples']:>5} | {interval(ours):>25} "
+              f"{interval(peer):>25} | " + " | ".join(cells))
     print("whole run: " + ", ".join(
         f"{s.split('_')[0]} {a:.1f} s against {b:.1f} s ({b / a:.1f}×)"
         for s, (a, b) in totals.items()))
-    last = max(set(timings) & set(peer))
-    print(f"final return: cmerl {interval(float(results[last]['return']), float(results[last]['return_std']))}, "
-          f"peer {interval(float(peer[last]['return']), float(peer[last]['return_std']))}")
+    for s in seeds:
+        t, _, p = runs[s]
+        a = sum(float(t[k]["iteration_seconds"]) for k in iterations)
+        b = sum(float(p[k]["iteration_seconds"]) for k in iterations)
+        print(f"  seed {s}: {a:.1f} s against {b:.1f} s ({b / a:.1f}×)")
+    last = iterations[-1]
+    for label, pick in (("final return", lambda rows: float(rows[last]["return"])),
+                        ("mean return over iterations",
+                         lambda rows: statistics.fmean(float(rows[k]["return"]) for k in iterations))):
+        ours = [pick(r) for _, r, _ in runs.values()]
+        peer = [pick(p) for _, _, p in runs.values()]
+        print(f"{label}: cmerl {interval(ours)}, peer {interval(peer)}  "
+              f"(per seed: {' '.join(f'{x:.2f}' for x in ours)} against "
+              f"{' '.join(f'{x:.2f}' for x in peer)})")
 
 
 if __name__ == "__main__":

@@ -11,8 +11,8 @@ caption: >-
   updates 1, 3, 5), phi fixed: 15 x 15 Gaussians (sigma_S 0.5) over the state box; W by ridge (lambda CV over 20
   log-spaced values in [1e-7, 1000]); value weights by BRM or LSTD with lambda CV over
   1e-7..1 (one per decade) at gamma_fit; J_imp = 10 conservative improvements with omega
-  (colours); the delta model solid, the vanilla model dashed. The quick profile runs one
-  seed.
+  (colours); the delta model solid, the vanilla model dashed. The quick profile runs three
+  seeds.
 reference_return: 50
 base:
   mdp: {name: cart_pole, noise: true, start_sigma: [0.01, 0.01]}
@@ -60,5 +60,5 @@ runs:
   - {name: lstd_g99_w10_delta, label: "omega 1, delta", panel: [2, 1], colour: 2, dashed: false, config: {algorithm: pcme, model: {grid_lower: [-3.141592653589793, -12.566370614359172], grid_upper: [3.141592653589793, 12.566370614359172], brm: false, fit_gamma: 0.99, conservative: 1, delta_model: true, max_basis: 500}}}
   - {name: lstd_g99_w10_vanilla, label: "omega 1, vanilla", panel: [2, 1], colour: 2, dashed: true, config: {algorithm: pcme, model: {grid_lower: [-3.141592653589793, -12.566370614359172], grid_upper: [3.141592653589793, 12.566370614359172], brm: false, fit_gamma: 0.99, conservative: 1, delta_model: false, max_basis: 500}}}
 profiles:
-  quick: {seeds: 1, iterations: 10}   # 2000 samples (the claim: the line by 2000)
+  quick: {seeds: 3, iterations: 10}   # 2000 samples (the claim: the line by 2000); 3 seeds as fig4_3
   full: {seeds: 20, iterations: 35}

@@ -1,0 +1,99 @@
+#!/usr/bin/env python3
+"""How much of the vanilla target the delta model leaves to fit (thesis §4.2.3, issue 14).
+
+The vanilla model regresses phi(s') on psi(s, a); the delta model regresses phi(s') - phi(s).
+Delta is the easier target only if one step moves the state little against phi's bandwidth.
+For each run's dataset.csv this prints, over its transitions:
+  - the median one-step move |s' - s| in phi's scaled metric, in units of sigma_S
+    (cart-pole's angle difference wrapped to (-pi, pi]);
+  - the energy ratio sum |phi(s') - phi(s)|^2 / sum |phi(s')|^2 (below 1: delta's target is smaller);
+each on the first fit's transitions and on the whole dataset; and, per (delta, vanilla) pair of an experiment, the first fit's held-out model error (results.csv
+cv_loss, same data in both runs of a pair): its delta / vanilla ratio.
+
+phi is the fixed grid of the PCME experiments (make_pcme_grids.py): 15 x 15 Gaussians,
+k = exp(-(x - c)' M (x - c) / (2 sigma^2)), over the grid box or the MDP's state box.
+
+usage: python3 scripts/pcme_delta_target.py EXPERIMENT [--profile quick] [--sigma 0.5]
+"""
+import argparse, csv, json, math, os, statistics
+
+import numpy as np
+
+TASKS = {  # scaling M, grid box (make_pcme_grids.py), angle coordinate to wrap
+    "mountain_car": ([1.0, 100.0], [-1.2, -0.07], [0.7, 0.07], None),
+    "cart_pole": ([1.0, 0.25], [-math.pi, -4 * math.pi], [math.pi, 4 * math.pi], 0),
+}
+
+
+def features(x, centres, scaling, sigma):
+    d2 = (((x[:, None, :] - centres[None, :, :]) ** 2) * scaling).sum(axis=2)
+    return np.exp(-d2 / (2 * sigma * sigma))
+
+
+def dataset_stats(path, task, sigma, first=None):
+    """(median move / sigma_S, energy ratio) over the first `first` transitions (all: None)."""
+    scaling, lo, hi, angle = TASKS[task]
+    scaling = np.array(scaling)
+    rows = np.loadtxt(path, delimiter=",", skiprows=1)[:first]
+    s, s_next = rows[:, 0:2], rows[:, 4:6]
+    grid = np.stack(np.meshgrid(*[np.linspace(lo[k], hi[k], 15) for k in range(2)],
+                                indexing="ij"), axis=-1).reshape(-1, 2)
+    phi, phi_next = features(s, grid, scaling, sigma), features(s_next, grid, scaling, sigma)
+    step = s_next - s
+    if angle is not None:
+        step[:, angle] = np.remainder(step[:, angle] + math.pi, 2 * math.pi) - math.pi
+    move = np.sqrt((step ** 2 * scaling).sum(axis=1)) / sigma
+    ratio = ((phi_next - phi) ** 2).sum() / (phi_next ** 2).sum()
+    return float(np.median(move)), float(ratio)
+
+
+def first_fit(path):
+    """(samples, cv_loss) of a run's first fit, from its results.csv."""
+    row = next(csv.DictReader(open(path)))
+    return int(row["samples"]), float(row["cv_loss"])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("experiment")
+    ap.add_argument("--profile", default="quick")
+    ap.add_argument("--sigma", type=float, default=0.5, help="phi's bandwidth sigma_S")
+    args = ap.parse_args()
+    root = os.path.join("results", args.profile, args.experiment)
+    task = json.load(open(os.path.join(root, "experiment.json")))["mdp"]
+    moves, ratios, first_moves, first_ratios, loss_ratios = [], [], [], [], []
+    for name in sorted(os.listdir(root)):
+        if not name.endswith("_delta"):
+            continue
+        for seed in sorted(os.listdir(os.path.join(root, name))):
+            delta = os.path.join(root, name, seed)
+            vanilla = os.path.join(root, name[:-len("delta")] + "vanilla", seed)
+            if not all(os.path.exists(os.path.join(d, "manifest.json")) for d in (delta, vanilla)):
+                continue
+            (n, loss_delta), (_, loss_vanilla) = (first_fit(os.path.join(d, "results.csv"))
+                                                  for d in (delta, vanilla))
+            # Both runs of a pair fit the same first n transitions (pi_0's).
+            m, r = dataset_stats(os.path.join(delta, "dataset.csv"), task, args.sigma, n)
+            first_moves.append(m)
+            first_ratios.append(r)
+            for d in (delta, vanilla):
+                m, r = dataset_stats(os.path.join(d, "dataset.csv"), task, args.sigma)
+                moves.append(m)
+                ratios.append(r)
+            loss_ratios.append(loss_delta / loss_vanilla)
+    if not loss_ratios:
+        raise SystemExit("%s: no finished (delta, vanilla) pairs" % root)
+    print("%s (%s, sigma_S %g): %d datasets, %d pairs" %
+          (args.experiment, task, args.sigma, len(ratios), len(loss_ratios)))
+    for label, m, r in (("first fit's data", first_moves, first_ratios),
+                        ("whole datasets", moves, ratios)):
+        print("  %s: median one-step move / sigma_S %.3f (range %.3f-%.3f); energy ratio "
+              "|phi(s')-phi(s)|^2 / |phi(s')|^2 %.3f (range %.3f-%.3f)" %
+              (label, statistics.median(m), min(m), max(m), statistics.median(r), min(r), max(r)))
+    below = sum(1 for q in loss_ratios if q < 1)
+    print("  first-fit model error delta / vanilla: median %.3f, delta lower in %d of %d pairs" %
+          (statistics.median(loss_ratios), below, len(loss_ratios)))
+
+
+if __name__ == "__main__":
+    main()
