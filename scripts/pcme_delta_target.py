@@ -13,7 +13,11 @@ cv_loss, same data in both runs of a pair): its delta / vanilla ratio.
 phi is the fixed grid of the PCME experiments (make_pcme_grids.py): 15 x 15 Gaussians,
 k = exp(-(x - c)' M (x - c) / (2 sigma^2)), over the grid box or the MDP's state box.
 
-usage: python3 scripts/pcme_delta_target.py EXPERIMENT [--profile quick] [--sigma 0.5]
+Pairs are run directories whose names differ only in "delta" against "vanilla"; --match keeps
+those whose name contains a string, and --sigma must be the pairs' phi bandwidth.
+
+usage: python3 scripts/pcme_delta_target.py EXPERIMENT [--profile quick] [--sigma 0.5] [--match S]
+  e.g. fig4_4 --match lstd_g96_w01; pcme_delta_state_bandwidth --sigma 1 --match sigma_s_1
 """
 import argparse, csv, json, math, os, statistics
 
@@ -53,21 +57,26 @@ def first_fit(path):
     return int(row["samples"]), float(row["cv_loss"])
 
 
+def mean_return(path):
+    return statistics.fmean(float(r["return"]) for r in csv.DictReader(open(path)))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("experiment")
     ap.add_argument("--profile", default="quick")
     ap.add_argument("--sigma", type=float, default=0.5, help="phi's bandwidth sigma_S")
+    ap.add_argument("--match", default="", help="only runs whose name contains this")
     args = ap.parse_args()
     root = os.path.join("results", args.profile, args.experiment)
     task = json.load(open(os.path.join(root, "experiment.json")))["mdp"]
-    moves, ratios, first_moves, first_ratios, loss_ratios = [], [], [], [], []
+    moves, ratios, first_moves, first_ratios, loss_ratios, returns = [], [], [], [], [], []
     for name in sorted(os.listdir(root)):
-        if not name.endswith("_delta"):
+        if "delta" not in name or args.match not in name:
             continue
         for seed in sorted(os.listdir(os.path.join(root, name))):
             delta = os.path.join(root, name, seed)
-            vanilla = os.path.join(root, name[:-len("delta")] + "vanilla", seed)
+            vanilla = os.path.join(root, name.replace("delta", "vanilla", 1), seed)
             if not all(os.path.exists(os.path.join(d, "manifest.json")) for d in (delta, vanilla)):
                 continue
             (n, loss_delta), (_, loss_vanilla) = (first_fit(os.path.join(d, "results.csv"))
@@ -81,6 +90,7 @@ def main():
                 moves.append(m)
                 ratios.append(r)
             loss_ratios.append(loss_delta / loss_vanilla)
+            returns.append(tuple(mean_return(os.path.join(d, "results.csv")) for d in (delta, vanilla)))
     if not loss_ratios:
         raise SystemExit("%s: no finished (delta, vanilla) pairs" % root)
     print("%s (%s, sigma_S %g): %d datasets, %d pairs" %
@@ -93,6 +103,9 @@ def main():
     below = sum(1 for q in loss_ratios if q < 1)
     print("  first-fit model error delta / vanilla: median %.3f, delta lower in %d of %d pairs" %
           (statistics.median(loss_ratios), below, len(loss_ratios)))
+    print("  return averaged over iterations, delta against vanilla: %s; delta ahead in %d of %d" %
+          (", ".join("%.2f/%.2f" % r for r in returns), sum(d > v for d, v in returns),
+           len(returns)))
 
 
 if __name__ == "__main__":
