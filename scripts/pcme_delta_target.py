@@ -7,26 +7,35 @@ For each run's dataset.csv this prints, over its transitions:
   - the median one-step move |s' - s| in phi's scaled metric, in units of sigma_S
     (cart-pole's angle difference wrapped to (-pi, pi]);
   - the energy ratio sum |phi(s') - phi(s)|^2 / sum |phi(s')|^2 (below 1: delta's target is smaller);
-each on the first fit's transitions and on the whole dataset; and, per (delta, vanilla) pair of an experiment, the first fit's held-out model error (results.csv
-cv_loss, same data in both runs of a pair): its delta / vanilla ratio.
+each on the first fit's transitions and on the whole dataset; and, per (delta, vanilla) pair,
+the first fit's held-out model error (results.csv cv_loss; a pair's two runs fit the same
+first data) as delta / vanilla, and each run's return averaged over iterations.
 
-phi is the fixed grid of the PCME experiments (make_pcme_grids.py): 15 x 15 Gaussians,
-k = exp(-(x - c)' M (x - c) / (2 sigma^2)), over the grid box or the MDP's state box.
+phi is PCME's fixed grid as each run's manifest.json sets it: grid_points per dimension of
+Gaussians k = exp(-(x - c)' M (x - c) / (2 sigma_S^2)) over grid_lower..grid_upper (absent: the
+MDP's state box). Pairs are run directories whose names differ only in "delta" against
+"vanilla"; --match keeps those whose name contains a string.
 
-Pairs are run directories whose names differ only in "delta" against "vanilla"; --match keeps
-those whose name contains a string, and --sigma must be the pairs' phi bandwidth.
-
-usage: python3 scripts/pcme_delta_target.py EXPERIMENT [--profile quick] [--sigma 0.5] [--match S]
-  e.g. fig4_4 --match lstd_g96_w01; pcme_delta_state_bandwidth --sigma 1 --match sigma_s_1
+usage: python3 scripts/pcme_delta_target.py EXPERIMENT [--profile quick] [--match S]
+  e.g. fig4_4 --match lstd_g96_w01; pcme_delta_state_bandwidth --match sigma_s_2
 """
 import argparse, csv, json, math, os, statistics
 
 import numpy as np
 
-TASKS = {  # scaling M, grid box (make_pcme_grids.py), angle coordinate to wrap
-    "mountain_car": ([1.0, 100.0], [-1.2, -0.07], [0.7, 0.07], None),
-    "cart_pole": ([1.0, 0.25], [-math.pi, -4 * math.pi], [math.pi, 4 * math.pi], 0),
-}
+STATE_BOX = {"mountain_car": ([-1.2, -0.07], [0.7, 0.07])}  # the MDPs' StateLower/Upper
+ANGLE = {"cart_pole": 0}  # the coordinate whose differences wrap to (-pi, pi]
+
+
+def phi_of(run_dir, task):
+    """(scaling M, sigma_S, centres) of a run's fixed phi, from its manifest."""
+    p = json.load(open(os.path.join(run_dir, "manifest.json")))["parameters"]
+    lo, hi = p["model"].get("grid_lower") or STATE_BOX[task][0], \
+        p["model"].get("grid_upper") or STATE_BOX[task][1]
+    points = int(p["model"]["grid_points"])
+    axes = [np.linspace(lo[k], hi[k], points) for k in range(len(lo))]
+    centres = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, len(lo))
+    return np.array(p["kernel"]["state_scaling"]), p["kernel"]["state_bandwidth"], centres
 
 
 def features(x, centres, scaling, sigma):
@@ -34,18 +43,17 @@ def features(x, centres, scaling, sigma):
     return np.exp(-d2 / (2 * sigma * sigma))
 
 
-def dataset_stats(path, task, sigma, first=None):
+def dataset_stats(run_dir, task, first=None):
     """(median move / sigma_S, energy ratio) over the first `first` transitions (all: None)."""
-    scaling, lo, hi, angle = TASKS[task]
-    scaling = np.array(scaling)
-    rows = np.loadtxt(path, delimiter=",", skiprows=1)[:first]
-    s, s_next = rows[:, 0:2], rows[:, 4:6]
-    grid = np.stack(np.meshgrid(*[np.linspace(lo[k], hi[k], 15) for k in range(2)],
-                                indexing="ij"), axis=-1).reshape(-1, 2)
+    scaling, sigma, grid = phi_of(run_dir, task)
+    d = len(scaling)
+    rows = np.loadtxt(os.path.join(run_dir, "dataset.csv"), delimiter=",", skiprows=1)[:first]
+    s, s_next = rows[:, 0:d], rows[:, d + 2:2 * d + 2]  # columns s, a, r, s'
     phi, phi_next = features(s, grid, scaling, sigma), features(s_next, grid, scaling, sigma)
     step = s_next - s
-    if angle is not None:
-        step[:, angle] = np.remainder(step[:, angle] + math.pi, 2 * math.pi) - math.pi
+    if task in ANGLE:
+        k = ANGLE[task]
+        step[:, k] = np.remainder(step[:, k] + math.pi, 2 * math.pi) - math.pi
     move = np.sqrt((step ** 2 * scaling).sum(axis=1)) / sigma
     ratio = ((phi_next - phi) ** 2).sum() / (phi_next ** 2).sum()
     return float(np.median(move)), float(ratio)
@@ -65,7 +73,6 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("experiment")
     ap.add_argument("--profile", default="quick")
-    ap.add_argument("--sigma", type=float, default=0.5, help="phi's bandwidth sigma_S")
     ap.add_argument("--match", default="", help="only runs whose name contains this")
     args = ap.parse_args()
     root = os.path.join("results", args.profile, args.experiment)
@@ -82,19 +89,19 @@ def main():
             (n, loss_delta), (_, loss_vanilla) = (first_fit(os.path.join(d, "results.csv"))
                                                   for d in (delta, vanilla))
             # Both runs of a pair fit the same first n transitions (pi_0's).
-            m, r = dataset_stats(os.path.join(delta, "dataset.csv"), task, args.sigma, n)
+            m, r = dataset_stats(delta, task, n)
             first_moves.append(m)
             first_ratios.append(r)
             for d in (delta, vanilla):
-                m, r = dataset_stats(os.path.join(d, "dataset.csv"), task, args.sigma)
+                m, r = dataset_stats(d, task)
                 moves.append(m)
                 ratios.append(r)
             loss_ratios.append(loss_delta / loss_vanilla)
             returns.append(tuple(mean_return(os.path.join(d, "results.csv")) for d in (delta, vanilla)))
     if not loss_ratios:
         raise SystemExit("%s: no finished (delta, vanilla) pairs" % root)
-    print("%s (%s, sigma_S %g): %d datasets, %d pairs" %
-          (args.experiment, task, args.sigma, len(ratios), len(loss_ratios)))
+    print("%s (%s%s): %d datasets, %d pairs" % (args.experiment, task,
+          ", runs matching '%s'" % args.match if args.match else "", len(ratios), len(loss_ratios)))
     for label, m, r in (("first fit's data", first_moves, first_ratios),
                         ("whole datasets", moves, ratios)):
         print("  %s: median one-step move / sigma_S %.3f (range %.3f-%.3f); energy ratio "
