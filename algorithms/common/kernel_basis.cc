@@ -29,20 +29,30 @@ bool LearnKernelBasis(const KernelBasisProblem& p, const MatchingPursuitOptions&
     GramMatrix({p.scaling, s}, p.points, candidates, &g);
     dictionaries.emplace_back(std::move(g));
   }
-  Eigen::Index best = 0;
-  if (dictionaries.size() > 1) {
-    const int n = static_cast<int>(p.points.rows());
+  const int n = static_cast<int>(p.points.rows());
+  Eigen::Index best = 0, best_ridge = 0;
+  MatchingPursuitOptions final_options = options;
+  if (p.ridges.size() > 0) {
+    if (dictionaries.size() > 1 || p.ridges.size() > 1)
+      CrossValidateDictionariesAndRidges(dictionaries, p.targets, AssignFolds(n, p.folds, rng),
+                                         p.folds, options, p.ridges)
+          .minCoeff(&best, &best_ridge);
+    final_options.backfit_ridge = p.ridges[best_ridge];
+    if (final_options.backfit_every == 0) final_options.backfit_every = options.max_basis;
+  } else if (dictionaries.size() > 1) {
     CrossValidateDictionaries(dictionaries, p.targets, AssignFolds(n, p.folds, rng), p.folds,
                               options)
         .minCoeff(&best);
   }
-  const MatchingPursuitFit fit = VectorMatchingPursuit(dictionaries[best], p.targets, options);
+  const MatchingPursuitFit fit =
+      VectorMatchingPursuit(dictionaries[best], p.targets, final_options);
   if (fit.basis.empty()) {
     *error = "matching pursuit found no basis (are the targets all zero?)";
     return false;
   }
   out->centres = candidates(fit.basis, Eigen::all);
   out->bandwidth = p.bandwidths[best];
+  out->ridge = final_options.backfit_ridge;
   out->weights = fit.weights;
   return true;
 }

@@ -3,7 +3,8 @@
 // data grow (thesis Alg 16 and 17 for PCME's ψ and φ, Alg 20 for CCME's B): the dictionary is
 // the previous centres plus the newly collected points, all at one bandwidth; a full update
 // chooses that bandwidth from a grid by matching-pursuit cross-validation (Alg 9, one
-// dictionary per σ), a quick update keeps the previous one (a one-point grid).
+// dictionary per σ; with the backfit's ridge when one is given), a quick update keeps the
+// previous one (a one-point grid).
 #include <Eigen/Dense>
 #include <string>
 #include <vector>
@@ -25,12 +26,17 @@ struct KernelBasisProblem {
   Eigen::MatrixXd targets;     // points.rows() × p
   Eigen::VectorXd scaling;     // the kernel's diag(M)
   Eigen::VectorXd bandwidths;  // σ candidates; more than one are cross-validated
+  // Backfit ridges, cross-validated jointly with σ when there is more than one candidate pair,
+  // and the chosen one backfits the weights at the end (eq. 4.8). Empty: no CV over the
+  // ridge, options.backfit_ridge and options.backfit_every as given.
+  Eigen::VectorXd ridges;
   int folds = 5;
 };
 
 struct KernelBasis {
   RowMatrix centres;        // the chosen dictionary elements, in the order chosen
   double bandwidth = 0.0;   // their common σ
+  double ridge = 0.0;       // the backfit's ridge (options.backfit_ridge without p.ridges)
   Eigen::MatrixXd weights;  // centres.rows() × p: the pursuit's (or backfit's) weights
 };
 

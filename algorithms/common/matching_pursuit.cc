@@ -15,6 +15,15 @@ Eigen::MatrixXd Backfit(const Eigen::MatrixXd& G, const std::vector<int>& basis,
   return normal.ldlt().solve(psi.transpose() * Y);
 }
 
+// The folds' training and test rows.
+void SplitFolds(const std::vector<int>& fold_of, int folds, std::vector<std::vector<int>>* train,
+                std::vector<std::vector<int>>* test) {
+  train->assign(folds, {});
+  test->assign(folds, {});
+  for (int i = 0; i < static_cast<int>(fold_of.size()); ++i)
+    for (int f = 0; f < folds; ++f) ((fold_of[i] == f) ? *test : *train)[f].push_back(i);
+}
+
 }  // namespace
 
 MatchingPursuitFit VectorMatchingPursuit(const Eigen::MatrixXd& G, const Eigen::MatrixXd& Y,
@@ -76,9 +85,8 @@ Eigen::VectorXd CrossValidateDictionaries(const std::vector<Eigen::MatrixXd>& di
                                           const Eigen::MatrixXd& Y, const std::vector<int>& fold_of,
                                           int folds, const MatchingPursuitOptions& options) {
   Eigen::VectorXd errors = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(dictionaries.size()));
-  std::vector<std::vector<int>> train(folds), test(folds);
-  for (int i = 0; i < static_cast<int>(fold_of.size()); ++i)
-    for (int f = 0; f < folds; ++f) (fold_of[i] == f ? test : train)[f].push_back(i);
+  std::vector<std::vector<int>> train, test;
+  SplitFolds(fold_of, folds, &train, &test);
   for (size_t k = 0; k < dictionaries.size(); ++k) {
     const Eigen::MatrixXd& G = dictionaries[k];
     int used = 0;
@@ -92,6 +100,58 @@ Eigen::VectorXd CrossValidateDictionaries(const std::vector<Eigen::MatrixXd>& di
       ++used;
     }
     errors[k] = used > 0 ? errors[k] / used : std::numeric_limits<double>::infinity();
+  }
+  return errors;
+}
+
+Eigen::MatrixXd CrossValidateDictionariesAndRidges(
+    const std::vector<Eigen::MatrixXd>& dictionaries, const Eigen::MatrixXd& Y,
+    const std::vector<int>& fold_of, int folds, const MatchingPursuitOptions& options,
+    const Eigen::VectorXd& ridges) {
+  const Eigen::Index K = static_cast<Eigen::Index>(dictionaries.size()), L = ridges.size();
+  Eigen::MatrixXd errors = Eigen::MatrixXd::Zero(K, L);
+  if (options.backfit_every > 0 && options.backfit_every < options.max_basis) {
+    // Backfits along the way steer the picks: one whole cross-validation per ridge.
+    MatchingPursuitOptions o = options;
+    for (Eigen::Index l = 0; l < L; ++l) {
+      o.backfit_ridge = ridges[l];
+      errors.col(l) = CrossValidateDictionaries(dictionaries, Y, fold_of, folds, o);
+    }
+    return errors;
+  }
+  MatchingPursuitOptions picks = options;
+  picks.backfit_every = 0;  // the same picks; the backfit is done below, once per ridge
+  std::vector<std::vector<int>> train, test;
+  SplitFolds(fold_of, folds, &train, &test);
+  for (Eigen::Index k = 0; k < K; ++k) {
+    const Eigen::MatrixXd& G = dictionaries[k];
+    int used = 0;
+    for (int f = 0; f < folds; ++f) {
+      if (train[f].empty() || test[f].empty()) continue;
+      const MatchingPursuitFit fit =
+          VectorMatchingPursuit(G(train[f], Eigen::all), Y(train[f], Eigen::all), picks);
+      ++used;
+      if (fit.basis.empty()) {  // nothing chosen: the prediction is 0 at every ridge
+        errors.row(k).array() += 0.5 * Y(test[f], Eigen::all).squaredNorm() / test[f].size();
+        continue;
+      }
+      // W(λ) = V (Λ + λ)⁻¹ Vᵀ ΨᵀY with ΨᵀΨ = VΛVᵀ, so the test prediction is (Ψ_test V)(…).
+      const Eigen::MatrixXd psi = G(train[f], fit.basis);
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(psi.transpose() * psi);
+      const Eigen::MatrixXd projected =
+          eig.eigenvectors().transpose() * (psi.transpose() * Y(train[f], Eigen::all));
+      const Eigen::MatrixXd test_v = G(test[f], fit.basis) * eig.eigenvectors();
+      const Eigen::MatrixXd y_test = Y(test[f], Eigen::all);
+      for (Eigen::Index l = 0; l < L; ++l) {
+        const Eigen::VectorXd inv = (eig.eigenvalues().array().max(0.0) + ridges[l]).inverse();
+        errors(k, l) += 0.5 * (test_v * (inv.asDiagonal() * projected) - y_test).squaredNorm() /
+                        static_cast<double>(test[f].size());
+      }
+    }
+    if (used > 0)
+      errors.row(k) /= used;
+    else
+      errors.row(k).setConstant(std::numeric_limits<double>::infinity());
   }
   return errors;
 }

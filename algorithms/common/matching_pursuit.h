@@ -40,4 +40,16 @@ Eigen::VectorXd CrossValidateDictionaries(const std::vector<Eigen::MatrixXd>& di
                                           const Eigen::MatrixXd& Y, const std::vector<int>& fold_of,
                                           int folds, const MatchingPursuitOptions& options);
 
+// The same over dictionaries × backfit ridges: element (k, l) is dictionary k's held-out error
+// with the final weights backfitted at ridges[l] (eq. 4.8; options.backfit_ridge is ignored).
+// When the only backfit is the last (backfit_every 0 or ≥ max_basis) the picks do not depend
+// on the ridge, so each (dictionary, fold) runs one pursuit and one eigendecomposition of ΨᵀΨ
+// serves every ridge; with backfit_every 0 the plain pursuit's weights are replaced too.
+// The backfit's ridge needs its own CV: at 1e-8 a 500-atom backfit on 800 points is so
+// ill-conditioned that its held-out error grows without bound as σ narrows (issue 14).
+Eigen::MatrixXd CrossValidateDictionariesAndRidges(
+    const std::vector<Eigen::MatrixXd>& dictionaries, const Eigen::MatrixXd& Y,
+    const std::vector<int>& fold_of, int folds, const MatchingPursuitOptions& options,
+    const Eigen::VectorXd& ridges);
+
 }  // namespace cmerl

@@ -86,6 +86,7 @@ class PcmeLearner final : public Learner {
   double gamma_;               // the MDP's: q's discount (Alg 11 line 18)
   RowMatrix psi_centres_;      // B (state-action points)
   double psi_bandwidth_ = 0.0;
+  double psi_ridge_ = 0.0;     // ψ's backfit λ (eq. 4.8), cross-validated with σ at full updates
   RowMatrix phi_centres_;      // φ's centres (states)
   double phi_bandwidth_ = 0.0;
   Eigen::MatrixXd model_;      // W as d × m: E[φ(s′)] = Ψ model_ (+ Φ for the delta model)

@@ -157,5 +157,35 @@ TEST(MatchingPursuitTest, CrossValidationPicksTheGeneratingBandwidth) {
   EXPECT_EQ(best, 1) << err.transpose();
 }
 
+
+// The (dictionary, ridge) CV against the plain CV run once per ridge: with the only backfit at
+// the end, one pursuit and one eigendecomposition per fold must give every ridge's error as a
+// whole pursuit backfitted at that ridge does (the plain CV solves it by LDLᵀ); with backfits
+// along the way, the fallback is that loop itself. Tolerance 1e-9 relative (ridges ≥ 1e-3).
+TEST(MatchingPursuitTest, RidgeCrossValidationIsThePlainOnePerRidge) {
+  const Problem p = Curve(240, 0.1, 11);
+  std::vector<Eigen::MatrixXd> dictionaries;
+  for (double s : {0.1, 0.4, 2.0}) dictionaries.push_back(Dictionary(p.x, p.x.topRows(120), s));
+  Rng rng(12);
+  const std::vector<int> folds = AssignFolds(240, 5, rng);
+  const Eigen::VectorXd ridges{{1e-3, 1e-1, 10.0}};
+  for (int backfit_every : {30, 10}) {
+    MatchingPursuitOptions o;
+    o.max_basis = 30;
+    o.backfit_every = backfit_every;
+    const Eigen::MatrixXd joint =
+        CrossValidateDictionariesAndRidges(dictionaries, p.y, folds, 5, o, ridges);
+    ASSERT_EQ(joint.rows(), 3);
+    ASSERT_EQ(joint.cols(), 3);
+    for (Eigen::Index l = 0; l < ridges.size(); ++l) {
+      o.backfit_ridge = ridges[l];
+      const Eigen::VectorXd plain = CrossValidateDictionaries(dictionaries, p.y, folds, 5, o);
+      for (Eigen::Index k = 0; k < 3; ++k)
+        EXPECT_NEAR(joint(k, l), plain[k], 1e-9 * plain[k])
+            << "backfit_every " << backfit_every << ", dictionary " << k << ", ridge " << ridges[l];
+    }
+  }
+}
+
 }  // namespace
 }  // namespace cmerl
