@@ -46,7 +46,7 @@ def main():
     stages = ("model_seconds", "planning_seconds", "iteration_seconds")
     print(f"seeds {', '.join(map(str, seeds))}; seconds summed over seeds, returns as seed means")
     print(f"{'iter':>4} {'n':>5} | {'cmerl return [95%]':>25} {'peer return [95%]':>25} | "
-          + " | ".join(f"{s.split('_')[0]:>8} s cmerl/peer ratio" for s in stages))
+          + " | ".join(f"{s.split('_')[0]:>8} s peer/cmerl ratio" for s in stages))
     totals = {s: [0.0, 0.0] for s in stages}
     for k in iterations:
         cells = []
