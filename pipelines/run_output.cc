@@ -159,6 +159,10 @@ bool WriteRunOutputs(const std::string& dir, const RunConfig& config, const RunR
                            error))
     return false;
   fs::remove(CheckpointPath(dir), ec);  // the run is complete: nothing to resume
+  // A run killed while writing (a checkpoint, say) leaves its temporary behind; every file of
+  // this run is committed now, and a run directory has one writer, so any *.tmp is an orphan.
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (entry.path().extension() == ".tmp") fs::remove(entry.path(), ec);
   return true;
 }
 

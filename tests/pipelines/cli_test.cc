@@ -234,6 +234,10 @@ TEST_F(Cli, ARunKilledInsideAnIterationResumesWithTheSameBytes) {
   ASSERT_TRUE(WIFSIGNALED(status));
   ASSERT_TRUE(fs::exists(killed / "checkpoint.bin"));
   ASSERT_FALSE(fs::exists(killed / "results.csv")) << "the run ended before the kill";
+  // A kill inside a checkpoint's write leaves its temporary (seen in CI): the finished run
+  // removes such orphans.
+  const fs::path orphan = killed / "checkpoint.bin.host.1.0.tmp";
+  std::ofstream(orphan) << "partial";
 
   const Output resumed = Run("run --config " + config + " --out " + killed.string());
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
@@ -247,6 +251,7 @@ TEST_F(Cli, ARunKilledInsideAnIterationResumesWithTheSameBytes) {
                 .find("\"resumed_after_iteration\": 1"),
             std::string::npos);
   EXPECT_FALSE(fs::exists(killed / "checkpoint.bin"));  // complete: nothing left to resume
+  EXPECT_FALSE(fs::exists(orphan));
   // run.log: both attempts, each iteration's line once, in order: 1 (killed run), the resume,
   // 2, 3, and the end. The uninterrupted run's log has the same lines but the resume.
   const std::string log = cmerl::ReadFileText((killed / "run.log").string());
