@@ -13,6 +13,7 @@
 #include "backends/l1_projection.h"
 #include "backends/least_squares.h"
 #include "backends/random.h"
+#include "backends/symmetric_eigen.h"
 #include "bench/work_counters.h"
 
 namespace cmerl {
@@ -270,6 +271,32 @@ BENCHMARK(BM_SupportWeights)->Apply([](auto* b) {
   Sized(b);
   b->ArgsProduct({{1000, 2000, 4000, 7000}, {0, 1}});
 });
+
+// The eigendecomposition every ridge CV makes once per fold (PCME's ΨᵀΨ is d × d, d ≤ 500):
+// LAPACK's dsyevd (arg 1) against Eigen's SelfAdjointEigenSolver (arg 0). Flops counted as
+// 4/3 n³ to tridiagonalise plus 2n³ to back-transform the vectors (the divide and conquer
+// itself is data-dependent and left out), so the fraction of the floor is an upper bound.
+void BM_SymmetricEigen(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Eigen::MatrixXd b = RandomMatrix(2 * n, n);
+  const Eigen::MatrixXd a = b.transpose() * b;
+  for (auto _ : state) {
+    if (state.range(1) == 1) {
+      Eigen::MatrixXd v = a;
+      Eigen::VectorXd w;
+      if (!SymmetricEigen(&v, &w)) state.SkipWithError("dsyevd failed");
+      benchmark::DoNotOptimize(v.data());
+    } else {
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(a);
+      benchmark::DoNotOptimize(eig.eigenvectors().data());
+    }
+  }
+  Work(state, (4.0 / 3.0 + 2.0) * n * n * n, 0.0);
+}
+BENCHMARK(BM_SymmetricEigen)
+    ->ArgsProduct({{200, 500, 1000}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Projection of n-vectors onto the unit L1 ball (Condat): in cache, 16n bytes read and written.
 void BM_L1Projection(benchmark::State& state) {

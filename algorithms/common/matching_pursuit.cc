@@ -2,6 +2,9 @@
 
 #include <limits>
 
+#include "backends/kernel.h"
+#include "backends/symmetric_eigen.h"
+
 namespace cmerl {
 
 namespace {
@@ -33,46 +36,63 @@ MatchingPursuitFit VectorMatchingPursuit(const Eigen::MatrixXd& G, const Eigen::
   const Eigen::VectorXd g_sq = G.colwise().squaredNorm().transpose();
   std::vector<bool> taken(size, false);
   std::vector<Eigen::RowVectorXd> weights;
-  Eigen::MatrixXd R = Y;
-  Eigen::MatrixXd corr = G.transpose() * R;  // |G| × p: row j is g_jᵀR
-  double loss = 0.5 * R.squaredNorm();
+  // Row j is g_jᵀR for the residue R, row-major so that updating and scoring a candidate read
+  // one contiguous row. R itself is never formed: eq. 4.7 needs only GᵀR, and the loss falls by
+  // exactly ½‖gᵀR‖²/‖g‖² per element.
+  RowMatrix corr = G.transpose() * Y;
+  Eigen::VectorXd score(size);  // eq. 4.7's ‖g_jᵀR‖² / ‖g_j‖²; −1 for elements out of play
+  const auto rescore = [&] {
+    for (Eigen::Index j = 0; j < size; ++j)
+      score[j] = (taken[j] || !(g_sq[j] > 0.0)) ? -1.0 : corr.row(j).squaredNorm() / g_sq[j];
+  };
+  rescore();
+  // Each element needs Gᵀg. Forming GᵀG once (a gemm) beats a pass over G per element when the
+  // pursuit runs long against |G|, and GᵀG is kept only while it is at most twice G's size.
+  const bool use_gram =
+      size <= 2 * G.rows() && size <= 8 * static_cast<Eigen::Index>(options.max_basis);
+  const Eigen::MatrixXd gram = use_gram ? Eigen::MatrixXd(G.transpose() * G) : Eigen::MatrixXd();
+  double loss = 0.5 * Y.squaredNorm();
   const double initial = loss;
   while (static_cast<int>(fit.basis.size()) < options.max_basis && loss > options.tolerance) {
-    // eq. 4.7: the largest ‖Rᵀg‖² / ‖g‖²; ties go to the lowest index.
+    // The largest score; ties go to the lowest index.
     Eigen::Index best = -1;
     double best_score = 0.0;
-    for (Eigen::Index j = 0; j < size; ++j) {
-      if (taken[j] || !(g_sq[j] > 0.0)) continue;
-      const double score = corr.row(j).squaredNorm() / g_sq[j];
-      if (score > best_score) best = j, best_score = score;
-    }
+    for (Eigen::Index j = 0; j < size; ++j)
+      if (score[j] > best_score) best = j, best_score = score[j];
     // Nothing left, or no element reduces the loss beyond rounding.
     if (best < 0 || best_score <= 1e-14 * initial) break;
     taken[best] = true;
+    score[best] = -1.0;
     fit.basis.push_back(static_cast<int>(best));
     const Eigen::RowVectorXd w = corr.row(best) / g_sq[best];  // eq. 4.3
     weights.push_back(w);
-    R.noalias() -= G.col(best) * w;
-    corr.noalias() -= (G.transpose() * G.col(best)) * w;  // Gᵀ(R − g wᵀ)
-    loss = 0.5 * R.squaredNorm();
+    loss -= 0.5 * best_score;  // ‖R − g wᵀ‖² = ‖R‖² − ‖gᵀR‖² / ‖g‖²
+    // Gᵀ(R − g wᵀ) = GᵀR − (Gᵀg) wᵀ, row by row for the candidates still in play.
+    const Eigen::VectorXd c = use_gram ? Eigen::VectorXd(gram.col(best))
+                                       : Eigen::VectorXd(G.transpose() * G.col(best));
+    for (Eigen::Index j = 0; j < size; ++j) {
+      if (score[j] < 0.0) continue;
+      corr.row(j) -= c[j] * w;
+      score[j] = corr.row(j).squaredNorm() / g_sq[j];
+    }
     const int d = static_cast<int>(fit.basis.size());
     if (options.backfit_every > 0 && d % options.backfit_every == 0) {
       const Eigen::MatrixXd W = Backfit(G, fit.basis, Y, options.backfit_ridge);
       for (int l = 0; l < d; ++l) weights[l] = W.row(l);
-      R = Y - G(Eigen::all, fit.basis) * W;
+      const Eigen::MatrixXd R = Y - G(Eigen::all, fit.basis) * W;
       corr = G.transpose() * R;
+      rescore();
       loss = 0.5 * R.squaredNorm();
     }
   }
   const int d = static_cast<int>(fit.basis.size());
   if (options.backfit_every > 0 && d > 0 && d % options.backfit_every != 0) {
     fit.weights = Backfit(G, fit.basis, Y, options.backfit_ridge);
-    loss = 0.5 * (Y - G(Eigen::all, fit.basis) * fit.weights).squaredNorm();
   } else {
     fit.weights.resize(d, Y.cols());
     for (int l = 0; l < d; ++l) fit.weights.row(l) = weights[l];
   }
-  fit.loss = loss;
+  fit.loss = 0.5 * (Y - PredictMatchingPursuit(fit, G)).squaredNorm();  // exact, not the running sum
   return fit;
 }
 
@@ -137,18 +157,22 @@ Eigen::MatrixXd CrossValidateDictionariesAndRidges(
       }
       // W(λ) = V (Λ + λ)⁻¹ Vᵀ ΨᵀY with ΨᵀΨ = VΛVᵀ, so the test prediction is (Ψ_test V)(…).
       const Eigen::MatrixXd psi = G(train[f], fit.basis);
-      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(psi.transpose() * psi);
-      const Eigen::MatrixXd projected =
-          eig.eigenvectors().transpose() * (psi.transpose() * Y(train[f], Eigen::all));
-      const Eigen::MatrixXd test_v = G(test[f], fit.basis) * eig.eigenvectors();
+      Eigen::MatrixXd V = psi.transpose() * psi;
+      Eigen::VectorXd values;
+      if (!SymmetricEigen(&V, &values)) {  // LAPACK did not converge: this σ cannot be scored
+        errors.row(k).setConstant(std::numeric_limits<double>::infinity());
+        break;
+      }
+      const Eigen::MatrixXd projected = V.transpose() * (psi.transpose() * Y(train[f], Eigen::all));
+      const Eigen::MatrixXd test_v = G(test[f], fit.basis) * V;
       const Eigen::MatrixXd y_test = Y(test[f], Eigen::all);
       for (Eigen::Index l = 0; l < L; ++l) {
-        const Eigen::VectorXd inv = (eig.eigenvalues().array().max(0.0) + ridges[l]).inverse();
+        const Eigen::VectorXd inv = (values.array().max(0.0) + ridges[l]).inverse();
         errors(k, l) += 0.5 * (test_v * (inv.asDiagonal() * projected) - y_test).squaredNorm() /
                         static_cast<double>(test[f].size());
       }
     }
-    if (used > 0)
+    if (used > 0 && errors.row(k).allFinite())
       errors.row(k) /= used;
     else
       errors.row(k).setConstant(std::numeric_limits<double>::infinity());

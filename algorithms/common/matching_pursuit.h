@@ -8,7 +8,7 @@
 // the loss: Alg 10's "while ℓ < d_max or δ > δ_tol" with δ_tol = 0 never stops, so it is read
 // as "and". Backfitting (§4.1.2, eq. 4.8) replaces the weights by the ridge solution on the
 // chosen basis, W = (ΨᵀΨ + λI)⁻¹ΨᵀY.
-// Cost: RᵀG once (n p |G|), then per element a rank-one update of it (n |G| + p |G|).
+// Cost: GᵀY once (n p |G|), then per element Gᵀg (n |G|) and a rank-one update of GᵀR (p |G|).
 #include <Eigen/Dense>
 #include <vector>
 

@@ -2,10 +2,11 @@
 
 #include <cmath>
 
-#include "backends/column_major_gram.h"
 #include "algorithms/common/kernel_basis.h"
+#include "backends/column_major_gram.h"
 #include "backends/kernel.h"
 #include "backends/stopwatch.h"
+#include "backends/symmetric_eigen.h"
 
 namespace cmerl {
 
@@ -31,10 +32,10 @@ RowMatrix GridCentres(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper
 
 // W (d × m) = argmin ‖Ψ W − T‖² + λ‖W‖², by the eigendecomposition of ΨᵀΨ, so each λ of the
 // grid costs one d × d × m product (Alg 25).
-Eigen::MatrixXd RidgeFromEigen(const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& eig,
+Eigen::MatrixXd RidgeFromEigen(const Eigen::MatrixXd& V, const Eigen::VectorXd& values,
                                const Eigen::MatrixXd& projected, double lambda) {
-  const Eigen::VectorXd inv = (eig.eigenvalues().array().max(0.0) + lambda).inverse();
-  return eig.eigenvectors() * (inv.asDiagonal() * projected);
+  const Eigen::VectorXd inv = (values.array().max(0.0) + lambda).inverse();
+  return V * (inv.asDiagonal() * projected);
 }
 
 }  // namespace
@@ -220,20 +221,29 @@ bool PcmeLearner::FitModel(const Dataset& data, Rng& rng, FitSummary* summary,
     for (int i = 0; i < n; ++i)
       if (fold_of[i] == f) test.push_back(i);
     const Eigen::MatrixXd Psi_f = Psi_all(test, Eigen::all), T_f = T(test, Eigen::all);
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(gram - Psi_f.transpose() * Psi_f);
-    const Eigen::MatrixXd projected =
-        eig.eigenvectors().transpose() * (cross - Psi_f.transpose() * T_f);
-    const Eigen::MatrixXd Psi_f_V = Psi_f * eig.eigenvectors();
+    Eigen::MatrixXd V = gram - Psi_f.transpose() * Psi_f;
+    Eigen::VectorXd values;
+    if (!SymmetricEigen(&V, &values)) {
+      *error = name_ + ": the model's cross-validation eigendecomposition failed";
+      return false;
+    }
+    const Eigen::MatrixXd projected = V.transpose() * (cross - Psi_f.transpose() * T_f);
+    const Eigen::MatrixXd Psi_f_V = Psi_f * V;
     for (Eigen::Index l = 0; l < lambdas.size(); ++l) {
-      const Eigen::VectorXd inv = (eig.eigenvalues().array().max(0.0) + lambdas[l]).inverse();
+      const Eigen::VectorXd inv = (values.array().max(0.0) + lambdas[l]).inverse();
       losses[l] += (Psi_f_V * (inv.asDiagonal() * projected) - T_f).squaredNorm() /
                    static_cast<double>(test.size());
     }
   }
   Eigen::Index best;
   summary->cv_loss = losses.minCoeff(&best) / options_.cv.folds;
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(gram);
-  model_ = RidgeFromEigen(eig, eig.eigenvectors().transpose() * cross, lambdas[best]);
+  Eigen::MatrixXd V = gram;
+  Eigen::VectorXd values;
+  if (!SymmetricEigen(&V, &values)) {
+    *error = name_ + ": the model's eigendecomposition failed";
+    return false;
+  }
+  model_ = RidgeFromEigen(V, values, V.transpose() * cross, lambdas[best]);
   if (!model_.allFinite()) {
     *error = name_ + ": the model regression is not finite";
     return false;

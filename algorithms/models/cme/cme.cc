@@ -1,7 +1,5 @@
 #include "algorithms/models/cme/cme.h"
 
-#include <lapacke.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,6 +8,7 @@
 #include "backends/kernel.h"
 #include "backends/l1_projection.h"
 #include "backends/stopwatch.h"
+#include "backends/symmetric_eigen.h"
 
 namespace cmerl {
 
@@ -32,17 +31,6 @@ CmeModel::CmeModel(const Mdp& mdp, std::string name, const CmeOptions& options)
       use_growing_(options.incremental && options.incremental_weights &&
                    IsExact(options.system.type)),
       growing_(options.max_cached_doubles) {}
-
-namespace {
-
-// Symmetric eigendecomposition by LAPACK's divide and conquer: A = U diag(w) Uᵀ.
-bool SymmetricEigen(Eigen::MatrixXd* A, Eigen::VectorXd* w) {
-  const int n = static_cast<int>(A->rows());
-  w->resize(n);
-  return LAPACKE_dsyevd(LAPACK_COL_MAJOR, 'V', 'L', n, A->data(), n, w->data()) == 0;
-}
-
-}  // namespace
 
 bool CmeModel::CrossValidate(const Dataset& data, const std::vector<int>& fold_of,
                              CmeCvGrid* grid, std::string* error) const {

@@ -41,9 +41,13 @@ Eigen::MatrixXd Dictionary(const RowMatrix& x, const RowMatrix& centres, double 
 
 // Each pick, by brute force: the candidate whose least-squares weight leaves the smallest
 // residue, min_w ‖R − g wᵀ‖², computed directly for every remaining candidate.
-TEST(MatchingPursuitTest, EachGreedyPickIsTheExhaustiveArgmin) {
-  const Problem p = Curve(40, 0.1, 1);
-  const Eigen::MatrixXd G = Dictionary(p.x, p.x.topRows(25), 0.7);
+// Run with 40 points (the pursuit forms GᵀG once) and with 10 points, where 25 candidates are
+// more than twice the points and Gᵀg comes from G at each element.
+class GreedyPick : public ::testing::TestWithParam<int> {};
+
+TEST_P(GreedyPick, EachGreedyPickIsTheExhaustiveArgmin) {
+  const Problem p = Curve(GetParam(), 0.1, 1);
+  const Eigen::MatrixXd G = Dictionary(p.x, Curve(25, 0.1, 7).x, 0.7);
   MatchingPursuitOptions o;
   o.max_basis = 8;
   const MatchingPursuitFit fit = VectorMatchingPursuit(G, p.y, o);
@@ -68,6 +72,7 @@ TEST(MatchingPursuitTest, EachGreedyPickIsTheExhaustiveArgmin) {
   }
   EXPECT_NEAR(fit.loss, 0.5 * R.squaredNorm(), 1e-10);
 }
+INSTANTIATE_TEST_SUITE_P(MatchingPursuitTest, GreedyPick, ::testing::Values(40, 10));
 
 // With the whole dictionary and backfitting, the fit is ridge regression on every column,
 // W = (GᵀG + λI)⁻¹GᵀY, whatever order the basis was found in; with G the training Gram matrix
