@@ -25,6 +25,7 @@
 #include "pipelines/regression_demo.h"
 #include "pipelines/reproduce.h"
 #include "pipelines/run_loop.h"
+#include "pipelines/value_error.h"
 #include "pipelines/run_output.h"
 #include "reports/report.h"
 
@@ -418,6 +419,22 @@ int main(int argc, char** argv) {
   sparsify->add_option("--seed", bs.seed, "random seed (the collecting run's too)")
       ->capture_default_str();
 
+  auto* value_error = app.add_subcommand(
+      "value-error",
+      "does a model's plan overrate where its actions lead? Fits a config's pseudo-MDP learner "
+      "once on the first N transitions of a dataset, plans, and prints on held-out transitions "
+      "the mean of alpha(s,a)'v - V(s'), the model's expected next value minus the plan's value "
+      "at the real next state (all, greedy and other actions)");
+  ValueErrorOptions ve;
+  value_error->add_option("--config", ve.config, "run config (its learner must plan a pseudo-MDP)")
+      ->required();
+  value_error->add_option("--set", ve.overrides, "override a config key, as `run --set`");
+  value_error->add_option("--data", ve.data, "dataset.csv to fit on (a run's own, for example)")
+      ->required();
+  value_error->add_option("--train", ve.train, "fit on the first N transitions")->required();
+  value_error->add_option("--held-out", ve.held_out,
+                          "dataset.csv of held-out transitions (default: --data's rows after N)");
+
   auto* report = app.add_subcommand("report", "figures and tables from saved results");
   std::string results_dir = "results/quick", reports_dir = "out/reports";
   report->add_option("--results", results_dir, "results directory")->capture_default_str();
@@ -462,6 +479,13 @@ int main(int argc, char** argv) {
       std::string error;
       if (!WriteRegressionDemo(rd, regression_out, &error)) return Fail(error);
       std::printf("wrote %s/fig4_1.png and fig4_2.png\n", regression_out.c_str());
+      return 0;
+    }
+    if (*value_error) {
+      std::string error;
+      ValueErrorReport vr;
+      if (!MeasureValueError(ve, &vr, &error)) return Fail(error);
+      std::fputs(FormatValueError(vr).c_str(), stdout);
       return 0;
     }
     if (*norms) {

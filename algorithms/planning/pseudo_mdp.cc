@@ -19,23 +19,21 @@ FiniteMdp BuildPseudoMdp(const Mdp& mdp, const TransitionModel& model, double ga
 
 int PseudoMdpGreedyPolicy::Act(const State& s) const { return ActMany(s.transpose()).front(); }
 
-std::vector<int> PseudoMdpGreedyPolicy::ActMany(const RowMatrix& states) const {
-  const Eigen::Index q = states.rows();
-  std::vector<int> best(q, 0);
-  std::vector<double> best_q(q, -INFINITY);
+Eigen::MatrixXd PseudoMdpGreedyPolicy::ActionValues(const RowMatrix& states) const {
   const std::vector<WeightMatrix> weights =
       model_.WeightsAllActions(states, mdp_.NumActions(), nullptr);
-  const Eigen::MatrixXd rewards = model_.RewardsAllActions(mdp_, states, mdp_.NumActions());
-  for (int a = 0; a < mdp_.NumActions(); ++a) {
-    const WeightMatrix& w = weights[a];
-    for (Eigen::Index i = 0; i < q; ++i) {
-      const double value = rewards(i, a) + gamma_ * w.RowDot(i, values_);
-      if (value > best_q[i]) {
-        best_q[i] = value;
-        best[i] = a;
-      }
-    }
-  }
+  Eigen::MatrixXd q = model_.RewardsAllActions(mdp_, states, mdp_.NumActions());
+  for (int a = 0; a < mdp_.NumActions(); ++a)
+    for (Eigen::Index i = 0; i < q.rows(); ++i) q(i, a) += gamma_ * weights[a].RowDot(i, values_);
+  return q;
+}
+
+std::vector<int> PseudoMdpGreedyPolicy::ActMany(const RowMatrix& states) const {
+  const Eigen::MatrixXd q = ActionValues(states);
+  std::vector<int> best(q.rows(), 0);
+  for (Eigen::Index i = 0; i < q.rows(); ++i)
+    for (int a = 1; a < q.cols(); ++a)  // ties go to the lowest index
+      if (q(i, a) > q(i, best[i])) best[i] = a;
   return best;
 }
 

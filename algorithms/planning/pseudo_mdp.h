@@ -25,7 +25,10 @@ class PseudoMdpGreedyPolicy final : public Policy {
       : mdp_(mdp), model_(model), values_(std::move(values)), gamma_(gamma) {}
   int Act(const State& s) const override;
   std::vector<int> ActMany(const RowMatrix& states) const override;
+  // Q̂(q_i, a) = r(q_i, a) + γ α(q_i, a)ᵀv: row i, column a (what ActMany maximises).
+  Eigen::MatrixXd ActionValues(const RowMatrix& states) const;
   const Eigen::VectorXd& values() const { return values_; }
+  double gamma() const { return gamma_; }
 
  private:
   const Mdp& mdp_;

@@ -1,0 +1,152 @@
+#include "pipelines/value_error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "algorithms/learners/pseudo_mdp_learner.h"
+#include "algorithms/learners/registry.h"
+#include "data/dataset.h"
+#include "data/mdps/registry.h"
+#include "pipelines/config.h"
+#include "pipelines/data_root.h"
+#include "pipelines/run_loop.h"
+
+namespace cmerl {
+
+namespace {
+
+// Held-out transitions as matrices, rows in the dataset's order.
+struct Transitions {
+  RowMatrix s, s1;
+  std::vector<int> a;
+  std::vector<double> r;
+};
+
+Transitions Rows(const Dataset& d, int from) {
+  const int n = d.size() - from;
+  Transitions t{d.States().bottomRows(n), d.NextStates().bottomRows(n), {}, {}};
+  t.a.assign(d.actions().begin() + from, d.actions().end());
+  t.r.assign(d.rewards().begin() + from, d.rewards().end());
+  return t;
+}
+
+double Median(std::vector<double> x) {
+  if (x.empty()) return 0.0;
+  const size_t m = x.size() / 2;
+  std::nth_element(x.begin(), x.begin() + m, x.end());
+  return x[m];
+}
+
+}  // namespace
+
+bool MeasureValueError(const ValueErrorOptions& options, ValueErrorReport* report,
+                       std::string* error) {
+  RunConfig config;
+  if (!LoadRunConfig(options.config, options.overrides, &config, error)) return false;
+  const std::unique_ptr<Mdp> mdp = MakeMdp(config.mdp, config.noise, config.mdp_params, error);
+  if (!mdp) return false;
+  EffectiveParameters parameters;
+  std::unique_ptr<Learner> learner =
+      MakeLearner(config.algorithm, *mdp, LearnerSettingsOf(config), &parameters, error);
+  if (!learner) return false;
+  auto* planner = dynamic_cast<PseudoMdpLearner*>(learner.get());
+  if (!planner) {
+    *error = config.algorithm + " does not plan a pseudo-MDP: it has no weights α(s, a) to check";
+    return false;
+  }
+  Dataset data(mdp->StateDim()), held(mdp->StateDim());
+  if (!Dataset::Load(ResolveDataPath(options.data), mdp->NumActions(), &data, error)) return false;
+  if (options.train < 1 || options.train > data.size()) {
+    *error = "--train must be in [1, " + std::to_string(data.size()) + "] (the rows of " +
+             options.data + "), got " + std::to_string(options.train);
+    return false;
+  }
+  Transitions test;
+  if (options.held_out.empty()) {
+    test = Rows(data, options.train);
+  } else {
+    if (!Dataset::Load(ResolveDataPath(options.held_out), mdp->NumActions(), &held, error))
+      return false;
+    test = Rows(held, 0);
+  }
+  for (const Dataset* d : {&data, &held})
+    if (d->size() > 0 && d->state_dim() != mdp->StateDim()) {
+      *error = "the data's states have " + std::to_string(d->state_dim()) + " dimensions, " +
+               config.mdp + " has " + std::to_string(mdp->StateDim());
+      return false;
+    }
+  const int m = static_cast<int>(test.a.size());
+  if (m == 0) {
+    *error = "no held-out transitions: give --held-out, or a --train below the data's " +
+             std::to_string(data.size()) + " rows";
+    return false;
+  }
+
+  Rng rng(config.seed);
+  LearnerRecord record;
+  if (!planner->Update(data.Head(options.train), rng, &record, error)) return false;
+  const auto& policy = dynamic_cast<const PseudoMdpGreedyPolicy&>(planner->GreedyPolicy());
+  const TransitionModel& model = planner->model();
+  const int actions = mdp->NumActions();
+  const std::vector<WeightMatrix> weights = model.WeightsAllActions(test.s, actions, nullptr);
+  const Eigen::MatrixXd rewards = model.RewardsAllActions(*mdp, test.s, actions);
+  const Eigen::VectorXd next_values = policy.ActionValues(test.s1).rowwise().maxCoeff();
+  const std::vector<int> greedy = policy.ActMany(test.s);
+
+  report->algorithm = config.algorithm;
+  report->train = options.train;
+  report->held_out = m;
+  report->value_mean = record.plan.value_mean;
+  report->rows.clear();
+  for (const std::string subset : {"all", "greedy", "other"}) {
+    ValueErrorRow row{subset};
+    std::vector<double> biases;
+    for (int i = 0; i < m; ++i) {
+      const bool on_policy = test.a[i] == greedy[i];
+      if ((subset == "greedy" && !on_policy) || (subset == "other" && on_policy)) continue;
+      const double expected = weights[test.a[i]].RowDot(i, policy.values());
+      const double q = rewards(i, test.a[i]) + policy.gamma() * expected;
+      biases.push_back(expected - next_values[i]);
+      row.next_value_mean += next_values[i];
+      row.reward_error_mean += rewards(i, test.a[i]) - test.r[i];
+      row.td_mean += test.r[i] + policy.gamma() * next_values[i] - q;
+    }
+    row.count = static_cast<int>(biases.size());
+    if (row.count > 0) {
+      for (double b : biases)
+        row.bias_mean += b, row.bias_abs_mean += std::abs(b), row.positive_fraction += b > 0.0;
+      for (double* x : {&row.bias_mean, &row.bias_abs_mean, &row.positive_fraction,
+                        &row.next_value_mean,
+                        &row.reward_error_mean, &row.td_mean})
+        *x /= row.count;
+      row.bias_median = Median(biases);
+    }
+    report->rows.push_back(row);
+  }
+  return true;
+}
+
+std::string FormatValueError(const ValueErrorReport& r) {
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "%s fitted on %d transitions, checked on %d held out; plan's value_mean %.4g\n",
+                r.algorithm.c_str(), r.train, r.held_out, r.value_mean);
+  out += line;
+  out += "subset   count  bias_mean  bias_median  |bias|_mean  bias>0  next_value  reward_err"
+         "  td_mean\n";
+  for (const ValueErrorRow& row : r.rows) {
+    std::snprintf(line, sizeof line, "%-7s %6d %10.4f %12.4f %12.4f %7.3f %11.4f %11.4f %8.4f\n",
+                  row.subset.c_str(), row.count, row.bias_mean, row.bias_median,
+                  row.bias_abs_mean, row.positive_fraction, row.next_value_mean,
+                  row.reward_error_mean, row.td_mean);
+    out += line;
+  }
+  out += "bias = α(s, a)ᵀv − V̂(s′): the model's expected next value minus the plan's value at the "
+         "real next state\n";
+  return out;
+}
+
+}  // namespace cmerl

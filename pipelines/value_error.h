@@ -1,0 +1,48 @@
+#pragma once
+// Does a model's plan overrate where its actions lead? (issue 15: ACCME's pseudo-MDP values its
+// support near the holding line while its policy realises less than half of it.) Fits the
+// pseudo-MDP learner of a run config once on the first `train` transitions of a dataset and
+// plans (as one iteration of Alg 8 would), then on held-out transitions (s, a, r, s′) compares
+// the model's expected next value α(s, a)ᵀv with the plan's own value at the real next state,
+//   V̂(s′) = max_b Q̂(s′, b),   Q̂(s, b) = r̂(s, b) + γ α(s, b)ᵀv.
+// Their mean difference is the model's one-step value bias. Policy iteration maximises α(s, a)ᵀv
+// over actions, so a bias that is positive on the greedy actions is optimism the real
+// transitions do not redeem; the TD error r + γV̂(s′) − Q̂(s, a) is (r − r̂) − γ·bias.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace cmerl {
+
+struct ValueErrorOptions {
+  std::string config;                  // a run config whose learner plans a pseudo-MDP
+  std::vector<std::string> overrides;  // key=value, as `cmerl run --set`
+  std::string data;                    // dataset.csv (a run's, or any in its format)
+  int train = 0;                       // fit on the first `train` transitions
+  std::string held_out;                // held-out transitions; empty: data's rows after `train`
+};
+
+// One subset of the held-out transitions.
+struct ValueErrorRow {
+  std::string subset;  // "all", "greedy" (a = π̂(s)) or "other"
+  int count = 0;
+  double bias_mean = 0.0, bias_median = 0.0;  // α(s, a)ᵀv − V̂(s′)
+  double bias_abs_mean = 0.0;                 // its spread: the mean of |bias|
+  double positive_fraction = 0.0;             // of bias > 0
+  double next_value_mean = 0.0;               // V̂(s′): the scale the bias compares with
+  double reward_error_mean = 0.0;             // r̂(s, a) − r (0 for models given r)
+  double td_mean = 0.0;                       // r + γV̂(s′) − Q̂(s, a)
+};
+
+struct ValueErrorReport {
+  std::string algorithm;
+  int train = 0, held_out = 0;
+  double value_mean = 0.0;  // mean of v over the support, as results.csv's value_mean
+  std::vector<ValueErrorRow> rows;
+};
+
+bool MeasureValueError(const ValueErrorOptions& options, ValueErrorReport* report,
+                       std::string* error);
+std::string FormatValueError(const ValueErrorReport& report);
+
+}  // namespace cmerl
