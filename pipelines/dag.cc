@@ -9,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include "backends/blas_threads.h"
 #include "data/atomic_file.h"
 #include "pipelines/config.h"
 #include "pipelines/progress.h"
@@ -85,6 +86,7 @@ bool RunDag(std::vector<DagNode>* nodes_ptr, const DagOptions& options, Progress
     return std::any_of(state.begin(), state.end(), [](State s) { return s == State::kPending; });
   };
   const int threads_per_job = std::max(1, omp_get_max_threads() / options.jobs);
+  const ScopedBlasThreads blas(threads_per_job);  // process-wide, so shared out like OpenMP's
   auto worker = [&] {
     omp_set_num_threads(threads_per_job);
     std::unique_lock<std::mutex> lock(mu);

@@ -76,7 +76,7 @@ bool DqnLearner::Update(const Dataset& data, Rng& rng, LearnerRecord* record, st
     target_ = online_->Clone();
     n_seen_ = updates_ = 0;
   }
-  const ScopedSingleBlasThread blas;  // small products; runs parallelise across --jobs
+  const ScopedBlasThreads blas(1);  // small products; runs parallelise across --jobs
   Stopwatch clock;
   const RowMatrix inputs = scaling_.Apply(data.States());
   const RowMatrix next = scaling_.Apply(data.NextStates());

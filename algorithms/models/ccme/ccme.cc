@@ -75,7 +75,7 @@ bool CcmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::str
     W_.resize(0, 0);
     fits_ = n_seen_ = 0;
   }
-  const ScopedSingleBlasThread blas;  // OpenMP parallelises the lassos and Gram tiles
+  const ScopedBlasThreads blas(1);  // OpenMP parallelises the lassos and Gram tiles
   ++fits_;
   *summary = FitSummary{};
   const RowMatrix S1 = data.NextStates();
@@ -138,7 +138,7 @@ Eigen::MatrixXd CcmeModel::RawWeights(const RowMatrix& states, int a) const {
 }
 
 WeightMatrix CcmeModel::ComputeWeights(const RowMatrix& states, int a, RowNorms* raw) const {
-  const ScopedSingleBlasThread blas;  // the lassos run under OpenMP
+  const ScopedBlasThreads blas(1);  // the lassos run under OpenMP
   Eigen::MatrixXd alpha = RawWeights(states, a);  // m × q
   const Eigen::Index q = alpha.cols(), m = alpha.rows();
   RowNorms::Record(alpha, raw);

@@ -153,7 +153,7 @@ bool DeepCmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::
 }
 
 void DeepCmeModel::Train(const Dataset& data, Rng& rng) {
-  const ScopedSingleBlasThread blas;  // small products; runs parallelise across --jobs
+  const ScopedBlasThreads blas(1);  // small products; runs parallelise across --jobs
   const RowMatrix X = Inputs(data.StateActions(mdp_));
   const RowMatrix S1 = data.NextStates();
   const GaussianKernel L{options_.kernel.state_scaling, options_.kernel.state_bandwidth};
