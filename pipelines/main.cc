@@ -434,6 +434,10 @@ int main(int argc, char** argv) {
   value_error->add_option("--train", ve.train, "fit on the first N transitions")->required();
   value_error->add_option("--held-out", ve.held_out,
                           "dataset.csv of held-out transitions (default: --data's rows after N)");
+  value_error->add_option("--rollouts", ve.rollouts,
+                          "hold out instead K greedy episodes of the fitted plan (its own "
+                          "actions), and compare its value at the start with what they earn")
+      ->check(CLI::NonNegativeNumber);
 
   auto* report = app.add_subcommand("report", "figures and tables from saved results");
   std::string results_dir = "results/quick", reports_dir = "out/reports";

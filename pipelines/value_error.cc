@@ -9,6 +9,7 @@
 #include "algorithms/learners/registry.h"
 #include "data/dataset.h"
 #include "data/mdps/registry.h"
+#include "data/rollout.h"
 #include "pipelines/config.h"
 #include "pipelines/data_root.h"
 #include "pipelines/run_loop.h"
@@ -63,8 +64,14 @@ bool MeasureValueError(const ValueErrorOptions& options, ValueErrorReport* repor
              options.data + "), got " + std::to_string(options.train);
     return false;
   }
+  if (options.rollouts < 0 || (options.rollouts > 0 && !options.held_out.empty())) {
+    *error = "--rollouts must be >= 0, and is not given with --held-out";
+    return false;
+  }
   Transitions test;
-  if (options.held_out.empty()) {
+  if (options.rollouts > 0) {
+    // Collected below, once the plan exists.
+  } else if (options.held_out.empty()) {
     test = Rows(data, options.train);
   } else {
     if (!Dataset::Load(ResolveDataPath(options.held_out), mdp->NumActions(), &held, error))
@@ -77,10 +84,9 @@ bool MeasureValueError(const ValueErrorOptions& options, ValueErrorReport* repor
                config.mdp + " has " + std::to_string(mdp->StateDim());
       return false;
     }
-  const int m = static_cast<int>(test.a.size());
-  if (m == 0) {
-    *error = "no held-out transitions: give --held-out, or a --train below the data's " +
-             std::to_string(data.size()) + " rows";
+  if (options.rollouts == 0 && test.a.empty()) {
+    *error = "no held-out transitions: give --held-out or --rollouts, or a --train below the "
+             "data's " + std::to_string(data.size()) + " rows";
     return false;
   }
 
@@ -88,6 +94,35 @@ bool MeasureValueError(const ValueErrorOptions& options, ValueErrorReport* repor
   LearnerRecord record;
   if (!planner->Update(data.Head(options.train), rng, &record, error)) return false;
   const auto& policy = dynamic_cast<const PseudoMdpGreedyPolicy&>(planner->GreedyPolicy());
+  StartValueCheck& start = report->start;
+  start = {};
+  if (options.rollouts > 0) {
+    // One episode at a time, so each one's first and last states are known.
+    Dataset episodes(mdp->StateDim());
+    const double gamma = config.loop.gamma;
+    for (int e = 0; e < options.rollouts; ++e) {
+      const int first = episodes.size();
+      const RolloutResult r =
+          Rollout(*mdp, policy, 0.0, config.loop.horizon, gamma, rng, &episodes);
+      RowMatrix s1_sh(2, mdp->StateDim());
+      s1_sh.row(0) = episodes.state(first).transpose();
+      s1_sh.row(1) = episodes.next_state(episodes.size() - 1).transpose();
+      const Eigen::VectorXd v = policy.ActionValues(s1_sh).rowwise().maxCoeff();
+      const bool absorbed = mdp->IsAbsorbing(episodes.next_state(episodes.size() - 1));
+      const double tail =
+          absorbed ? 0.0 : std::pow(gamma, episodes.size() - first) * v[1];
+      start.start_value_mean += v[0];
+      start.return_mean += r.discounted_return;
+      start.tail_mean += tail;
+      start.gap_mean += v[0] - (r.discounted_return + tail);
+    }
+    start.episodes = options.rollouts;
+    for (double* x : {&start.start_value_mean, &start.return_mean, &start.tail_mean,
+                      &start.gap_mean})
+      *x /= options.rollouts;
+    test = Rows(episodes, 0);
+  }
+  const int m = static_cast<int>(test.a.size());
   const TransitionModel& model = planner->model();
   const int actions = mdp->NumActions();
   const std::vector<WeightMatrix> weights = model.WeightsAllActions(test.s, actions, nullptr);
@@ -146,6 +181,14 @@ std::string FormatValueError(const ValueErrorReport& r) {
   }
   out += "bias = α(s, a)ᵀv − V̂(s′): the model's expected next value minus the plan's value at the "
          "real next state\n";
+  if (r.start.episodes > 0) {
+    std::snprintf(line, sizeof line,
+                  "over %d greedy episodes: V̂(s₁) %.4f, discounted return G_H %.4f, tail "
+                  "γ^H V̂(s_H) %.4f, gap V̂(s₁) − (G_H + tail) %.4f\n",
+                  r.start.episodes, r.start.start_value_mean, r.start.return_mean,
+                  r.start.tail_mean, r.start.gap_mean);
+    out += line;
+  }
   return out;
 }
 

@@ -7,7 +7,9 @@
 //   V̂(s′) = max_b Q̂(s′, b),   Q̂(s, b) = r̂(s, b) + γ α(s, b)ᵀv.
 // Their mean difference is the model's one-step value bias. Policy iteration maximises α(s, a)ᵀv
 // over actions, so a bias that is positive on the greedy actions is optimism the real
-// transitions do not redeem; the TD error r + γV̂(s′) − Q̂(s, a) is (r − r̂) − γ·bias.
+// transitions do not redeem; the TD error r + γV̂(s′) − Q̂(s, a) is (r − r̂) − γ·bias. Held-out
+// data collected by another policy rarely takes the plan's greedy actions; `rollouts` collects
+// the plan's own episodes, so the greedy row is the plan's own.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -20,6 +22,18 @@ struct ValueErrorOptions {
   std::string data;                    // dataset.csv (a run's, or any in its format)
   int train = 0;                       // fit on the first `train` transitions
   std::string held_out;                // held-out transitions; empty: data's rows after `train`
+  int rollouts = 0;  // > 0: held out instead are this many greedy episodes of the fitted plan
+};
+
+// With rollouts, the plan's promise from the start against what its episodes earn. A model
+// whose value is right for its own policy has V̂(s₁) = E[G_H + γ^H V̂(s_H)]: the gap is the sum
+// of the episode's discounted TD errors, −Σ γᵗ δ_t, so it splits the optimism over the steps.
+struct StartValueCheck {
+  int episodes = 0;
+  double start_value_mean = 0.0;  // V̂(s₁)
+  double return_mean = 0.0;       // G_H = Σ_{t<H} γᵗ r_t, as the loop evaluates a policy
+  double tail_mean = 0.0;         // γ^H V̂(s_H) (0 after an absorbing state)
+  double gap_mean = 0.0;          // V̂(s₁) − (G_H + tail)
 };
 
 // One subset of the held-out transitions.
@@ -39,6 +53,7 @@ struct ValueErrorReport {
   int train = 0, held_out = 0;
   double value_mean = 0.0;  // mean of v over the support, as results.csv's value_mean
   std::vector<ValueErrorRow> rows;
+  StartValueCheck start;  // episodes = 0 without rollouts
 };
 
 bool MeasureValueError(const ValueErrorOptions& options, ValueErrorReport* report,

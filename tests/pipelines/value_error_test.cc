@@ -68,6 +68,33 @@ TEST(ValueError, TheSubsetsPartitionTheHeldOutTransitions) {
   EXPECT_NEAR(all.td_mean, -0.99 * all.bias_mean, 1e-9);
 }
 
+// On the plan's own greedy episodes every action is the greedy one. With one decision per
+// episode the start check is one step: V̂(s₁) − (r + γV̂(s′)) = Q̂(s₁, a₁) − r − γV̂(s′) = −δ₁, so
+// the mean gap is minus the mean TD error of the same transitions (the tail's power of γ and
+// the states it is taken at must be right for this to hold).
+TEST(ValueError, RolloutsHoldOutThePlansOwnEpisodes) {
+  const std::string config = WriteConfig(
+      "rollouts", "algorithm: ks\nseed: 2\niterations: 1\nmdp: {name: cart_pole, noise: true}\n"
+                  "kernel: {state_scaling: [1, 0.25], state_action_scaling: [1, 0.25, 0.0001], "
+                  "state_bandwidth: 0.5}\nmodel: {bandwidth: 0.136}\n"
+                  "loop: {horizon: 1, gamma: 0.99}\n");
+  ValueErrorReport r;
+  std::string error;
+  ASSERT_TRUE(MeasureValueError({config, {}, kData, 800, "", 30}, &r, &error)) << error;
+  EXPECT_EQ(r.start.episodes, 30);
+  EXPECT_EQ(r.held_out, 30);
+  EXPECT_EQ(r.rows[1].count, 30);  // greedy
+  EXPECT_EQ(r.rows[2].count, 0);
+  EXPECT_GT(r.start.start_value_mean, 1.0);
+  EXPECT_NEAR(r.start.gap_mean, -r.rows[0].td_mean, 1e-9);
+  // Over a whole horizon the start check stands beside the TD errors it sums.
+  ASSERT_TRUE(MeasureValueError({config, {"loop.horizon=100"}, kData, 800, "", 5}, &r, &error))
+      << error;
+  EXPECT_EQ(r.held_out, 500);
+  EXPECT_EQ(r.rows[2].count, 0);
+  EXPECT_GT(r.start.tail_mean, 0.0);
+}
+
 TEST(ValueError, BadInputsAreOneLine) {
   const std::string ks = WriteConfig(
       "bad", "algorithm: ks\nseed: 1\niterations: 1\nmdp: {name: cart_pole}\n"
@@ -84,6 +111,8 @@ TEST(ValueError, BadInputsAreOneLine) {
               "kernel: {state_scaling: [1, 0.25], state_action_scaling: [1, 0.25, 0.0001]}\n");
   EXPECT_FALSE(MeasureValueError({pcme, {}, kData, 100, ""}, &r, &error));
   EXPECT_NE(error.find("pcme does not plan a pseudo-MDP"), std::string::npos) << error;
+  EXPECT_FALSE(MeasureValueError({ks, {}, kData, 100, kData, 5}, &r, &error));
+  EXPECT_EQ(error, "--rollouts must be >= 0, and is not given with --held-out");
   EXPECT_FALSE(MeasureValueError({ks, {}, "/nonexistent.csv", 100, ""}, &r, &error));
   EXPECT_NE(error.find("/nonexistent.csv"), std::string::npos) << error;
   EXPECT_EQ(error.find('\n'), std::string::npos) << error;
