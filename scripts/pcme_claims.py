@@ -120,10 +120,13 @@ for exp in experiments:
     print("  gamma_fit rows (mean over iterations, averaged over the row's 12 runs): " +
           ", ".join("0.%s: %.2f" % (g[1:], sum(v) / len(v)) for g, v in sorted(rows.items())))
     target = LINE_SAMPLES.get(exp, 0)
-    at = {n: next((r for s, r in c if s == target), float("-inf")) for n, c in runs.items()}
+    # The return of the last iteration within `target` samples: the quadrocopter's crashes end
+    # episodes early, so its sample counts are not multiples of 200.
+    at = {n: max(((s, r) for s, r in c if s <= target), default=(0, float("-inf")))[1]
+          for n, c in runs.items()}
     best = max(at, key=at.get)
     line = float(LINES.get(exp, "nan"))
-    print("  at %d samples: best run %s %.2f; the thesis's best setting lstd_g96_w01_delta %.2f; "
+    print("  by %d samples: best run %s %.2f; the thesis's best setting lstd_g96_w01_delta %.2f; "
           "%d of %d runs at or above the line of %g" % (
               target, best, at[best], at.get("lstd_g96_w01_delta", float("nan")),
               sum(v >= line for v in at.values()), len(at), line))
