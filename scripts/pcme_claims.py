@@ -80,6 +80,34 @@ def delta_by_seed(exp_dir):
           "(pair, seed), median ratio delta/vanilla %.3f" % (lower, len(ratios), ratios[len(ratios) // 2]))
 
 
+def paired_interval(exp_dir, field, a, b):
+    """The mean of (a − b) over every (pair, seed), each a return averaged over the iterations,
+    with a 95 % t-interval: whether a grid resolves the claim at its seeds. The pairs share their
+    seed's first data (π₀'s), so the interval is a guide, not an exact test."""
+    rows = seed_rows(exp_dir)
+    mean = lambda rs: sum(float(x["return"]) for x in rs) / len(rs)
+    diffs = []
+    for n, seeds in rows.items():
+        k = key(n)
+        if k[field] != a:
+            continue
+        other = "_".join(b if f == field else k[f] for f in ("fit", "gamma", "omega", "model"))
+        for s, r in seeds.items():
+            if s in rows.get(other, {}):
+                diffs.append(mean(r) - mean(rows[other][s]))
+    if len(diffs) < 2:
+        return ""
+    m = sum(diffs) / len(diffs)
+    sd = (sum((x - m) ** 2 for x in diffs) / (len(diffs) - 1)) ** 0.5
+    half = T95.get(len(diffs) - 1, 1.96) * sd / len(diffs) ** 0.5
+    return "; over %d (pair, seed): %+.2f, 95%% interval [%+.2f, %+.2f]" % (
+        len(diffs), m, m - half, m + half)
+
+
+# Two-sided 95 % Student-t quantiles by degrees of freedom (the grids' 11, 17, 35 and 53).
+T95 = {11: 2.201, 17: 2.110, 35: 2.030, 53: 2.006}
+
+
 def key(name):  # brm_g96_w01_delta -> dict
     fit, g, w, model = name.split("_")
     return {"fit": fit, "gamma": g, "omega": w, "model": model}
@@ -110,10 +138,11 @@ for exp in experiments:
                 diff += auc[n] - auc[other]
         return "%s > %s in %d of %d pairs (%d ties), mean difference %+.2f" % (a, b, wins, total, ties, diff / max(total, 1))
 
-    print("  " + pairs("fit", "lstd", "brm"))
-    print("  " + pairs("model", "delta", "vanilla"))
+    print("  " + pairs("fit", "lstd", "brm") + paired_interval(d, "fit", "lstd", "brm"))
+    print("  " + pairs("model", "delta", "vanilla") +
+          paired_interval(d, "model", "delta", "vanilla"))
     delta_by_seed(d)
-    print("  " + pairs("omega", "w01", "w10"))
+    print("  " + pairs("omega", "w01", "w10") + paired_interval(d, "omega", "w01", "w10"))
     rows = defaultdict(list)
     for n, v in auc.items():
         rows[key(n)["gamma"]].append(v)
