@@ -1,7 +1,10 @@
 #include "pipelines/dag.h"
 
+#include <dlfcn.h>
 #include <gtest/gtest.h>
+#include <omp.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -76,6 +79,30 @@ TEST_F(DagTest, BuildsEverythingOnceThenNothing) {
   s = Run(Graph(), 2);
   EXPECT_EQ(s.built, 0);
   EXPECT_EQ(s.cached, 5);
+}
+
+// The jobs are threads of one process, and OpenBLAS's thread count is the process's: each job
+// gets its share of the cores for BLAS as for OpenMP (with two 2-thread BLAS calls at once on
+// 2 cores a grid spent a quarter of its samples spinning), and the count is restored after.
+TEST_F(DagTest, EachJobGetsItsShareOfTheBlasThreads) {
+  auto blas_threads = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+  ASSERT_NE(blas_threads, nullptr) << "the build links OpenBLAS";
+  const int before = blas_threads(), share = std::max(1, omp_get_max_threads() / 2);
+  std::vector<DagNode> nodes = Graph();
+  std::vector<std::pair<int, int>> seen;  // (BLAS, OpenMP) threads inside each build
+  for (DagNode& n : nodes)
+    n.build = [&](std::string*, std::string*) {
+      std::lock_guard<std::mutex> lock(mu_);
+      seen.emplace_back(blas_threads(), omp_get_max_threads());
+      return true;
+    };
+  Run(std::move(nodes), 2);
+  ASSERT_EQ(seen.size(), 5u);
+  for (const auto& [blas, omp] : seen) {
+    EXPECT_EQ(blas, share);
+    EXPECT_EQ(omp, share);
+  }
+  EXPECT_EQ(blas_threads(), before);
 }
 
 TEST_F(DagTest, AChangedNodeRebuildsItsReadersOnly) {
