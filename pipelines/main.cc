@@ -10,6 +10,7 @@
 #include "algorithms/planning/grid_dp.h"
 #include "algorithms/common/kernel_config.h"
 #include "algorithms/learners/registry.h"
+#include "backends/heap_reuse.h"
 #include "backends/kernel_system.h"
 #include "backends/lasso.h"
 #include "backends/least_squares.h"
@@ -251,6 +252,7 @@ int Golden(const std::string& dir, const std::string& only, bool write) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  KeepFreedMemoryForReuse();  // before the first large allocation
   CLI::App app{
       "cmerl: model-based RL with kernel conditional mean embeddings, reproducing the thesis's\n"
       "experiments (explorative pseudo-PI, Alg 8) with swappable numerical backends.\n\n"

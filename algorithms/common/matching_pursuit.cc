@@ -34,7 +34,6 @@ MatchingPursuitFit VectorMatchingPursuit(const Eigen::MatrixXd& G, const Eigen::
   MatchingPursuitFit fit;
   const Eigen::Index size = G.cols();
   const Eigen::VectorXd g_sq = G.colwise().squaredNorm().transpose();
-  std::vector<bool> taken(size, false);
   std::vector<Eigen::RowVectorXd> weights;
   // Row j is g_jᵀR for the residue R, row-major so that updating and scoring a candidate read
   // one contiguous row. R itself is never formed: eq. 4.7 needs only GᵀR, and the loss falls by
@@ -43,7 +42,8 @@ MatchingPursuitFit VectorMatchingPursuit(const Eigen::MatrixXd& G, const Eigen::
   Eigen::VectorXd score(size);  // eq. 4.7's ‖g_jᵀR‖² / ‖g_j‖²; −1 for elements out of play
   const auto rescore = [&] {
     for (Eigen::Index j = 0; j < size; ++j)
-      score[j] = (taken[j] || !(g_sq[j] > 0.0)) ? -1.0 : corr.row(j).squaredNorm() / g_sq[j];
+      score[j] = g_sq[j] > 0.0 ? corr.row(j).squaredNorm() / g_sq[j] : -1.0;
+    for (const int b : fit.basis) score[b] = -1.0;  // chosen once, never again
   };
   rescore();
   // Each element needs Gᵀg. Forming GᵀG once (a gemm) beats a pass over G per element when the
@@ -61,7 +61,6 @@ MatchingPursuitFit VectorMatchingPursuit(const Eigen::MatrixXd& G, const Eigen::
       if (score[j] > best_score) best = j, best_score = score[j];
     // Nothing left, or no element reduces the loss beyond rounding.
     if (best < 0 || best_score <= 1e-14 * initial) break;
-    taken[best] = true;
     score[best] = -1.0;
     fit.basis.push_back(static_cast<int>(best));
     const Eigen::RowVectorXd w = corr.row(best) / g_sq[best];  // eq. 4.3

@@ -74,19 +74,37 @@ bool PolicyIterationOptions::IsValid(std::string* error) const {
 
 namespace {
 
-// out = T^π v. Each row is computed by one thread, so the result does not depend on threads.
+// Rows per task of the planner's parallel loops, and per call of WeightMatrix::RowDots.
+constexpr int kRowBlock = 64;
+
+// out[s] = P_π(s)(s)ᵀ x, by runs of rows that share their action. Each row is computed by one
+// thread in one order, so the result depends neither on the threads nor on the blocks.
 // `parallel` false runs it on the calling thread: a sweep of a sparse P^π is well under a
 // millisecond, and an OpenMP team waits milliseconds for a time slice when the other core is
 // busy (docs/performance.md: 7–11 ms a sweep under load, whatever the work).
-void ApplyBellman(const FiniteMdp& mdp, const FinitePolicy& policy, const Eigen::VectorXd& v,
-                  Eigen::VectorXd* out, bool parallel = true) {
+void PolicyRowDots(const FiniteMdp& mdp, const FinitePolicy& policy, const Eigen::VectorXd& x,
+                   bool parallel, Eigen::VectorXd* out) {
   const int n = mdp.num_states();
   out->resize(n);
+  const int blocks = (n + kRowBlock - 1) / kRowBlock;
 #pragma omp parallel for schedule(static) if (parallel)
-  for (int s = 0; s < n; ++s) {
-    const int a = policy[s];
-    (*out)[s] = mdp.rewards(s, a) + mdp.gamma * mdp.transitions[a].RowDot(s, v);
+  for (int b = 0; b < blocks; ++b) {
+    const int end = std::min(n, (b + 1) * kRowBlock);
+    for (int s = b * kRowBlock; s < end;) {
+      int stop = s + 1;
+      while (stop < end && policy[stop] == policy[s]) ++stop;
+      mdp.transitions[policy[s]].RowDots(s, stop, x, out->data() + s);
+      s = stop;
+    }
   }
+}
+
+// out = T^π v.
+void ApplyBellman(const FiniteMdp& mdp, const FinitePolicy& policy, const Eigen::VectorXd& v,
+                  Eigen::VectorXd* out, bool parallel = true) {
+  PolicyRowDots(mdp, policy, v, parallel, out);
+  for (int s = 0; s < mdp.num_states(); ++s)
+    (*out)[s] = mdp.rewards(s, policy[s]) + mdp.gamma * (*out)[s];
 }
 
 Eigen::VectorXd PolicyRewards(const FiniteMdp& mdp, const FinitePolicy& policy) {
@@ -152,11 +170,8 @@ Eigen::VectorXd SolveDirect(const FiniteMdp& mdp, const FinitePolicy& policy) {
 // out = (I − γP^π) x, the operator of the Krylov solve; rows as in ApplyBellman.
 void ApplyEvaluationOperator(const FiniteMdp& mdp, const FinitePolicy& policy,
                              const Eigen::VectorXd& x, Eigen::VectorXd* out, bool parallel) {
-  const int n = mdp.num_states();
-  out->resize(n);
-#pragma omp parallel for schedule(static) if (parallel)
-  for (int s = 0; s < n; ++s)
-    (*out)[s] = x[s] - mdp.gamma * mdp.transitions[policy[s]].RowDot(s, x);
+  PolicyRowDots(mdp, policy, x, parallel, out);
+  for (int s = 0; s < mdp.num_states(); ++s) (*out)[s] = x[s] - mdp.gamma * (*out)[s];
 }
 
 // BiCGSTAB (van der Vorst 1992) on (I − γP^π) v = r^π from *v. The residual b − Av of this
@@ -282,27 +297,40 @@ EvaluationSummary EvaluatePolicy(const FiniteMdp& mdp, const FinitePolicy& polic
 
 namespace {
 
-// The Bellman backup at state s: max_a R(s, a) + γ P_a(s)ᵀ v and the first action attaining it.
+// Q(s, a) = R(s, a) + γ P_a(s)ᵀ v for every state and action, action by action (each matrix
+// streamed once, its rows summed four at a time).
+Eigen::MatrixXd ActionValueMatrix(const FiniteMdp& mdp, const Eigen::VectorXd& v) {
+  const int n = mdp.num_states(), actions = mdp.num_actions();
+  Eigen::MatrixXd q(n, actions);
+  const int blocks = (n + kRowBlock - 1) / kRowBlock;
+#pragma omp parallel for schedule(static)
+  for (int t = 0; t < actions * blocks; ++t) {
+    const int a = t / blocks, begin = (t % blocks) * kRowBlock;
+    const int end = std::min(n, begin + kRowBlock);
+    mdp.transitions[a].RowDots(begin, end, v, &q(begin, a));
+    for (int s = begin; s < end; ++s) q(s, a) = mdp.rewards(s, a) + mdp.gamma * q(s, a);
+  }
+  return q;
+}
+
+// The Bellman backup at state s, max_a Q(s, a), and the first action attaining it.
 struct Backup {
   double value = -INFINITY;
   int action = 0;
 };
-Backup BellmanBackup(const FiniteMdp& mdp, int s, const Eigen::VectorXd& v) {
+Backup BellmanBackup(const Eigen::MatrixXd& q, int s) {
   Backup b;
-  for (int a = 0; a < mdp.num_actions(); ++a) {
-    const double q = mdp.rewards(s, a) + mdp.gamma * mdp.transitions[a].RowDot(s, v);
-    if (q > b.value) b = {q, a};
-  }
+  for (int a = 0; a < q.cols(); ++a)
+    if (q(s, a) > b.value) b = {q(s, a), a};
   return b;
 }
 
 }  // namespace
 
 FinitePolicy GreedyPolicy(const FiniteMdp& mdp, const Eigen::VectorXd& v) {
-  const int n = mdp.num_states();
-  FinitePolicy policy(n);
-#pragma omp parallel for schedule(static)
-  for (int s = 0; s < n; ++s) policy[s] = BellmanBackup(mdp, s, v).action;
+  const Eigen::MatrixXd q = ActionValueMatrix(mdp, v);
+  FinitePolicy policy(mdp.num_states());
+  for (int s = 0; s < mdp.num_states(); ++s) policy[s] = BellmanBackup(q, s).action;
   return policy;
 }
 
@@ -312,8 +340,8 @@ ValueIterationResult ValueIteration(const FiniteMdp& mdp, double tolerance, int 
   out.values = Eigen::VectorXd::Zero(n);
   Eigen::VectorXd next(n);
   for (int it = 0; it < max_iterations; ++it) {
-#pragma omp parallel for schedule(static)
-    for (int s = 0; s < n; ++s) next[s] = BellmanBackup(mdp, s, out.values).value;
+    const Eigen::MatrixXd q = ActionValueMatrix(mdp, out.values);
+    for (int s = 0; s < n; ++s) next[s] = BellmanBackup(q, s).value;
     out.residual = (next - out.values).lpNorm<Eigen::Infinity>();
     out.values.swap(next);
     ++out.iterations;
@@ -350,8 +378,8 @@ Eigen::VectorXd FiniteHorizonValues(const FiniteMdp& mdp, int horizon) {
   const int n = mdp.num_states();
   Eigen::VectorXd v = Eigen::VectorXd::Zero(n), next(n);
   for (int h = 0; h < horizon; ++h) {
-#pragma omp parallel for schedule(static)
-    for (int s = 0; s < n; ++s) next[s] = BellmanBackup(mdp, s, v).value;
+    const Eigen::MatrixXd q = ActionValueMatrix(mdp, v);
+    for (int s = 0; s < n; ++s) next[s] = BellmanBackup(q, s).value;
     v.swap(next);
   }
   return v;

@@ -1,7 +1,5 @@
 #include "algorithms/planning/pseudo_mdp.h"
 
-#include <cmath>
-
 #include "backends/stopwatch.h"
 
 namespace cmerl {
@@ -23,8 +21,11 @@ Eigen::MatrixXd PseudoMdpGreedyPolicy::ActionValues(const RowMatrix& states) con
   const std::vector<WeightMatrix> weights =
       model_.WeightsAllActions(states, mdp_.NumActions(), nullptr);
   Eigen::MatrixXd q = model_.RewardsAllActions(mdp_, states, mdp_.NumActions());
-  for (int a = 0; a < mdp_.NumActions(); ++a)
-    for (Eigen::Index i = 0; i < q.rows(); ++i) q(i, a) += gamma_ * weights[a].RowDot(i, values_);
+  Eigen::VectorXd dots(q.rows());
+  for (int a = 0; a < mdp_.NumActions(); ++a) {
+    weights[a].RowDots(0, q.rows(), values_, dots.data());
+    for (Eigen::Index i = 0; i < q.rows(); ++i) q(i, a) += gamma_ * dots[i];
+  }
   return q;
 }
 

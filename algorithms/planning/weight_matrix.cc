@@ -20,6 +20,40 @@ double WeightMatrix::RowL1(Eigen::Index row) const {
   return s;
 }
 
+void WeightMatrix::RowDots(Eigen::Index begin, Eigen::Index end, const Eigen::VectorXd& v,
+                           double* out) const {
+  if (!is_sparse_) {
+    for (Eigen::Index i = begin; i < end; ++i) out[i - begin] = dense_.row(i).dot(v);
+    return;
+  }
+  const int* outer = sparse_.outerIndexPtr();  // compressed: the constructors make it so
+  const int* index = sparse_.innerIndexPtr();
+  const double* w = sparse_.valuePtr();
+  const double* x = v.data();
+  // Written as RowDot's `s += w * x` from s = 0, so that the compiler contracts it alike.
+  const auto finish = [&](int k, int stop, double s) {
+    for (; k < stop; ++k) s += w[k] * x[index[k]];
+    return s;
+  };
+  Eigen::Index i = begin;
+  for (; i + 4 <= end; i += 4) {
+    const int b0 = outer[i], b1 = outer[i + 1], b2 = outer[i + 2], b3 = outer[i + 3];
+    const int common = std::min({b1 - b0, b2 - b1, b3 - b2, outer[i + 4] - b3});
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    for (int k = 0; k < common; ++k) {
+      s0 += w[b0 + k] * x[index[b0 + k]];
+      s1 += w[b1 + k] * x[index[b1 + k]];
+      s2 += w[b2 + k] * x[index[b2 + k]];
+      s3 += w[b3 + k] * x[index[b3 + k]];
+    }
+    out[i - begin] = finish(b0 + common, b1, s0);
+    out[i + 1 - begin] = finish(b1 + common, b2, s1);
+    out[i + 2 - begin] = finish(b2 + common, b3, s2);
+    out[i + 3 - begin] = finish(b3 + common, outer[i + 4], s3);
+  }
+  for (; i < end; ++i) out[i - begin] = finish(outer[i], outer[i + 1], 0.0);
+}
+
 namespace {
 // The q-quantile by the nearest-rank rule on a copy.
 double Quantile(std::vector<double> v, double q) {

@@ -54,6 +54,11 @@ class WeightMatrix {
     for (SparseRowMatrix::InnerIterator it(sparse_, row); it; ++it) s += it.value() * v[it.index()];
     return s;
   }
+  // out[i − begin] = RowDot(i, v) for the rows in [begin, end), with the same bits. A sparse
+  // row's sum is one chain of dependent adds (about 4 cycles an entry, which the planner's
+  // products and improvements are bound by); four rows summed side by side, each in its own
+  // order, run four chains at once.
+  void RowDots(Eigen::Index begin, Eigen::Index end, const Eigen::VectorXd& v, double* out) const;
   // Stored entries of one row (every column when dense).
   Eigen::Index RowNonZeros(Eigen::Index row) const {
     return is_sparse_ ? sparse_.outerIndexPtr()[row + 1] - sparse_.outerIndexPtr()[row]
