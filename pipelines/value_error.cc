@@ -111,6 +111,7 @@ bool MeasureValueError(const ValueErrorOptions& options, ValueErrorReport* repor
       const bool absorbed = mdp->IsAbsorbing(episodes.next_state(episodes.size() - 1));
       const double tail =
           absorbed ? 0.0 : std::pow(gamma, episodes.size() - first) * v[1];
+      start.absorbed += absorbed;
       start.start_value_mean += v[0];
       start.return_mean += r.discounted_return;
       start.tail_mean += tail;
@@ -183,9 +184,9 @@ std::string FormatValueError(const ValueErrorReport& r) {
          "real next state\n";
   if (r.start.episodes > 0) {
     std::snprintf(line, sizeof line,
-                  "over %d greedy episodes: V̂(s₁) %.4f, discounted return G_H %.4f, tail "
-                  "γ^H V̂(s_H) %.4f, gap V̂(s₁) − (G_H + tail) %.4f\n",
-                  r.start.episodes, r.start.start_value_mean, r.start.return_mean,
+                  "over %d greedy episodes (%d ended absorbed): V̂(s₁) %.4f, discounted return "
+                  "G_H %.4f, tail γ^H V̂(s_H) %.4f, gap V̂(s₁) − (G_H + tail) %.4f\n",
+                  r.start.episodes, r.start.absorbed, r.start.start_value_mean, r.start.return_mean,
                   r.start.tail_mean, r.start.gap_mean);
     out += line;
   }

@@ -30,6 +30,7 @@ struct ValueErrorOptions {
 // of the episode's discounted TD errors, −Σ γᵗ δ_t, so it splits the optimism over the steps.
 struct StartValueCheck {
   int episodes = 0;
+  int absorbed = 0;               // episodes that ended in an absorbing state before H (a crash)
   double start_value_mean = 0.0;  // V̂(s₁)
   double return_mean = 0.0;       // G_H = Σ_{t<H} γᵗ r_t, as the loop evaluates a policy
   double tail_mean = 0.0;         // γ^H V̂(s_H) (0 after an absorbing state)

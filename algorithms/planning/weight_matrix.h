@@ -55,9 +55,9 @@ class WeightMatrix {
     return s;
   }
   // out[i − begin] = RowDot(i, v) for the rows in [begin, end), with the same bits. A sparse
-  // row's sum is one chain of dependent adds (about 4 cycles an entry, which the planner's
-  // products and improvements are bound by); four rows summed side by side, each in its own
-  // order, run four chains at once.
+  // row's sum is one chain of dependent adds (about 4 cycles an entry, the bound of the
+  // planner's products and improvements while the rows are in cache); four rows summed side by
+  // side, each in its own order, run four chains at once.
   void RowDots(Eigen::Index begin, Eigen::Index end, const Eigen::VectorXd& v, double* out) const;
   // Stored entries of one row (every column when dense).
   Eigen::Index RowNonZeros(Eigen::Index row) const {

@@ -6,6 +6,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include "backends/params.h"
+#include "backends/random.h"
+#include "data/mdps/registry.h"
+#include "data/rollout.h"
+
 namespace cmerl {
 namespace {
 
@@ -91,8 +96,39 @@ TEST(ValueError, RolloutsHoldOutThePlansOwnEpisodes) {
   ASSERT_TRUE(MeasureValueError({config, {"loop.horizon=100"}, kData, 800, "", 5}, &r, &error))
       << error;
   EXPECT_EQ(r.held_out, 500);
+  EXPECT_EQ(r.start.absorbed, 0);  // cart-pole has no absorbing state
   EXPECT_EQ(r.rows[2].count, 0);
   EXPECT_GT(r.start.tail_mean, 0.0);
+}
+
+// On the holding pattern a plan fitted on two random-action episodes crashes (seen: all 5 of 5
+// episodes, 299 steps). A crash is absorbing, so each episode that ended absorbed is shorter
+// than the horizon, and one with no crash runs all of it: the steps held out bound the count.
+TEST(ValueError, CountsTheEpisodesThatEndAbsorbed) {
+  std::string error;
+  const auto mdp = MakeMdp("quad_holding", true, Params{}, &error);
+  ASSERT_TRUE(mdp) << error;
+  Rng rng(1);
+  Dataset data(mdp->StateDim());
+  const RewardGreedyPolicy any(*mdp);
+  RolloutEpisodes(*mdp, any, {1.0, 1.0}, 100, 0.99, rng, &data);
+  const std::string path = (fs::temp_directory_path() / "cmerl_value_error_quad.csv").string();
+  ASSERT_TRUE(data.Save(path, &error)) << error;
+  const std::string config = WriteConfig(
+      "quad", "algorithm: ks\nseed: 1\niterations: 1\nmdp: {name: quad_holding, noise: true}\n"
+              "kernel: {state_scaling: [0.2, 0.2, 0.2, 0.01, 0.01, 0.01, 1, 1, 1, 0.01, 0.01, "
+              "0.01, 0], state_action_scaling: [0.2, 0.2, 0.2, 0.01, 0.01, 0.01, 1, 1, 1, 0.01, "
+              "0.01, 0.01, 0, 0.01, 0.01], state_bandwidth: 1.25}\nmodel: {bandwidth: 0.136}\n"
+              "loop: {horizon: 100, gamma: 0.99}\n");
+  ValueErrorReport r;
+  ASSERT_TRUE(MeasureValueError({config, {}, path, data.size(), "", 5}, &r, &error)) << error;
+  EXPECT_EQ(r.start.episodes, 5);
+  EXPECT_GT(r.start.absorbed, 0);
+  EXPECT_LE(r.held_out, 100 * (5 - r.start.absorbed) + 99 * r.start.absorbed);
+  EXPECT_GE(r.held_out, 100 * (5 - r.start.absorbed) + r.start.absorbed);
+  if (r.start.absorbed == 5) {
+    EXPECT_EQ(r.start.tail_mean, 0.0);  // nothing after a crash
+  }
 }
 
 TEST(ValueError, BadInputsAreOneLine) {
