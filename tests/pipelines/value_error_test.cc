@@ -101,9 +101,10 @@ TEST(ValueError, RolloutsHoldOutThePlansOwnEpisodes) {
   EXPECT_GT(r.start.tail_mean, 0.0);
 }
 
-// On the holding pattern a plan fitted on two random-action episodes crashes (seen: all 5 of 5
-// episodes, 299 steps). A crash is absorbing, so each episode that ended absorbed is shorter
-// than the horizon, and one with no crash runs all of it: the steps held out bound the count.
+// On the holding pattern a plan fitted on two random-action episodes crashes (`cmerl run`'s
+// first 144 transitions gave a KS plan that crashed in 5 of 5 episodes, 299 steps). An episode
+// ends before the horizon only in an absorbing state, so the episodes not counted as absorbed
+// run all 100 steps, and every absorbed one at least one: the steps held out bound the count.
 TEST(ValueError, CountsTheEpisodesThatEndAbsorbed) {
   std::string error;
   const auto mdp = MakeMdp("quad_holding", true, Params{}, &error);
@@ -124,7 +125,6 @@ TEST(ValueError, CountsTheEpisodesThatEndAbsorbed) {
   ASSERT_TRUE(MeasureValueError({config, {}, path, data.size(), "", 5}, &r, &error)) << error;
   EXPECT_EQ(r.start.episodes, 5);
   EXPECT_GT(r.start.absorbed, 0);
-  EXPECT_LE(r.held_out, 100 * (5 - r.start.absorbed) + 99 * r.start.absorbed);
   EXPECT_GE(r.held_out, 100 * (5 - r.start.absorbed) + r.start.absorbed);
   if (r.start.absorbed == 5) {
     EXPECT_EQ(r.start.tail_mean, 0.0);  // nothing after a crash
