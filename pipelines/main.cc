@@ -440,6 +440,15 @@ int main(int argc, char** argv) {
                           "hold out instead K greedy episodes of the fitted plan (its own "
                           "actions), and compare its value at the start with what they earn")
       ->check(CLI::NonNegativeNumber);
+  value_error->add_option("--ranking", ve.ranking,
+                          "also rank the actions at N held-out states: the model's Q(s,a) "
+                          "against the simulator's one-step look-ahead r + gamma E V(s'_a) "
+                          "under the plan's own value (Spearman, argmax agreement, regret)")
+      ->check(CLI::NonNegativeNumber);
+  value_error->add_option("--ranking-samples", ve.ranking_samples,
+                          "simulated successors per state and action for --ranking")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
 
   auto* report = app.add_subcommand("report", "figures and tables from saved results");
   std::string results_dir = "results/quick", reports_dir = "out/reports";

@@ -68,6 +68,10 @@ bool MeasureValueError(const ValueErrorOptions& options, ValueErrorReport* repor
     *error = "--rollouts must be >= 0, and is not given with --held-out";
     return false;
   }
+  if (options.ranking < 0 || options.ranking_samples < 1) {
+    *error = "--ranking must be >= 0 and --ranking-samples >= 1";
+    return false;
+  }
   Transitions test;
   if (options.rollouts > 0) {
     // Collected below, once the plan exists.
@@ -161,12 +165,21 @@ bool MeasureValueError(const ValueErrorOptions& options, ValueErrorReport* repor
     }
     report->rows.push_back(row);
   }
+  report->ranking = {};
+  if (options.ranking > 0) {
+    const int k = std::min(options.ranking, m);
+    RowMatrix at(k, mdp->StateDim());
+    for (int j = 0; j < k; ++j) at.row(j) = test.s.row(static_cast<Eigen::Index>(j) * m / k);
+    // A fresh engine: every model checked on the same states draws the same successors.
+    Rng successors(config.seed);
+    report->ranking = RankActions(*mdp, policy, at, options.ranking_samples, successors);
+  }
   return true;
 }
 
 std::string FormatValueError(const ValueErrorReport& r) {
   std::string out;
-  char line[256];
+  char line[512];
   std::snprintf(line, sizeof line,
                 "%s fitted on %d transitions, checked on %d held out; plan's value_mean %.4g\n",
                 r.algorithm.c_str(), r.train, r.held_out, r.value_mean);
@@ -189,6 +202,22 @@ std::string FormatValueError(const ValueErrorReport& r) {
                   r.start.episodes, r.start.absorbed, r.start.start_value_mean, r.start.return_mean,
                   r.start.tail_mean, r.start.gap_mean);
     out += line;
+  }
+  const ActionRanking& k = r.ranking;
+  if (k.states > 0) {
+    std::snprintf(line, sizeof line,
+                  "action ranking at %d held-out states, %d simulated successors per action: "
+                  "Spearman(Q̂, Q̃) %.3f over the %d where Q̃ is not constant (the noise's own "
+                  "ceiling, split halves: %.3f), argmax Q̂ among Q̃'s best %.3f, regret of argmax Q̂ %.4f against a random action's %.4f (ratio "
+                  "%.3f), spread over actions Q̂ %.4f Q̃ %.4f, successors absorbed %.3f\n",
+                  k.states, k.samples, k.spearman_mean, k.ranked, k.split_half_spearman,
+                  k.top_agreement,
+                  k.regret_greedy, k.regret_random,
+                  k.regret_random > 0.0 ? k.regret_greedy / k.regret_random : 0.0,
+                  k.spread_model, k.spread_real, k.absorbed_fraction);
+    out += line;
+    out += "Q̃(s, a) = r(s, a) + γ E V̂(s′_a) over the simulator's successors: the plan's own "
+           "value, looked ahead through the real dynamics\n";
   }
   return out;
 }

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "pipelines/action_ranking.h"
+
 namespace cmerl {
 
 struct ValueErrorOptions {
@@ -23,6 +25,10 @@ struct ValueErrorOptions {
   int train = 0;                       // fit on the first `train` transitions
   std::string held_out;                // held-out transitions; empty: data's rows after `train`
   int rollouts = 0;  // > 0: held out instead are this many greedy episodes of the fitted plan
+  // > 0: also rank the actions (action_ranking.h) at this many held-out states, evenly spaced,
+  // with `ranking_samples` simulated successors per action.
+  int ranking = 0;
+  int ranking_samples = 2;
 };
 
 // With rollouts, the plan's promise from the start against what its episodes earn. A model
@@ -55,6 +61,7 @@ struct ValueErrorReport {
   double value_mean = 0.0;  // mean of v over the support, as results.csv's value_mean
   std::vector<ValueErrorRow> rows;
   StartValueCheck start;  // episodes = 0 without rollouts
+  ActionRanking ranking;  // states = 0 without ranking
 };
 
 bool MeasureValueError(const ValueErrorOptions& options, ValueErrorReport* report,

@@ -1,0 +1,117 @@
+#include "pipelines/action_ranking.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace cmerl {
+
+namespace {
+
+// Ranks 0..n−1 by value, ties sharing their mean rank.
+Eigen::VectorXd Ranks(const Eigen::VectorXd& x) {
+  const Eigen::Index n = x.size();
+  std::vector<Eigen::Index> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](Eigen::Index i, Eigen::Index j) { return x[i] < x[j]; });
+  Eigen::VectorXd rank(n);
+  for (Eigen::Index lo = 0; lo < n;) {
+    Eigen::Index hi = lo + 1;
+    while (hi < n && x[order[hi]] == x[order[lo]]) ++hi;
+    for (Eigen::Index k = lo; k < hi; ++k) rank[order[k]] = 0.5 * (lo + hi - 1);
+    lo = hi;
+  }
+  return rank;
+}
+
+double StandardDeviation(const Eigen::VectorXd& x) {
+  return std::sqrt((x.array() - x.mean()).square().mean());
+}
+
+Eigen::Index ArgMax(const Eigen::VectorXd& x) {  // ties to the lowest index, as ActMany
+  Eigen::Index best = 0;
+  for (Eigen::Index a = 1; a < x.size(); ++a)
+    if (x[a] > x[best]) best = a;
+  return best;
+}
+
+// V̂ at every row of `next`: the plan's greedy value, 0 where the state is absorbing. In blocks,
+// so that the weights of a block's rows for every action stay a few hundred MB at most.
+Eigen::VectorXd PlanValues(const Mdp& mdp, const PseudoMdpGreedyPolicy& policy,
+                           const RowMatrix& next) {
+  constexpr Eigen::Index kBlock = 128;
+  Eigen::VectorXd v(next.rows());
+  for (Eigen::Index i = 0; i < next.rows(); i += kBlock) {
+    const Eigen::Index rows = std::min(kBlock, next.rows() - i);
+    v.segment(i, rows) = policy.ActionValues(next.middleRows(i, rows)).rowwise().maxCoeff();
+  }
+  for (Eigen::Index i = 0; i < next.rows(); ++i)
+    if (mdp.IsAbsorbing(next.row(i).transpose())) v[i] = 0.0;
+  return v;
+}
+
+}  // namespace
+
+double SpearmanCorrelation(const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
+  const Eigen::VectorXd rx = Ranks(x), ry = Ranks(y);
+  const Eigen::ArrayXd dx = rx.array() - rx.mean(), dy = ry.array() - ry.mean();
+  const double sxx = dx.square().sum(), syy = dy.square().sum();
+  if (sxx == 0.0 || syy == 0.0) return 0.0;
+  return (dx * dy).sum() / std::sqrt(sxx * syy);
+}
+
+ActionRanking RankActions(const Mdp& mdp, const PseudoMdpGreedyPolicy& policy,
+                          const RowMatrix& states, int samples, Rng& rng) {
+  const int m = static_cast<int>(states.rows()), actions = mdp.NumActions();
+  ActionRanking out;
+  out.states = m;
+  out.samples = samples;
+  if (m == 0 || samples < 1) return out;
+  // Successor (i, a, k) is row (i·|A| + a)·K + k.
+  RowMatrix next(static_cast<Eigen::Index>(m) * actions * samples, mdp.StateDim());
+  for (int i = 0; i < m; ++i)
+    for (int a = 0; a < actions; ++a)
+      for (int k = 0; k < samples; ++k)
+        next.row((static_cast<Eigen::Index>(i) * actions + a) * samples + k) =
+            mdp.Step(states.row(i).transpose(), a, rng).transpose();
+  const Eigen::VectorXd next_values = PlanValues(mdp, policy, next);
+  const Eigen::MatrixXd q_model = policy.ActionValues(states);
+  const double gamma = policy.gamma();
+  const int half = samples / 2;
+
+  for (int i = 0; i < m; ++i) {
+    Eigen::VectorXd q_real(actions), q_first(actions), q_second(actions);
+    for (int a = 0; a < actions; ++a) {
+      const double r = mdp.Reward(states.row(i).transpose(), a);
+      const auto v = next_values.segment((static_cast<Eigen::Index>(i) * actions + a) * samples,
+                                         samples);
+      q_real[a] = r + gamma * v.mean();
+      if (half > 0) {
+        q_first[a] = r + gamma * v.head(half).mean();
+        q_second[a] = r + gamma * v.tail(samples - half).mean();
+      }
+    }
+    const Eigen::VectorXd q_hat = q_model.row(i).transpose();
+    const double best = q_real.maxCoeff(), chosen = q_real[ArgMax(q_hat)];
+    out.top_agreement += chosen == best;
+    out.regret_greedy += best - chosen;
+    out.regret_random += best - q_real.mean();
+    out.spread_model += StandardDeviation(q_hat);
+    out.spread_real += StandardDeviation(q_real);
+    if (q_real.minCoeff() == best) continue;  // every action alike: nothing to rank
+    ++out.ranked;
+    out.spearman_mean += SpearmanCorrelation(q_hat, q_real);
+    if (half > 0) out.split_half_spearman += SpearmanCorrelation(q_first, q_second);
+  }
+  for (double* x : {&out.top_agreement, &out.regret_greedy, &out.regret_random,
+                    &out.spread_model, &out.spread_real})
+    *x /= m;
+  for (double* x : {&out.spearman_mean, &out.split_half_spearman})
+    *x /= std::max(out.ranked, 1);
+  for (Eigen::Index j = 0; j < next.rows(); ++j)
+    out.absorbed_fraction += mdp.IsAbsorbing(next.row(j).transpose());
+  out.absorbed_fraction /= static_cast<double>(next.rows());
+  return out;
+}
+
+}  // namespace cmerl
