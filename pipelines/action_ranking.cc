@@ -35,10 +35,10 @@ Eigen::Index ArgMax(const Eigen::VectorXd& x) {  // ties to the lowest index, as
   return best;
 }
 
-// V̂ at every row of `next`: the plan's greedy value, 0 where the state is absorbing. In blocks,
-// so that the weights of a block's rows for every action stay a few hundred MB at most.
+// V̂ at every row of `next`: the plan's greedy value, 0 where the state is absorbing (counted in
+// *absorbed). In blocks, so that a block's weights for every action stay a few hundred MB.
 Eigen::VectorXd PlanValues(const Mdp& mdp, const PseudoMdpGreedyPolicy& policy,
-                           const RowMatrix& next) {
+                           const RowMatrix& next, int* absorbed) {
   constexpr Eigen::Index kBlock = 128;
   Eigen::VectorXd v(next.rows());
   for (Eigen::Index i = 0; i < next.rows(); i += kBlock) {
@@ -46,7 +46,7 @@ Eigen::VectorXd PlanValues(const Mdp& mdp, const PseudoMdpGreedyPolicy& policy,
     v.segment(i, rows) = policy.ActionValues(next.middleRows(i, rows)).rowwise().maxCoeff();
   }
   for (Eigen::Index i = 0; i < next.rows(); ++i)
-    if (mdp.IsAbsorbing(next.row(i).transpose())) v[i] = 0.0;
+    if (mdp.IsAbsorbing(next.row(i).transpose())) v[i] = 0.0, ++*absorbed;
   return v;
 }
 
@@ -60,13 +60,11 @@ double SpearmanCorrelation(const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
   return (dx * dy).sum() / std::sqrt(sxx * syy);
 }
 
-ActionRanking RankActions(const Mdp& mdp, const PseudoMdpGreedyPolicy& policy,
-                          const RowMatrix& states, int samples, Rng& rng) {
+Eigen::MatrixXd LookaheadValues(const Mdp& mdp, const PseudoMdpGreedyPolicy& policy,
+                                const RowMatrix& states, int samples, Rng& rng,
+                                Eigen::MatrixXd* first, Eigen::MatrixXd* second,
+                                double* absorbed) {
   const int m = static_cast<int>(states.rows()), actions = mdp.NumActions();
-  ActionRanking out;
-  out.states = m;
-  out.samples = samples;
-  if (m == 0 || samples < 1) return out;
   // Successor (i, a, k) is row (i·|A| + a)·K + k.
   RowMatrix next(static_cast<Eigen::Index>(m) * actions * samples, mdp.StateDim());
   for (int i = 0; i < m; ++i)
@@ -74,24 +72,39 @@ ActionRanking RankActions(const Mdp& mdp, const PseudoMdpGreedyPolicy& policy,
       for (int k = 0; k < samples; ++k)
         next.row((static_cast<Eigen::Index>(i) * actions + a) * samples + k) =
             mdp.Step(states.row(i).transpose(), a, rng).transpose();
-  const Eigen::VectorXd next_values = PlanValues(mdp, policy, next);
-  const Eigen::MatrixXd q_model = policy.ActionValues(states);
-  const double gamma = policy.gamma();
+  int crashed = 0;
+  const Eigen::VectorXd v = PlanValues(mdp, policy, next, &crashed);
+  if (absorbed) *absorbed = next.rows() > 0 ? crashed / static_cast<double>(next.rows()) : 0.0;
   const int half = samples / 2;
-
-  for (int i = 0; i < m; ++i) {
-    Eigen::VectorXd q_real(actions), q_first(actions), q_second(actions);
+  Eigen::MatrixXd q(m, actions);
+  if (first) first->resize(m, actions);
+  if (second) second->resize(m, actions);
+  for (int i = 0; i < m; ++i)
     for (int a = 0; a < actions; ++a) {
       const double r = mdp.Reward(states.row(i).transpose(), a);
-      const auto v = next_values.segment((static_cast<Eigen::Index>(i) * actions + a) * samples,
-                                         samples);
-      q_real[a] = r + gamma * v.mean();
-      if (half > 0) {
-        q_first[a] = r + gamma * v.head(half).mean();
-        q_second[a] = r + gamma * v.tail(samples - half).mean();
-      }
+      const auto vs = v.segment((static_cast<Eigen::Index>(i) * actions + a) * samples, samples);
+      q(i, a) = r + policy.gamma() * vs.mean();
+      if (first && half > 0) (*first)(i, a) = r + policy.gamma() * vs.head(half).mean();
+      if (second && half > 0)
+        (*second)(i, a) = r + policy.gamma() * vs.tail(samples - half).mean();
     }
+  return q;
+}
+
+ActionRanking RankActions(const Mdp& mdp, const PseudoMdpGreedyPolicy& policy,
+                          const RowMatrix& states, int samples, Rng& rng) {
+  const int m = static_cast<int>(states.rows());
+  ActionRanking out;
+  out.states = m;
+  out.samples = samples;
+  if (m == 0 || samples < 1) return out;
+  Eigen::MatrixXd first, second;
+  const Eigen::MatrixXd q_lookahead =
+      LookaheadValues(mdp, policy, states, samples, rng, &first, &second, &out.absorbed_fraction);
+  const Eigen::MatrixXd q_model = policy.ActionValues(states);
+  for (int i = 0; i < m; ++i) {
     const Eigen::VectorXd q_hat = q_model.row(i).transpose();
+    const Eigen::VectorXd q_real = q_lookahead.row(i).transpose();
     const double best = q_real.maxCoeff(), chosen = q_real[ArgMax(q_hat)];
     out.top_agreement += chosen == best;
     out.regret_greedy += best - chosen;
@@ -101,17 +114,27 @@ ActionRanking RankActions(const Mdp& mdp, const PseudoMdpGreedyPolicy& policy,
     if (q_real.minCoeff() == best) continue;  // every action alike: nothing to rank
     ++out.ranked;
     out.spearman_mean += SpearmanCorrelation(q_hat, q_real);
-    if (half > 0) out.split_half_spearman += SpearmanCorrelation(q_first, q_second);
+    if (samples >= 2)
+      out.split_half_spearman += SpearmanCorrelation(first.row(i).transpose(),
+                                                     second.row(i).transpose());
   }
   for (double* x : {&out.top_agreement, &out.regret_greedy, &out.regret_random,
                     &out.spread_model, &out.spread_real})
     *x /= m;
   for (double* x : {&out.spearman_mean, &out.split_half_spearman})
     *x /= std::max(out.ranked, 1);
-  for (Eigen::Index j = 0; j < next.rows(); ++j)
-    out.absorbed_fraction += mdp.IsAbsorbing(next.row(j).transpose());
-  out.absorbed_fraction /= static_cast<double>(next.rows());
   return out;
+}
+
+std::vector<int> LookaheadPolicy::ActMany(const RowMatrix& states) const {
+  const Eigen::MatrixXd q = LookaheadValues(mdp_, policy_, states, samples_, rng_);
+  std::vector<int> best(q.rows());
+  for (Eigen::Index i = 0; i < q.rows(); ++i) best[i] = ArgMax(q.row(i).transpose());
+  return best;
+}
+
+int LookaheadPolicy::Act(const State& s) const {
+  return ActMany(RowMatrix(s.transpose())).front();
 }
 
 }  // namespace cmerl

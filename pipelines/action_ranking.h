@@ -35,9 +35,36 @@ struct ActionRanking {
   double split_half_spearman = 0.0;
 };
 
+// Q̃(s, a) at every row of `states` (row i, column a), from `samples` successors per action
+// drawn from `rng` in the order (state, action, sample). `first` and `second`, if given, receive
+// Q̃ from the first samples/2 successors and from the rest; `absorbed`, the fraction of
+// successors that are absorbing.
+Eigen::MatrixXd LookaheadValues(const Mdp& mdp, const PseudoMdpGreedyPolicy& policy,
+                                const RowMatrix& states, int samples, Rng& rng,
+                                Eigen::MatrixXd* first = nullptr, Eigen::MatrixXd* second = nullptr,
+                                double* absorbed = nullptr);
+
 // Over `states` (rows), `samples` successors per action drawn from `rng`.
 ActionRanking RankActions(const Mdp& mdp, const PseudoMdpGreedyPolicy& policy,
                           const RowMatrix& states, int samples, Rng& rng);
+
+// π̃(s) = argmax_a Q̃(s, a): the plan's value with the simulator as its one-step model. A
+// diagnostic, not a learner (it reads the true dynamics): if π̃ earns what the task allows
+// while the plan's own policy does not, the value is good enough and the transition model's
+// ranking of the actions is what falls short. Its successors come from its own engine.
+class LookaheadPolicy final : public Policy {
+ public:
+  LookaheadPolicy(const Mdp& mdp, const PseudoMdpGreedyPolicy& policy, int samples, Rng rng)
+      : mdp_(mdp), policy_(policy), samples_(samples), rng_(rng) {}
+  int Act(const State& s) const override;
+  std::vector<int> ActMany(const RowMatrix& states) const override;
+
+ private:
+  const Mdp& mdp_;
+  const PseudoMdpGreedyPolicy& policy_;
+  int samples_;
+  mutable Rng rng_;
+};
 
 // Spearman's rank correlation, ties given their mean rank; 0 when either side is constant.
 double SpearmanCorrelation(const Eigen::VectorXd& x, const Eigen::VectorXd& y);

@@ -445,8 +445,14 @@ int main(int argc, char** argv) {
                           "against the simulator's one-step look-ahead r + gamma E V(s'_a) "
                           "under the plan's own value (Spearman, argmax agreement, regret)")
       ->check(CLI::NonNegativeNumber);
+  value_error->add_option("--lookahead-episodes", ve.lookahead_episodes,
+                          "also evaluate K episodes of the plan's policy and of the look-ahead "
+                          "policy argmax_a r + gamma E V(s'_a), the plan's value with the "
+                          "simulator as its model (a diagnostic: it reads the true dynamics)")
+      ->check(CLI::NonNegativeNumber);
   value_error->add_option("--ranking-samples", ve.ranking_samples,
-                          "simulated successors per state and action for --ranking")
+                          "simulated successors per state and action for --ranking and "
+                          "--lookahead-episodes")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
 

@@ -68,8 +68,8 @@ bool MeasureValueError(const ValueErrorOptions& options, ValueErrorReport* repor
     *error = "--rollouts must be >= 0, and is not given with --held-out";
     return false;
   }
-  if (options.ranking < 0 || options.ranking_samples < 1) {
-    *error = "--ranking must be >= 0 and --ranking-samples >= 1";
+  if (options.ranking < 0 || options.ranking_samples < 1 || options.lookahead_episodes < 0) {
+    *error = "--ranking and --lookahead-episodes must be >= 0, --ranking-samples >= 1";
     return false;
   }
   Transitions test;
@@ -174,6 +174,17 @@ bool MeasureValueError(const ValueErrorOptions& options, ValueErrorReport* repor
     Rng successors(config.seed);
     report->ranking = RankActions(*mdp, policy, at, options.ranking_samples, successors);
   }
+  report->lookahead = {};
+  if (options.lookahead_episodes > 0) {
+    LookaheadCheck& l = report->lookahead;
+    l.episodes = options.lookahead_episodes;
+    const LookaheadPolicy lookahead(*mdp, policy, options.ranking_samples, Rng(config.seed + 1));
+    Rng plan_episodes(config.seed), lookahead_episodes(config.seed);  // the same starts
+    l.plan = EvaluatePolicy(*mdp, policy, l.episodes, config.loop.horizon, config.loop.gamma,
+                            plan_episodes);
+    l.lookahead = EvaluatePolicy(*mdp, lookahead, l.episodes, config.loop.horizon,
+                                 config.loop.gamma, lookahead_episodes);
+  }
   return true;
 }
 
@@ -218,6 +229,14 @@ std::string FormatValueError(const ValueErrorReport& r) {
     out += line;
     out += "Q̃(s, a) = r(s, a) + γ E V̂(s′_a) over the simulator's successors: the plan's own "
            "value, looked ahead through the real dynamics\n";
+  }
+  if (r.lookahead.episodes > 0) {
+    std::snprintf(line, sizeof line,
+                  "over %d evaluation episodes: the plan's policy argmax Q̂ earns %.4f (std %.4f), "
+                  "the look-ahead policy argmax Q̃ %.4f (std %.4f)\n",
+                  r.lookahead.episodes, r.lookahead.plan.mean_return, r.lookahead.plan.std_return,
+                  r.lookahead.lookahead.mean_return, r.lookahead.lookahead.std_return);
+    out += line;
   }
   return out;
 }

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "data/rollout.h"
 #include "pipelines/action_ranking.h"
 
 namespace cmerl {
@@ -29,6 +30,15 @@ struct ValueErrorOptions {
   // with `ranking_samples` simulated successors per action.
   int ranking = 0;
   int ranking_samples = 2;
+  // > 0: this many evaluation episodes of the plan's policy and of the look-ahead policy π̃
+  // (action_ranking.h, `ranking_samples` successors), from the same engine state.
+  int lookahead_episodes = 0;
+};
+
+// The plan's value acted on through its model and through the simulator.
+struct LookaheadCheck {
+  int episodes = 0;
+  EvaluationResult plan, lookahead;  // mean and std of the discounted return G_H
 };
 
 // With rollouts, the plan's promise from the start against what its episodes earn. A model
@@ -62,6 +72,7 @@ struct ValueErrorReport {
   std::vector<ValueErrorRow> rows;
   StartValueCheck start;  // episodes = 0 without rollouts
   ActionRanking ranking;  // states = 0 without ranking
+  LookaheadCheck lookahead;  // episodes = 0 without lookahead_episodes
 };
 
 bool MeasureValueError(const ValueErrorOptions& options, ValueErrorReport* report,

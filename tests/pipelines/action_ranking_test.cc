@@ -83,6 +83,7 @@ TEST(ActionRanking, EqualsAStateByStateLoop) {
   Rng again(7);
   double spearman = 0, agree = 0, regret = 0, random = 0, split = 0;
   int ranked = 0;
+  std::vector<int> lookahead_actions;
   for (int i = 0; i < 40; ++i) {
     Eigen::VectorXd q_real(actions), first(actions), second(actions);
     for (int a = 0; a < actions; ++a) {
@@ -101,7 +102,9 @@ TEST(ActionRanking, EqualsAStateByStateLoop) {
     const RowMatrix s = states.row(i);
     const Eigen::VectorXd q_hat = policy.ActionValues(s).row(0).transpose();
     const int chosen = policy.Act(states.row(i).transpose());
-    const double top = q_real.maxCoeff();
+    Eigen::Index argmax;
+    const double top = q_real.maxCoeff(&argmax);
+    lookahead_actions.push_back(static_cast<int>(argmax));
     agree += q_real[chosen] == top;
     regret += top - q_real[chosen];
     random += top - q_real.mean();
@@ -117,6 +120,8 @@ TEST(ActionRanking, EqualsAStateByStateLoop) {
   EXPECT_NEAR(got.regret_greedy, regret / 40, 1e-9);
   EXPECT_NEAR(got.regret_random, random / 40, 1e-9);
   EXPECT_NEAR(got.split_half_spearman, split / ranked, 1e-12);
+  // The look-ahead policy acts on the same Q̃ when its engine starts where the loop's did.
+  EXPECT_EQ(LookaheadPolicy(*mdp, policy, samples, Rng(7)).ActMany(states), lookahead_actions);
   EXPECT_GT(got.regret_random, 0.0);
   EXPECT_EQ(got.absorbed_fraction, 0.0);  // cart-pole has no absorbing state
 }
@@ -178,11 +183,16 @@ TEST(ActionRanking, BadOptionsAreOneLine) {
   ValueErrorReport r;
   std::string error;
   EXPECT_FALSE(MeasureValueError(options, &r, &error));
-  EXPECT_EQ(error, "--ranking must be >= 0 and --ranking-samples >= 1");
+  EXPECT_EQ(error, "--ranking and --lookahead-episodes must be >= 0, --ranking-samples >= 1");
+  options.ranking = 0;
+  options.lookahead_episodes = -2;
+  EXPECT_FALSE(MeasureValueError(options, &r, &error));
+  EXPECT_EQ(error, "--ranking and --lookahead-episodes must be >= 0, --ranking-samples >= 1");
+  options.lookahead_episodes = 0;
   options.ranking = 10;
   options.ranking_samples = 0;
   EXPECT_FALSE(MeasureValueError(options, &r, &error));
-  EXPECT_EQ(error, "--ranking must be >= 0 and --ranking-samples >= 1");
+  EXPECT_EQ(error, "--ranking and --lookahead-episodes must be >= 0, --ranking-samples >= 1");
 }
 
 }  // namespace
