@@ -216,13 +216,17 @@ std::string FormatValueError(const ValueErrorReport& r) {
   }
   const ActionRanking& k = r.ranking;
   if (k.states > 0) {
+    char ceiling[64] = "no split halves with one successor";
+    if (k.samples >= 2)
+      std::snprintf(ceiling, sizeof ceiling, "split halves %.3f", k.split_half_spearman);
     std::snprintf(line, sizeof line,
-                  "action ranking at %d held-out states, %d simulated successors per action: "
-                  "Spearman(Q̂, Q̃) %.3f over the %d where Q̃ is not constant (the noise's own "
-                  "ceiling, split halves: %.3f), argmax Q̂ among Q̃'s best %.3f, regret of argmax Q̂ %.4f against a random action's %.4f (ratio "
-                  "%.3f), spread over actions Q̂ %.4f Q̃ %.4f, successors absorbed %.3f\n",
-                  k.states, k.samples, k.spearman_mean, k.ranked, k.split_half_spearman,
-                  k.top_agreement,
+                  "action ranking at %d held-out states, %d simulated successors per action:\n"
+                  "  Spearman(Q̂, Q̃) %.3f over the %d where Q̃ is not constant (the noise's "
+                  "ceiling: %s)\n"
+                  "  argmax Q̂ among Q̃'s best %.3f\n"
+                  "  regret of argmax Q̂ %.4f, of a random action %.4f (ratio %.3f; 1 is chance)\n"
+                  "  spread over actions: Q̂ %.4f, Q̃ %.4f; successors absorbed %.3f\n",
+                  k.states, k.samples, k.spearman_mean, k.ranked, ceiling, k.top_agreement,
                   k.regret_greedy, k.regret_random,
                   k.regret_random > 0.0 ? k.regret_greedy / k.regret_random : 0.0,
                   k.spread_model, k.spread_real, k.absorbed_fraction);

@@ -171,6 +171,9 @@ TEST(ActionRanking, AModelThatKnowsTheSuccessorsRanksLikeTheSimulator) {
   EXPECT_EQ(k.top_agreement, 1.0);
   EXPECT_DOUBLE_EQ(k.spearman_mean, 1.0);
   EXPECT_DOUBLE_EQ(k.split_half_spearman, 1.0);  // noise off: the halves' successors are equal
+  const std::string text = FormatValueError(r);
+  EXPECT_NE(text.find("Spearman(Q̂, Q̃) 1.000 over the 180"), std::string::npos) << text;
+  EXPECT_NE(text.find("split halves 1.000"), std::string::npos) << text;
 }
 
 TEST(ActionRanking, BadOptionsAreOneLine) {
