@@ -190,7 +190,7 @@ bool MeasureValueError(const ValueErrorOptions& options, ValueErrorReport* repor
 
 std::string FormatValueError(const ValueErrorReport& r) {
   std::string out;
-  char line[512];
+  char line[1024];
   std::snprintf(line, sizeof line,
                 "%s fitted on %d transitions, checked on %d held out; plan's value_mean %.4g\n",
                 r.algorithm.c_str(), r.train, r.held_out, r.value_mean);
