@@ -88,12 +88,15 @@ bool FitCostModel(const std::string& results_dir, const std::string& exclude, Co
 
 bool PredictRunSeconds(const CostModel& model, const std::string& algorithm,
                        const std::string& mdp, int iterations, int samples_per_iteration,
-                       double* seconds) {
+                       double* seconds, std::array<double, 3>* stages) {
   const auto it = model.stages.find(algorithm + " " + mdp);
   if (it == model.stages.end()) return false;
-  *seconds = 0.0;
+  std::array<double, 3> by_stage{};
   for (int k = 1; k <= iterations; ++k)
-    for (const PowerLaw& p : it->second) *seconds += p.At(static_cast<double>(k) * samples_per_iteration);
+    for (int stage = 0; stage < 3; ++stage)
+      by_stage[stage] += it->second[stage].At(static_cast<double>(k) * samples_per_iteration);
+  *seconds = by_stage[0] + by_stage[1] + by_stage[2];
+  if (stages) *stages = by_stage;
   return true;
 }
 
@@ -107,6 +110,11 @@ std::string PlanReport(const std::string& results_dir, const std::vector<Planned
     std::string longest_name;
   };
   std::map<std::string, ExperimentCost> by_experiment;
+  struct PairCost {
+    int pending = 0;
+    std::array<double, 3> seconds{};
+  };
+  std::map<std::string, PairCost> by_pair;  // "algorithm mdp"
   std::vector<std::string> order, unknown;
   std::vector<double> pending_seconds;
   double total = 0.0;
@@ -117,10 +125,15 @@ std::string PlanReport(const std::string& results_dir, const std::vector<Planned
     if (r.cached) continue;
     ++e.pending;
     double s = 0.0;
-    if (!PredictRunSeconds(model, r.algorithm, r.mdp, r.iterations, r.samples_per_iteration, &s)) {
+    std::array<double, 3> stages;
+    if (!PredictRunSeconds(model, r.algorithm, r.mdp, r.iterations, r.samples_per_iteration, &s,
+                           &stages)) {
       unknown.push_back(r.algorithm + " on " + r.mdp);
       continue;
     }
+    PairCost& pair = by_pair[r.algorithm + " " + r.mdp];
+    ++pair.pending;
+    for (int stage = 0; stage < 3; ++stage) pair.seconds[stage] += stages[stage];
     e.seconds += s;
     if (s > e.longest) e.longest = s, e.longest_name = r.name;
     pending_seconds.push_back(s);
@@ -145,6 +158,23 @@ std::string PlanReport(const std::string& results_dir, const std::vector<Planned
     std::snprintf(line, sizeof line, "%-26s %6d %8d %12s  %s\n", id.c_str(), e.runs, e.pending,
                   Fixed(e.seconds / 3600.0, 1).c_str(),
                   e.longest > 0 ? (e.longest_name + " " + FormatDuration(e.longest)).c_str() : "");
+    o << line;
+  }
+  // Where the core-hours go: (algorithm, MDP) pairs by their pending total, largest first.
+  std::vector<std::pair<double, std::string>> pairs;
+  for (const auto& [key, c] : by_pair) pairs.push_back({c.seconds[0] + c.seconds[1] + c.seconds[2], key});
+  std::sort(pairs.begin(), pairs.end(), std::greater<>());
+  std::snprintf(line, sizeof line, "\n%-36s %7s %10s %10s %10s %10s %6s\n",
+                "core-hours by algorithm, MDP and stage", "pending", kStageNames[0],
+                kStageNames[1], kStageNames[2], "total", "share");
+  o << line;
+  for (const auto& [seconds, key] : pairs) {
+    const PairCost& c = by_pair[key];
+    std::snprintf(line, sizeof line, "%-36s %7d %10s %10s %10s %10s %5s%%\n", key.c_str(),
+                  c.pending, Fixed(c.seconds[0] / 3600.0, 1).c_str(),
+                  Fixed(c.seconds[1] / 3600.0, 1).c_str(), Fixed(c.seconds[2] / 3600.0, 1).c_str(),
+                  Fixed(seconds / 3600.0, 1).c_str(),
+                  Fixed(total > 0 ? 100.0 * seconds / total : 0.0, 1).c_str());
     o << line;
   }
   // Longest processing time first onto the least-loaded slot.

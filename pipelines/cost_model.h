@@ -6,6 +6,7 @@
 // the iterations with n ≥ 400, seeds and experiments pooled). A run of K iterations is then
 // predicted as the sum of the three stages at n = 200, 400, … (two trajectories of the horizon
 // per iteration). Runs whose (algorithm, MDP) never ran here are listed as unknown, not guessed.
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
@@ -29,11 +30,12 @@ struct CostModel {
 bool FitCostModel(const std::string& results_dir, const std::string& exclude, CostModel* out,
                   std::string* error);
 
-// Predicted seconds of K iterations of `samples_per_iteration` each; false when the model has
-// no data for (algorithm, mdp).
+// Predicted seconds of K iterations of `samples_per_iteration` each, and (when given) their
+// split into the model, planning and rest stages; false when the model has no data for
+// (algorithm, mdp).
 bool PredictRunSeconds(const CostModel& model, const std::string& algorithm,
                        const std::string& mdp, int iterations, int samples_per_iteration,
-                       double* seconds);
+                       double* seconds, std::array<double, 3>* stages = nullptr);
 
 struct PlannedRun {
   std::string experiment, name, algorithm, mdp;
@@ -42,7 +44,8 @@ struct PlannedRun {
 };
 
 // The plan as text: per experiment its runs (pending of all), estimated core-hours of the
-// pending runs (one thread each), and its longest run; the total; the wall time on `slots`
+// pending runs (one thread each), and its longest run; the same core-hours by (algorithm, MDP)
+// and stage, largest first; the total; the wall time on `slots`
 // parallel slots, longest runs first (LPT); the unknown runs; and a validation line: the
 // largest fitted run predicted by a model fitted without it, against what it measured.
 std::string PlanReport(const std::string& results_dir, const std::vector<PlannedRun>& runs,

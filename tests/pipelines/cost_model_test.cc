@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -43,8 +44,17 @@ TEST(CostModel, RecoversPowerLawsAndSumsThemOverARunsIterations) {
   EXPECT_NEAR(st[1].b, 1.0, 1e-9);
   EXPECT_NEAR(st[2].b, 0.0, 1e-9);
   double seconds = 0.0, expected = 0.0;
-  ASSERT_TRUE(PredictRunSeconds(model, "cme_schur_l1proj", "cart_pole", 35, 200, &seconds));
-  for (int k = 1; k <= 35; ++k) expected += 1e-6 * 4e4 * k * k + 0.2 * k + 0.5;
+  std::array<double, 3> stages, expected_stages{};
+  ASSERT_TRUE(
+      PredictRunSeconds(model, "cme_schur_l1proj", "cart_pole", 35, 200, &seconds, &stages));
+  for (int k = 1; k <= 35; ++k) {
+    expected_stages[0] += 1e-6 * 4e4 * k * k;
+    expected_stages[1] += 0.2 * k;
+    expected_stages[2] += 0.5;
+  }
+  for (int stage = 0; stage < 3; ++stage)
+    EXPECT_NEAR(stages[stage], expected_stages[stage], 1e-6 * expected_stages[stage]);
+  expected = expected_stages[0] + expected_stages[1] + expected_stages[2];
   EXPECT_NEAR(seconds, expected, 1e-6 * expected);
   EXPECT_FALSE(PredictRunSeconds(model, "ks", "cart_pole", 35, 200, &seconds));
 
@@ -55,6 +65,12 @@ TEST(CostModel, RecoversPowerLawsAndSumsThemOverARunsIterations) {
        {"f", "ks seed 1", "ks", "cart_pole", 35, 200, false}},
       2, &error);
   EXPECT_NE(plan.find("over 1 pending runs"), std::string::npos) << plan;
+  // The pending run's stages in core-hours: model Σ 0.04k² = 596 s (0.2), planning 126 s and
+  // rest 17.5 s (0.0 each), total 0.2, all of the plan's.
+  char row[160];
+  std::snprintf(row, sizeof row, "%-36s %7d %10s %10s %10s %10s %5s%%",
+                "cme_schur_l1proj cart_pole", 1, "0.2", "0.0", "0.0", "0.2", "100.0");
+  EXPECT_NE(plan.find(row), std::string::npos) << plan;
   EXPECT_NE(plan.find("ks on cart_pole ×1"), std::string::npos) << plan;
   // Fitted without the 10-iteration run, the 6-iteration one alone predicts it exactly.
   EXPECT_NE(plan.find("(1.00×)"), std::string::npos) << plan;

@@ -9,6 +9,100 @@
 
 namespace cmerl {
 
+namespace {
+
+// Step (ii) for X = Z − U: F = argmin ½‖FΨᵀ − I‖² + μ/2 ‖FΦ_c − X‖² + ridge/2 ‖F‖², returned as
+// F Φ_c, which is all steps (i) and (iii) need; F itself once, after the last iteration.
+class FStep {
+ public:
+  virtual ~FStep() = default;
+  virtual bool Setup(const RowMatrix& K, Eigen::MatrixXd phi, double mu, double ridge,
+                     std::string* error) = 0;
+  virtual bool Apply(const Eigen::MatrixXd& X, Eigen::MatrixXd* FPhi, std::string* error) = 0;
+  virtual void F(Eigen::MatrixXd* F) const = 0;  // at the last Apply's X
+};
+
+// The normal equations F G = K + μ X Φ_cᵀ with G = K² + μ Φ_c Φ_cᵀ + ridge·I = LLᵀ, factored
+// once per fit. With R = L⁻¹Φ_c and C₀ = K L⁻ᵀ, F = (C₀ + μ X Rᵀ) L⁻¹, so
+//   F Φ_c = C₀R + μ (X Rᵀ) R:
+// 12n³ flop per iteration on cart-pole (|A| = 3), where forming [I, √μX][K; √μΦ_cᵀ] and solving
+// for F, then F Φ_c, took 16n³. The same algebra as the `eigen` least squares, grouped
+// differently, so only the last bits differ from it.
+class FactoredFStep final : public FStep {
+ public:
+  bool Setup(const RowMatrix& K, Eigen::MatrixXd phi, double mu, double ridge,
+             std::string* error) override {
+    mu_ = mu;
+    const Eigen::Index d = K.rows();
+    Eigen::MatrixXd G = Eigen::MatrixXd::Zero(d, d);
+    G.selfadjointView<Eigen::Lower>().rankUpdate(K);
+    G.selfadjointView<Eigen::Lower>().rankUpdate(phi, mu);
+    G.diagonal().array() += ridge;
+    llt_.compute(G);
+    if (llt_.info() != Eigen::Success) {
+      *error = "flam_admm: the F step's normal equations are not positive definite (ridge too small)";
+      return false;
+    }
+    R_ = std::move(phi);
+    llt_.matrixL().solveInPlace(R_);
+    Eigen::MatrixXd c0t = K;  // K is symmetric: C₀ᵀ = L⁻¹K
+    llt_.matrixL().solveInPlace(c0t);
+    C0_ = c0t.transpose();
+    C_.noalias() = C0_ * R_;
+    return true;
+  }
+  bool Apply(const Eigen::MatrixXd& X, Eigen::MatrixXd* FPhi, std::string*) override {
+    W_.noalias() = X * R_.transpose();
+    *FPhi = C_;
+    FPhi->noalias() += mu_ * (W_ * R_);
+    return true;
+  }
+  void F(Eigen::MatrixXd* F) const override {
+    // F L = C₀ + μW  ⇔  Lᵀ Fᵀ = (C₀ + μW)ᵀ.
+    Eigen::MatrixXd Ft = (C0_ + mu_ * W_).transpose();
+    llt_.matrixU().solveInPlace(Ft);
+    *F = Ft.transpose();
+  }
+
+ private:
+  double mu_ = 0.0;
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::MatrixXd R_, C0_, C_, W_;
+};
+
+// Any `least_squares` backend (ceres): the design [Ψᵀ, √μ Φ_c] and targets [I, √μ X] make the
+// step one ridge least squares, then F Φ_c.
+class LeastSquaresFStep final : public FStep {
+ public:
+  explicit LeastSquaresFStep(RidgeLeastSquares& solver) : solver_(solver) {}
+  bool Setup(const RowMatrix& K, Eigen::MatrixXd phi, double mu, double ridge,
+             std::string* error) override {
+    const Eigen::Index n = K.rows();
+    root_mu_ = std::sqrt(mu);
+    Eigen::MatrixXd design(n, n + phi.cols());
+    design.leftCols(n) = K;
+    design.rightCols(phi.cols()) = root_mu_ * phi;
+    phi_ = std::move(phi);
+    targets_.resize(n, design.cols());
+    targets_.leftCols(n).setIdentity();
+    return solver_.Setup(design, ridge, error);
+  }
+  bool Apply(const Eigen::MatrixXd& X, Eigen::MatrixXd* FPhi, std::string* error) override {
+    targets_.rightCols(phi_.cols()) = root_mu_ * X;
+    if (!solver_.Solve(targets_, &F_, error)) return false;
+    FPhi->noalias() = F_ * phi_;
+    return true;
+  }
+  void F(Eigen::MatrixXd* F) const override { *F = F_; }
+
+ private:
+  RidgeLeastSquares& solver_;
+  double root_mu_ = 0.0;
+  Eigen::MatrixXd phi_, targets_, F_;
+};
+
+}  // namespace
+
 bool FlamAdmmOptions::IsValid(std::string* error) const {
   if (!(mu > 0.0) || !(ridge >= 0.0) || max_iterations < 1 || !(tolerance > 0.0)) {
     *error = "flam_admm: need mu > 0, ridge >= 0, max_iterations >= 1, tolerance > 0";
@@ -58,17 +152,16 @@ bool FlamAdmmModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std:
   for (int a = 0; a < A; ++a) phi.middleCols(static_cast<Eigen::Index>(a) * n, n) = Features(support_, a);
   RowMatrix k;
   GramMatrix({options_.cme.kernel.state_action_scaling, bandwidth_}, train_, train_, &k);
-  // Design [Ψᵀ, √μ Φ_c] and targets [I, √μ (Z − U)] make step (ii) one ridge least squares.
-  const double root_mu = std::sqrt(options_.mu);
-  Eigen::MatrixXd design(n, n + phi.cols());
-  design.leftCols(n) = k;
-  design.rightCols(phi.cols()) = root_mu * phi;
-  if (!solver_->Setup(design, options_.ridge, error)) return false;
+  std::unique_ptr<FStep> step;
+  if (options_.least_squares == LeastSquaresType::kEigen)
+    step = std::make_unique<FactoredFStep>();
+  else
+    step = std::make_unique<LeastSquaresFStep>(*solver_);
+  if (!step->Setup(k, std::move(phi), options_.mu, options_.ridge, error)) return false;
+  k.resize(0, 0);
 
-  Eigen::MatrixXd Z = Eigen::MatrixXd::Zero(n, phi.cols()), U = Z, FPhi = Z;
-  Eigen::MatrixXd targets(n, design.cols());
-  targets.leftCols(n).setIdentity();
-  F_.setZero(n, n);
+  const Eigen::Index columns = static_cast<Eigen::Index>(n) * A;
+  Eigen::MatrixXd Z = Eigen::MatrixXd::Zero(n, columns), U = Z, FPhi = Z, X(n, columns);
   double residual = INFINITY;
   int it = 0;
   while (it < options_.max_iterations && residual > options_.tolerance) {
@@ -76,12 +169,12 @@ bool FlamAdmmModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std:
     Z = FPhi + U;  // (i)
 #pragma omp parallel for schedule(static)
     for (Eigen::Index c = 0; c < Z.cols(); ++c) ProjectOntoL1Ball(1.0, Z.col(c));
-    targets.rightCols(phi.cols()) = root_mu * (Z - U);  // (ii)
-    if (!solver_->Solve(targets, &F_, error)) return false;
-    FPhi.noalias() = F_ * phi;
+    X = Z - U;  // (ii), into buffers that live across iterations
+    if (!step->Apply(X, &FPhi, error)) return false;
     U += FPhi - Z;  // (iii)
     residual = (FPhi - Z).norm() / std::sqrt(static_cast<double>(FPhi.size()));
   }
+  step->F(&F_);
   max_constraint_norm_ = FPhi.colwise().lpNorm<1>().maxCoeff();
   summary->bandwidth = bandwidth_;
   summary->ridge = options_.ridge;

@@ -6,8 +6,9 @@
 //                                            action (the rows the planner uses),
 // by scaled ADMM on the split Z = F Φ_c (Φ_c: d × n|A| constraint features), each iteration
 //   (i)   Z ← column-wise projection of F Φ_c + U onto the unit L1 ball (Duchi et al. 2008),
-//   (ii)  F ← argmin ½‖FΨᵀ − I‖² + μ/2 ‖FΦ_c − Z + U‖² + ridge/2 ‖F‖²  (a ridge least squares
-//         through the `least_squares` backend: eigen or ceres),
+//   (ii)  F ← argmin ½‖FΨᵀ − I‖² + μ/2 ‖FΦ_c − Z + U‖² + ridge/2 ‖F‖²  (a ridge least squares:
+//         `eigen` factors its normal equations once per fit and iterates on F Φ_c alone, 12n³
+//         flop per iteration with 3 actions; `ceres` solves it row by row, the cross-check),
 //   (iii) U ← U + F Φ_c − Z,
 // until the primal residual ‖FΦ_c − Z‖_F / √(n·n|A|) ≤ tolerance or max_iterations.
 // The thesis's modifications: μ = 0.5 and a ridge of 1e-6 in the F step; σ_SA is not
