@@ -72,8 +72,8 @@ def main():
         runs = []
         for run in e["runs"]:
             if run["name"] in names:
-                run = {k: v for k, v in run.items() if k != "profiles"}
                 full = profile_of(e, run, args.profile)["iterations"]
+                run = {k: v for k, v in run.items() if k != "profiles"}
                 run["profiles"] = {"quick": {"seeds": 1, "iterations": min(args.iterations, full)}}
                 runs.append(run)
         e = dict(e, runs=runs)
