@@ -270,6 +270,11 @@ class SchurInverseSystem final : public KernelSystem {
   void Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X) const override {
     X->noalias() = Inverse() * B;
   }
+  bool InverseColumns(const std::vector<int>& order, Eigen::MatrixXd* out) const override {
+    out->resize(n_, static_cast<Eigen::Index>(order.size()));
+    for (size_t k = 0; k < order.size(); ++k) out->col(k) = Inverse().col(order[k]);
+    return true;
+  }
   double FactorFlops() const override {  // potrf, then potrs on the identity
     const double n = size();
     return n * n * n / 3.0 + 2.0 * n * n * n;

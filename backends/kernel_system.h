@@ -78,6 +78,11 @@ class KernelSystem {
   // α = A⁻¹ k(X, Q), one column per row of Q, with the same kernel as the factor.
   virtual void SolveKernel(const RowMatrix& Q, Eigen::MatrixXd* alpha) const;
 
+  // out = A⁻¹[:, order], the inverse's columns in the given order, when the backend holds A⁻¹
+  // explicitly (schur); false otherwise, and *out is untouched.
+  virtual bool InverseColumns(const std::vector<int>& /*order*/, Eigen::MatrixXd* /*out*/) const {
+    return false;
+  }
   // Floating-point operations of the last factorisation (or refactorisation) and of a solve
   // with `rhs` right-hand sides: the benchmarks' floors. Defaults: dense Cholesky, n³/3, 2n²·rhs.
   virtual double FactorFlops() const;

@@ -64,6 +64,32 @@ double Quantile(std::vector<double> v, double q) {
 }
 }  // namespace
 
+WeightMatrix StackRows(std::vector<WeightMatrix> parts) {
+  if (parts.size() == 1) return std::move(parts[0]);
+  Eigen::Index rows = 0, nonzeros = 0;
+  for (const auto& p : parts) rows += p.rows(), nonzeros += p.NonZeros();
+  const Eigen::Index cols = parts.empty() ? 0 : parts[0].cols();
+  if (parts.empty() || !parts[0].is_sparse()) {
+    RowMatrix dense(rows, cols);
+    Eigen::Index at = 0;
+    for (const auto& p : parts) dense.middleRows(at, p.rows()) = p.dense(), at += p.rows();
+    return WeightMatrix(std::move(dense));
+  }
+  SparseRowMatrix sparse(rows, cols);
+  sparse.resizeNonZeros(nonzeros);
+  int* outer = sparse.outerIndexPtr();
+  Eigen::Index row = 0, at = 0;
+  for (const auto& p : parts) {
+    const SparseRowMatrix& s = p.sparse();
+    for (Eigen::Index i = 0; i < s.rows(); ++i) outer[row + i] = static_cast<int>(at + s.outerIndexPtr()[i]);
+    std::copy_n(s.innerIndexPtr(), s.nonZeros(), sparse.innerIndexPtr() + at);
+    std::copy_n(s.valuePtr(), s.nonZeros(), sparse.valuePtr() + at);
+    row += s.rows(), at += s.nonZeros();
+  }
+  outer[rows] = static_cast<int>(at);
+  return WeightMatrix(std::move(sparse));
+}
+
 WeightStats ComputeWeightStats(const std::vector<WeightMatrix>& matrices) {
   std::vector<double> mass, l1;
   for (const auto& w : matrices) {

@@ -74,6 +74,9 @@ class WeightMatrix {
   bool is_sparse_ = false;
 };
 
+// The rows of `parts` one after another (all dense or all CSR, with the same columns).
+WeightMatrix StackRows(std::vector<WeightMatrix> parts);
+
 // Distribution of the rows' mass and L1 norm: the pseudo-MDP's effective discount (SPEC §3).
 struct WeightStats {
   double mass_median = 0.0, mass_p10 = 0.0;

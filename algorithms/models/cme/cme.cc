@@ -118,6 +118,10 @@ bool CmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::stri
   }
   train_ = X;
   support_ = data.NextStates();
+  factored_.Clear();
+  if (options_.action_factored_weights)
+    factored_.Prepare(mdp_, *system_, {options_.kernel.state_action_scaling, bandwidth_},
+                      RowMatrix(X.leftCols(mdp_.StateDim())), data.actions());
   summary->bandwidth = bandwidth_;
   summary->ridge = ridge_;
   return true;
@@ -164,6 +168,20 @@ std::vector<WeightMatrix> CmeModel::WeightsAllActions(const RowMatrix& states, i
   }
   const Eigen::Index q = states.rows(), n = std::max<Eigen::Index>(1, train_.rows());
   const Eigen::Index max_rhs = options_.max_rhs_doubles;
+  if (factored_.ready() && num_actions == mdp_.NumActions() && q > 0) {
+    // Chunks of query states whose weights under every action (and the products behind them,
+    // twice that) stay under the budget.
+    const Eigen::Index per = std::clamp<Eigen::Index>(max_rhs / (2 * n * num_actions), 1, q);
+    std::vector<std::vector<WeightMatrix>> parts(num_actions);
+    for (Eigen::Index first = 0; first < q; first += per) {
+      const Eigen::Index count = std::min(per, q - first);
+      auto alpha = factored_.Solve(states.middleRows(first, count));
+      for (int a = 0; a < num_actions; ++a)
+        parts[a].push_back(Contract(alpha.middleCols(a * count, count), raw));
+    }
+    for (auto& p : parts) out.push_back(StackRows(std::move(p)));
+    return out;
+  }
   const int per_chunk = static_cast<int>(std::clamp<Eigen::Index>(
       max_rhs / std::max<Eigen::Index>(1, n * q), 1, num_actions));
   for (int first = 0; first < num_actions; first += per_chunk) {
@@ -224,6 +242,10 @@ ParamSpecs CmeParamSpecs() {
   s.push_back({"incremental_weights", ParamKind::kFlag, {1}, 0, false, 1,
                "CME-Schur, exact backends: between relearns update the support's weights by the "
                "block inverse (O(n²m) for m new rows) instead of solving them again (O(n³))"});
+  s.push_back({"action_factored_weights", ParamKind::kFlag, {0}, 0, false, 1,
+               "schur backend: every action's weights at once from A⁻¹ and the product kernel "
+               "(about |A| times less arithmetic; rounding, hence the greedy argmax's near-ties, "
+               "differs)"});
   return s;
 }
 
@@ -236,6 +258,7 @@ bool MakeCmeOptions(const Mdp& mdp, const Params& kernel, const Params& model, C
          ReadCrossValidationOptions(model, true, &o->cv, error) &&
          ReadRelearnSchedule(model, &o->relearn, error) &&
          model.Get("incremental_weights", &o->incremental_weights, error) &&
+         model.Get("action_factored_weights", &o->action_factored_weights, error) &&
          o->IsValid(mdp.StateDim(), action_dim, error);
 }
 

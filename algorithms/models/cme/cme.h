@@ -30,6 +30,7 @@
 #include "algorithms/common/cross_validation.h"
 #include "algorithms/common/kernel_config.h"
 #include "algorithms/common/relearn_schedule.h"
+#include "algorithms/models/cme/action_factored_weights.h"
 #include "algorithms/models/cme/growing_weights.h"
 #include "algorithms/models/model_factory.h"
 #include "algorithms/models/transition_model.h"
@@ -52,6 +53,10 @@ struct CmeOptions {
   // incremental, exact backends: between relearns update the support's weights by the block
   // inverse (growing_weights.h) instead of solving them again.
   bool incremental_weights = true;
+  // schur backend: WeightsAllActions off the cache through action_factored_weights.h. Off by
+  // default: it moves rounding, and on the quadrocopter's near-tied actions that moves the
+  // greedy argmax (docs/performance.md).
+  bool action_factored_weights = false;
   KernelSystemOptions system;  // backend by name and its options (`cmerl list backends`)
   // Memory budget of one solve's right-hand sides in WeightsAllActions: 2^28 doubles (2 GiB;
   // the solve's peak is a small multiple: the solution and its copy exist beside them)
@@ -110,6 +115,8 @@ class CmeModel final : public TransitionModel {
   // The support's raw weights between appends; a cache behind the const WeightsAllActions.
   bool use_growing_ = false;
   mutable GrowingWeights growing_;
+  // Every action's weights at once from A⁻¹ (schur): WeightsAllActions' path off the cache.
+  ActionFactoredWeights factored_;
   double bandwidth_ = 0.0, lambda_ = 0.0, ridge_ = 0.0;
   int fits_ = 0;
   RowMatrix train_;    // n × (d + action dims)
