@@ -4,6 +4,7 @@
 // start, the bandwidth the quick profile's CV picks (0.1357). The label gives the sweeps.
 #include <benchmark/benchmark.h>
 
+#include "algorithms/models/cme/cme.h"
 #include "algorithms/models/kernel_smoothing/kernel_smoothing.h"
 #include "algorithms/planning/pseudo_mdp.h"
 #include "backends/params.h"
@@ -55,6 +56,49 @@ BENCHMARK(BM_KsNavigationPlanning)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime()
+    ->Iterations(1);
+
+// CME-Schur-L1ProjSparse's support weights from scratch on navigation (81 actions), what the
+// planner pays above n ≈ 1800 where the block update's cache no longer fits: second argument 0
+// each action's kernel columns solved against A⁻¹ (2·81·n³ flop), 1 the action-factored weights
+// (model.action_factored_weights: 2n³ + 2n²·P·81 for the P actions in the data). The data are
+// n transitions of uniformly random actions, σ_SA and κ/n of fig3_3_quad_nav's first fit.
+void BM_CmeNavigationSupportWeights(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  std::string error;
+  const auto mdp = MakeMdp("quad_navigation", true, Params{}, &error);
+  if (!mdp) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  Rng rng(1);
+  Dataset all(mdp->StateDim());
+  const RewardGreedyPolicy any(*mdp);
+  while (all.size() < n) RolloutEpisodes(*mdp, any, {1.0, 1.0}, 100, 0.99, rng, &all);
+  const Dataset data = all.Head(n);
+  CmeOptions o;
+  o.kernel.state_scaling = Eigen::VectorXd{{0.2, 0.2, 0.2, 0.01, 0.01, 0.01, 1, 1, 1, 0.01, 0.01, 0.01, 0}};
+  o.kernel.state_action_scaling.resize(16);
+  o.kernel.state_action_scaling << o.kernel.state_scaling, 0.01, 0.01, 0.01;
+  o.bandwidth = 0.772226052473;
+  o.regulariser = 6.71963657257e-05 / 200;
+  o.contraction = Contraction::kL1Projection;
+  o.system.type = KernelSystemType::kSchur;
+  o.action_factored_weights = state.range(1) != 0;
+  CmeModel model(*mdp, "cme_schur_l1proj", o);
+  FitSummary fit;
+  if (!model.Fit(data, rng, &fit, &error)) state.SkipWithError(error.c_str());
+  long long nonzeros = 0;
+  for (auto _ : state) {
+    nonzeros = 0;
+    for (const auto& w : model.WeightsAllActions(model.Support(), 81, nullptr)) nonzeros += w.NonZeros();
+  }
+  state.counters["nonzeros"] = static_cast<double>(nonzeros);
+}
+BENCHMARK(BM_CmeNavigationSupportWeights)
+    ->ArgsProduct({{1000, 2000}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
     ->Iterations(1);
 
 }  // namespace
