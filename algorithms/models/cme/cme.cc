@@ -285,6 +285,11 @@ std::unique_ptr<TransitionModel> MakeCme(bool incremental, Contraction contracti
       !ReadKernelSystemOptions(*in.effective_backend_options, &o.system, error) ||
       !MakeCmeOptions(in.mdp, in.kernel, in.model, &o, error))
     return nullptr;
+  if (o.action_factored_weights && o.system.type != KernelSystemType::kSchur) {
+    *error = in.name + ": model.action_factored_weights needs backend schur (it reads A⁻¹), not " +
+             *in.effective_backend;
+    return nullptr;
+  }
   return std::make_unique<CmeModel>(in.mdp, in.name, o);
 }
 
