@@ -14,23 +14,35 @@
 namespace cmerl {
 namespace {
 
+// Navigation (81 actions), n transitions of uniformly random actions (ε = 1) from the task's
+// start, and its kernel scalings (fig3_3_quad_nav's). False, and the benchmark skipped, when
+// the MDP cannot be made.
+bool NavigationData(benchmark::State& state, int n, std::unique_ptr<Mdp>* mdp, Dataset* data,
+                    KernelConfig* kernel, Rng& rng) {
+  std::string error;
+  *mdp = MakeMdp("quad_navigation", true, Params{}, &error);
+  if (!*mdp) {
+    state.SkipWithError(error.c_str());
+    return false;
+  }
+  Dataset all((*mdp)->StateDim());
+  const RewardGreedyPolicy any(**mdp);
+  while (all.size() < n) RolloutEpisodes(**mdp, any, {1.0, 1.0}, 100, 0.99, rng, &all);
+  *data = all.Head(n);
+  kernel->state_scaling = Eigen::VectorXd{{0.2, 0.2, 0.2, 0.01, 0.01, 0.01, 1, 1, 1, 0.01, 0.01, 0.01, 0}};
+  kernel->state_action_scaling.resize(16);
+  kernel->state_action_scaling << kernel->state_scaling, 0.01, 0.01, 0.01;
+  return true;
+}
+
 void BM_KsNavigationPlanning(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   std::string error;
-  const auto mdp = MakeMdp("quad_navigation", true, Params{}, &error);
-  if (!mdp) {
-    state.SkipWithError(error.c_str());
-    return;
-  }
   Rng rng(1);
-  Dataset all(mdp->StateDim());
-  const RewardGreedyPolicy any(*mdp);
-  while (all.size() < n) RolloutEpisodes(*mdp, any, {1.0, 1.0}, 100, 0.99, rng, &all);
-  const Dataset data = all.Head(n);
+  std::unique_ptr<Mdp> mdp;
+  Dataset data(0);
   KernelSmoothingOptions o;
-  o.kernel.state_scaling = Eigen::VectorXd{{0.2, 0.2, 0.2, 0.01, 0.01, 0.01, 1, 1, 1, 0.01, 0.01, 0.01, 0}};
-  o.kernel.state_action_scaling.resize(16);
-  o.kernel.state_action_scaling << o.kernel.state_scaling, 0.01, 0.01, 0.01;
+  if (!NavigationData(state, n, &mdp, &data, &o.kernel, rng)) return;
   o.kernel.state_bandwidth = 1.0;
   o.bandwidth = 0.13572088083;
   KernelSmoothingModel model(*mdp, o);
@@ -66,20 +78,11 @@ BENCHMARK(BM_KsNavigationPlanning)
 void BM_CmeNavigationSupportWeights(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   std::string error;
-  const auto mdp = MakeMdp("quad_navigation", true, Params{}, &error);
-  if (!mdp) {
-    state.SkipWithError(error.c_str());
-    return;
-  }
   Rng rng(1);
-  Dataset all(mdp->StateDim());
-  const RewardGreedyPolicy any(*mdp);
-  while (all.size() < n) RolloutEpisodes(*mdp, any, {1.0, 1.0}, 100, 0.99, rng, &all);
-  const Dataset data = all.Head(n);
+  std::unique_ptr<Mdp> mdp;
+  Dataset data(0);
   CmeOptions o;
-  o.kernel.state_scaling = Eigen::VectorXd{{0.2, 0.2, 0.2, 0.01, 0.01, 0.01, 1, 1, 1, 0.01, 0.01, 0.01, 0}};
-  o.kernel.state_action_scaling.resize(16);
-  o.kernel.state_action_scaling << o.kernel.state_scaling, 0.01, 0.01, 0.01;
+  if (!NavigationData(state, n, &mdp, &data, &o.kernel, rng)) return;
   o.bandwidth = 0.772226052473;
   o.regulariser = 6.71963657257e-05 / 200;
   o.contraction = Contraction::kL1Projection;

@@ -113,8 +113,9 @@ bool FlamAdmmOptions::IsValid(std::string* error) const {
 
 FlamAdmmModel::FlamAdmmModel(const Mdp& mdp, const FlamAdmmOptions& options)
     : mdp_(mdp), options_(options) {
-  std::string ignored;
-  solver_ = CreateRidgeLeastSquares(options.least_squares, &ignored);
+  std::string ignored;  // `eigen` factors its own normal equations (FactoredFStep)
+  if (options.least_squares != LeastSquaresType::kEigen)
+    solver_ = CreateRidgeLeastSquares(options.least_squares, &ignored);
 }
 
 Eigen::MatrixXd FlamAdmmModel::Features(const RowMatrix& states, int a) const {
