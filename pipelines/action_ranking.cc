@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "algorithms/planning/greedy_action.h"
+
 namespace cmerl {
 
 namespace {
@@ -26,13 +28,6 @@ Eigen::VectorXd Ranks(const Eigen::VectorXd& x) {
 
 double StandardDeviation(const Eigen::VectorXd& x) {
   return std::sqrt((x.array() - x.mean()).square().mean());
-}
-
-Eigen::Index ArgMax(const Eigen::VectorXd& x) {  // ties to the lowest index, as ActMany
-  Eigen::Index best = 0;
-  for (Eigen::Index a = 1; a < x.size(); ++a)
-    if (x[a] > x[best]) best = a;
-  return best;
 }
 
 // V̂ at every row of `next`: the plan's greedy value, 0 where the state is absorbing (counted in
@@ -105,7 +100,7 @@ ActionRanking RankActions(const Mdp& mdp, const PseudoMdpGreedyPolicy& policy,
   for (int i = 0; i < m; ++i) {
     const Eigen::VectorXd q_hat = q_model.row(i).transpose();
     const Eigen::VectorXd q_real = q_lookahead.row(i).transpose();
-    const double best = q_real.maxCoeff(), chosen = q_real[ArgMax(q_hat)];
+    const double best = q_real.maxCoeff(), chosen = q_real[GreedyAction(q_hat)];
     out.top_agreement += chosen == best;
     out.regret_greedy += best - chosen;
     out.regret_random += best - q_real.mean();
@@ -129,7 +124,7 @@ ActionRanking RankActions(const Mdp& mdp, const PseudoMdpGreedyPolicy& policy,
 std::vector<int> LookaheadPolicy::ActMany(const RowMatrix& states) const {
   const Eigen::MatrixXd q = LookaheadValues(mdp_, policy_, states, samples_, rng_);
   std::vector<int> best(q.rows());
-  for (Eigen::Index i = 0; i < q.rows(); ++i) best[i] = ArgMax(q.row(i).transpose());
+  for (Eigen::Index i = 0; i < q.rows(); ++i) best[i] = GreedyAction(q.row(i));
   return best;
 }
 

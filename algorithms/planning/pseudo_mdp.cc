@@ -1,5 +1,6 @@
 #include "algorithms/planning/pseudo_mdp.h"
 
+#include "algorithms/planning/greedy_action.h"
 #include "backends/stopwatch.h"
 
 namespace cmerl {
@@ -31,10 +32,8 @@ Eigen::MatrixXd PseudoMdpGreedyPolicy::ActionValues(const RowMatrix& states) con
 
 std::vector<int> PseudoMdpGreedyPolicy::ActMany(const RowMatrix& states) const {
   const Eigen::MatrixXd q = ActionValues(states);
-  std::vector<int> best(q.rows(), 0);
-  for (Eigen::Index i = 0; i < q.rows(); ++i)
-    for (int a = 1; a < q.cols(); ++a)  // ties go to the lowest index
-      if (q(i, a) > q(i, best[i])) best[i] = a;
+  std::vector<int> best(q.rows());
+  for (Eigen::Index i = 0; i < q.rows(); ++i) best[i] = GreedyAction(q.row(i));
   return best;
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "algorithms/common/kernel_basis.h"
+#include "algorithms/planning/greedy_action.h"
 #include "backends/column_major_gram.h"
 #include "backends/kernel.h"
 #include "backends/stopwatch.h"
@@ -114,12 +115,7 @@ Eigen::MatrixXd PcmeLearner::ActionValues(const RowMatrix& states) const {
 std::vector<int> PcmeLearner::GreedyActions(const RowMatrix& states) const {
   const Eigen::MatrixXd Q = ActionValues(states);
   std::vector<int> out(states.rows());
-  for (Eigen::Index i = 0; i < Q.rows(); ++i) {
-    Eigen::Index best = 0;
-    for (Eigen::Index a = 1; a < Q.cols(); ++a)  // ties go to the lowest index
-      if (Q(i, a) > Q(i, best)) best = a;
-    out[i] = static_cast<int>(best);
-  }
+  for (Eigen::Index i = 0; i < Q.rows(); ++i) out[i] = GreedyAction(Q.row(i));
   return out;
 }
 
