@@ -317,10 +317,6 @@ TEST_F(Cli, RunBadInputIsOneLineAndNoResults) {
                  "backend.rank_cap must be >= 1, got 0");
   ExpectBadInput("run --config " + WriteConfig("be5.yaml", cme + "backend: {taper_radius: 2}\n"),
                  "missing key 'backend.name'");
-  ExpectBadInput("run --config " + WriteConfig("be6.yaml", cme +
-                                                   "backend: lapack\n"
-                                                   "model: {action_factored_weights: true}\n"),
-                 "model.action_factored_weights needs backend schur (it reads A⁻¹), not lapack");
   ExpectBadInput("run --config " + WriteConfig("flag.yaml", ok) + " --frobnicate", "frobnicate");
   // A NaN in a loaded dataset.
   const fs::path data = dir_ / "nan.csv";

@@ -242,10 +242,9 @@ ParamSpecs CmeParamSpecs() {
   s.push_back({"incremental_weights", ParamKind::kFlag, {1}, 0, false, 1,
                "CME-Schur, exact backends: between relearns update the support's weights by the "
                "block inverse (O(n²m) for m new rows) instead of solving them again (O(n³))"});
-  s.push_back({"action_factored_weights", ParamKind::kFlag, {0}, 0, false, 1,
+  s.push_back({"action_factored_weights", ParamKind::kFlag, {1}, 0, false, 1,
                "schur backend: every action's weights at once from A⁻¹ and the product kernel "
-               "(about |A| times less arithmetic; rounding, hence the greedy argmax's near-ties, "
-               "differs)"});
+               "(about |A| times less arithmetic; other backends solve each action)"});
   return s;
 }
 
@@ -285,11 +284,6 @@ std::unique_ptr<TransitionModel> MakeCme(bool incremental, Contraction contracti
       !ReadKernelSystemOptions(*in.effective_backend_options, &o.system, error) ||
       !MakeCmeOptions(in.mdp, in.kernel, in.model, &o, error))
     return nullptr;
-  if (o.action_factored_weights && o.system.type != KernelSystemType::kSchur) {
-    *error = in.name + ": model.action_factored_weights needs backend schur (it reads A⁻¹), not " +
-             *in.effective_backend;
-    return nullptr;
-  }
   return std::make_unique<CmeModel>(in.mdp, in.name, o);
 }
 

@@ -53,10 +53,10 @@ struct CmeOptions {
   // incremental, exact backends: between relearns update the support's weights by the block
   // inverse (growing_weights.h) instead of solving them again.
   bool incremental_weights = true;
-  // schur backend: WeightsAllActions off the cache through action_factored_weights.h. Off by
-  // default: it moves rounding, and on the quadrocopter's near-tied actions that moves the
-  // greedy argmax (docs/performance.md).
-  bool action_factored_weights = false;
+  // schur backend: WeightsAllActions off the cache through action_factored_weights.h (other
+  // backends keep no A⁻¹ and solve each action's columns). Same α up to rounding; with the
+  // greedy policy's tie rule (greedy_action.h) the same runs (docs/performance.md).
+  bool action_factored_weights = true;
   KernelSystemOptions system;  // backend by name and its options (`cmerl list backends`)
   // Memory budget of one solve's right-hand sides in WeightsAllActions: 2^28 doubles (2 GiB;
   // the solve's peak is a small multiple: the solution and its copy exist beside them)

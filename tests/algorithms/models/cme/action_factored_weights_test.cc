@@ -110,7 +110,7 @@ TEST(ActionFactoredWeights, NeedsTheExplicitInverse) {
   EXPECT_FALSE(factored.ready());
 }
 
-// The CME's WeightsAllActions through the factored path (schur), in several chunks of query
+// The CME's WeightsAllActions through the factored path (schur's default), in several chunks of query
 // states (a budget of 3 states per chunk), against the lapack backend's per-action solves:
 // contracted weights (normalised: dense; L1-projected: CSR) agree to 1e-9 in every row.
 TEST(ActionFactoredWeights, TheCmesWeightsAgreeWithTheCholeskyBackendsInChunks) {
@@ -131,8 +131,7 @@ TEST(ActionFactoredWeights, TheCmesWeightsAgreeWithTheCholeskyBackendsInChunks) 
       o.regulariser = 1e-4;
       o.contraction = contraction;
       o.system.type = type;
-      o.max_rhs_doubles = 2 * 150 * 81 * 3;
-      o.action_factored_weights = true;
+      o.max_rhs_doubles = 2 * 150 * 81 * 3;  // the factored path is the default (schur only)
       CmeModel model(*mdp, "cme", o);
       Rng rng(1);
       FitSummary s;
