@@ -271,8 +271,8 @@ class SchurInverseSystem final : public KernelSystem {
     X->noalias() = Inverse() * B;
   }
   bool InverseColumns(const std::vector<int>& order, Eigen::MatrixXd* out) const override {
-    out->resize(n_, static_cast<Eigen::Index>(order.size()));
-    for (size_t k = 0; k < order.size(); ++k) out->col(k) = Inverse().col(order[k]);
+    ReserveTopLeft(out, n_, static_cast<Eigen::Index>(order.size()));
+    for (size_t k = 0; k < order.size(); ++k) out->col(k).head(n_) = Inverse().col(order[k]);
     return true;
   }
   double FactorFlops() const override {  // potrf, then potrs on the identity

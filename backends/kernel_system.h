@@ -78,7 +78,8 @@ class KernelSystem {
   // α = A⁻¹ k(X, Q), one column per row of Q, with the same kernel as the factor.
   virtual void SolveKernel(const RowMatrix& Q, Eigen::MatrixXd* alpha) const;
 
-  // out = A⁻¹[:, order], the inverse's columns in the given order, when the backend holds A⁻¹
+  // A⁻¹[:, order], the inverse's columns in the given order, into the top-left n × |order|
+  // block of *out (which keeps its capacity: backends/capacity.h), when the backend holds A⁻¹
   // explicitly (schur); false otherwise, and *out is untouched.
   virtual bool InverseColumns(const std::vector<int>& /*order*/, Eigen::MatrixXd* /*out*/) const {
     return false;

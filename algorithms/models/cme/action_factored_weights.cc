@@ -15,6 +15,7 @@ bool ActionFactoredWeights::Prepare(const Mdp& mdp, const KernelSystem& system,
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int i, int j) { return actions[i] < actions[j]; });
   if (!system.InverseColumns(order, &inverse_by_action_)) return false;
+  n_ = n;
   states_by_action_ = train_states(order, Eigen::all);
   begin_.assign(A + 1, 0);
   for (int i : order) ++begin_[actions[i] + 1];
@@ -33,14 +34,14 @@ bool ActionFactoredWeights::Prepare(const Mdp& mdp, const KernelSystem& system,
 
 void ActionFactoredWeights::Clear() {
   ready_ = false;
-  inverse_by_action_.resize(0, 0);
+  n_ = 0;  // inverse_by_action_ keeps its storage: the next fit's is a little larger
   states_by_action_.resize(0, 0);
   begin_.clear();
   present_.clear();
 }
 
 Eigen::Map<Eigen::MatrixXd> ActionFactoredWeights::Solve(const RowMatrix& states) const {
-  const Eigen::Index n = inverse_by_action_.rows(), q = states.rows();
+  const Eigen::Index n = n_, q = states.rows();
   const Eigen::Index A = action_kernel_.rows(), P = static_cast<Eigen::Index>(present_.size());
   if (y_.size() < static_cast<size_t>(n * q * P)) y_.resize(n * q * P);
   if (alpha_.size() < static_cast<size_t>(n * q * A)) alpha_.resize(n * q * A);
@@ -49,7 +50,8 @@ Eigen::Map<Eigen::MatrixXd> ActionFactoredWeights::Solve(const RowMatrix& states
   Eigen::Map<Eigen::MatrixXd> y(y_.data(), n, q * P);
   for (Eigen::Index p = 0; p < P; ++p) {
     const Eigen::Index b = begin_[present_[p]], m = begin_[present_[p] + 1] - b;
-    y.middleCols(p * q, q).noalias() = inverse_by_action_.middleCols(b, m) * ks.middleRows(b, m);
+    y.middleCols(p * q, q).noalias() =
+        inverse_by_action_.block(0, b, n, m) * ks.middleRows(b, m);
   }
   // α(·, a) = Σ_c k_A(c, a) Y_c over the actions c in the data: each Y_c is n·q contiguous
   // doubles, a column of (nq × P).

@@ -137,7 +137,8 @@ bool CmeModel::Replay(const Dataset& data, Rng& rng, const FitSummary&, std::str
 bool CmeModel::RefreshSupportWeights(int num_actions) const {
   std::vector<RowMatrix> queries;
   for (int a = 0; a < num_actions; ++a) queries.push_back(StateActionRows(mdp_, support_, a));
-  return growing_.Refresh(*system_, queries);
+  const bool all_actions = factored_.ready() && num_actions == mdp_.NumActions();
+  return growing_.Refresh(*system_, queries, all_actions ? &factored_ : nullptr, &support_);
 }
 
 Eigen::MatrixXd CmeModel::RawWeights(const RowMatrix& states, int a) const {

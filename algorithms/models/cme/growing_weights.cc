@@ -1,5 +1,7 @@
 #include "algorithms/models/cme/growing_weights.h"
 
+#include <algorithm>
+
 #include "backends/column_major_gram.h"
 #include "backends/capacity.h"
 
@@ -38,7 +40,8 @@ Eigen::Block<Eigen::MatrixXd> GrowingWeights::Scratch() {
   return scratch_.topLeftCorner(rows_, cols_);
 }
 
-bool GrowingWeights::Refresh(const KernelSystem& system, const std::vector<RowMatrix>& queries) {
+bool GrowingWeights::Refresh(const KernelSystem& system, const std::vector<RowMatrix>& queries,
+                             const ActionFactoredWeights* factored, const RowMatrix* states) {
   const Eigen::Index n = system.size(), q = queries.front().rows();
   const auto actions = static_cast<Eigen::Index>(queries.size());
   if (static_cast<double>(n) * q * (actions + 1) > static_cast<double>(max_doubles_)) {
@@ -50,23 +53,35 @@ bool GrowingWeights::Refresh(const KernelSystem& system, const std::vector<RowMa
                       q >= cols_ && static_cast<Eigen::Index>(alpha_.size()) == actions;
   const Eigen::Index old_rows = update ? rows_ : 0, old_cols = update ? cols_ : 0;
   alpha_.resize(actions);
-  Eigen::MatrixXd solved;
   for (Eigen::Index a = 0; a < actions; ++a) {
     Eigen::MatrixXd& alpha = alpha_[a];
     ReserveTopLeft(&alpha, n, q);
-    if (old_cols > 0) {
-      const RowMatrix old_queries = queries[a].topRows(old_cols);
-      auto top = alpha.topLeftCorner(old_rows, old_cols);
-      // β = S⁻¹(k(X_new, Q) − Bᵀα), then α ← α − Eβ.
-      Eigen::MatrixXd beta = ColumnMajorGram(p.kernel, p.X_new, old_queries);
-      beta.noalias() -= p.B.transpose() * top;
-      p.schur.solveInPlace(beta);
-      top.noalias() -= p.E * beta;
-      alpha.block(old_rows, 0, n - old_rows, old_cols) = beta;
+    if (old_cols == 0) continue;
+    const RowMatrix old_queries = queries[a].topRows(old_cols);
+    auto top = alpha.topLeftCorner(old_rows, old_cols);
+    // β = S⁻¹(k(X_new, Q) − Bᵀα), then α ← α − Eβ.
+    Eigen::MatrixXd beta = ColumnMajorGram(p.kernel, p.X_new, old_queries);
+    beta.noalias() -= p.B.transpose() * top;
+    p.schur.solveInPlace(beta);
+    top.noalias() -= p.E * beta;
+    alpha.block(old_rows, 0, n - old_rows, old_cols) = beta;
+  }
+  // The new queries' columns.
+  if (factored && factored->ready() && states) {
+    // Every action's at once, in chunks of states whose columns under all actions (and the
+    // factored path's products, as many again) stay about one action's cache matrix.
+    const Eigen::Index chunk = std::max<Eigen::Index>(64, q / actions);
+    for (Eigen::Index first = old_cols; first < q; first += chunk) {
+      const Eigen::Index count = std::min(chunk, q - first);
+      const auto all = factored->Solve(states->middleRows(first, count));  // action a at a·count
+      for (Eigen::Index a = 0; a < actions; ++a)
+        alpha_[a].block(0, first, n, count) = all.middleCols(a * count, count);
     }
-    if (q > old_cols) {
+  } else if (q > old_cols) {
+    Eigen::MatrixXd solved;
+    for (Eigen::Index a = 0; a < actions; ++a) {
       system.SolveKernel(queries[a].bottomRows(q - old_cols), &solved);
-      alpha.block(0, old_cols, n, q - old_cols) = solved;
+      alpha_[a].block(0, old_cols, n, q - old_cols) = solved;
     }
   }
   rows_ = n;

@@ -12,12 +12,15 @@
 //
 // Memory: |A| matrices of n × |Q| doubles, held with capacity (grown by 1.25× when full) so an
 // iteration writes into pages it already touched (first touch costs ~2.3 s/GiB here). Beyond
-// `max_doubles` cached entries it declines and the CME solves from scratch as before.
+// `max_doubles` cached entries it declines and the CME solves from scratch as before. The new
+// columns through the factored weights come in chunks of about |Q|/|A| states, so their
+// buffers (kept by ActionFactoredWeights) hold about two more n × |Q| matrices.
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
 #include <string>
 #include <vector>
 
+#include "algorithms/models/cme/action_factored_weights.h"
 #include "backends/kernel.h"
 #include "backends/kernel_system.h"
 
@@ -38,8 +41,11 @@ class GrowingWeights {
   // Brings the cached weights to the system's size for `queries` (one matrix of state-action rows
   // per action, whose first rows are the cached queries when one append separates them):
   // updated by the block formula when BeforeAppend prepared it, else solved. False (and nothing
-  // cached) when they would exceed max_doubles.
-  bool Refresh(const KernelSystem& system, const std::vector<RowMatrix>& queries);
+  // cached) when they would exceed max_doubles. With `factored` ready for the system, the new
+  // queries' columns come from it, every action's at once (2n²c flop for c new states instead
+  // of 2n²c per action); `states` are then the queries' states (row i of every queries[a]).
+  bool Refresh(const KernelSystem& system, const std::vector<RowMatrix>& queries,
+               const ActionFactoredWeights* factored = nullptr, const RowMatrix* states = nullptr);
 
   // The raw weights of action a after Refresh: n × |Q|, one column per query.
   Eigen::Block<Eigen::MatrixXd> Weights(int a) { return alpha_[a].topLeftCorner(rows_, cols_); }

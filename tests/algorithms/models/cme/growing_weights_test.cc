@@ -20,31 +20,39 @@ Dataset CartPoleData(const CartPole& mdp, int blocks, int steps, Rng& rng) {
 
 class GrowingWeightsTest : public ::testing::TestWithParam<KernelSystemType> {};
 
-// The block update over many appends against K + κI assembled and factored from scratch.
+// The block update over many appends against K + κI assembled and factored from scratch: the
+// worst relative error of the cached weights, and of the backend's own solve (*worst_own).
 // Bandwidth and ridge as the CV picks them on cart-pole (σ_SA 0.4, λ = 1e-5 at n = 30: κ =
-// 3e-4), 19 appends of 30 rows. The schur backend's grown inverse is itself off by ~1e-9 after
-// them, and E = A⁻¹B inherits it: the bound is 1e-10 beyond the backend's own solve's error.
-TEST_P(GrowingWeightsTest, UpdatedWeightsEqualAFreshSolveOverManyAppends) {
+// 3e-4), 19 appends of 30 rows. With `factored` (schur only), the new columns come from the
+// action-factored weights, prepared for each grown system as the CME does.
+double WorstOverAppends(KernelSystemType type, bool factored, double* worst_own) {
   const CartPole mdp{CartPoleOptions{}};
   Rng rng(11);
   const Dataset data = CartPoleData(mdp, 20, 30, rng);
   const RowMatrix X = data.StateActions(mdp), S1 = data.NextStates();
   const GaussianKernel kernel{Eigen::VectorXd{{1, 0.25, 1e-4}}, 0.4};
   const double ridge = 30 * 1e-5;
-  auto system = CreateKernelSystem(GetParam());
+  auto system = CreateKernelSystem(type);
   std::string error;
-  ASSERT_TRUE(system->FactorKernel(kernel, X.topRows(30), ridge, &error)) << error;
+  EXPECT_TRUE(system->FactorKernel(kernel, X.topRows(30), ridge, &error)) << error;
   GrowingWeights growing(1LL << 26);
-  double worst = 0.0, worst_own = 0.0;  // the update's and the backend's own solve's error
+  ActionFactoredWeights all_actions;
+  double worst = 0.0;  // the update's error
+  *worst_own = 0.0;
   for (int n = 30; n <= X.rows(); n += 30) {
     if (n > 30) {
-      ASSERT_TRUE(growing.BeforeAppend(*system, kernel, X.topRows(n - 30),
+      EXPECT_TRUE(growing.BeforeAppend(*system, kernel, X.topRows(n - 30),
                                        X.middleRows(n - 30, 30), ridge, &error)) << error;
-      ASSERT_TRUE(system->AppendKernel(X.middleRows(n - 30, 30), &error)) << error;
+      EXPECT_TRUE(system->AppendKernel(X.middleRows(n - 30, 30), &error)) << error;
+    }
+    if (factored) {
+      const std::vector<int> actions(data.actions().begin(), data.actions().begin() + n);
+      EXPECT_TRUE(all_actions.Prepare(mdp, *system, kernel, data.States().topRows(n), actions));
     }
     std::vector<RowMatrix> queries;
     for (int a = 0; a < 3; ++a) queries.push_back(StateActionRows(mdp, S1.topRows(n), a));
-    ASSERT_TRUE(growing.Refresh(*system, queries));
+    const RowMatrix states = S1.topRows(n);
+    EXPECT_TRUE(growing.Refresh(*system, queries, factored ? &all_actions : nullptr, &states));
     EXPECT_EQ(growing.updated_columns(), n - 30);  // every old column updated, none re-solved
     // The reference: K + κI assembled and factored from scratch (dense LLT).
     RowMatrix K;
@@ -59,17 +67,34 @@ TEST_P(GrowingWeightsTest, UpdatedWeightsEqualAFreshSolveOverManyAppends) {
       Eigen::MatrixXd own;
       system->SolveKernel(queries[a], &own);
       const Eigen::MatrixXd got = growing.Weights(a);
-      ASSERT_EQ(got.rows(), n);
-      ASSERT_EQ(got.cols(), n);
+      EXPECT_EQ(got.rows(), n);
+      EXPECT_EQ(got.cols(), n);
+      if (got.rows() != n || got.cols() != n) return 1.0;
       worst = std::max(worst, (got - truth).norm() / truth.norm());
-      worst_own = std::max(worst_own, (own - truth).norm() / truth.norm());
+      *worst_own = std::max(*worst_own, (own - truth).norm() / truth.norm());
     }
   }
-  ASSERT_EQ(X.rows(), 600);
+  EXPECT_EQ(X.rows(), 600);
+  return worst;
+}
+
+// The schur backend's grown inverse is itself off by ~1e-9 after the appends, and E = A⁻¹B
+// inherits it: the bound is 1e-10 beyond the backend's own solve's error.
+TEST_P(GrowingWeightsTest, UpdatedWeightsEqualAFreshSolveOverManyAppends) {
+  double worst_own = 0.0;
+  const double worst = WorstOverAppends(GetParam(), false, &worst_own);
   EXPECT_LT(worst, 1e-10 + worst_own) << ToString(GetParam());
   char text[64];
   std::snprintf(text, sizeof text, "%.3g (the backend's own solve: %.3g)", worst, worst_own);
   RecordProperty("worst_relative_error", text);
+}
+
+// The new columns from the action-factored weights (the CME-Schur default), to the same bound.
+TEST(GrowingWeights, FactoredNewColumnsEqualAFreshSolveOverManyAppends) {
+  double worst_own = 0.0;
+  const double worst = WorstOverAppends(KernelSystemType::kSchur, true, &worst_own);
+  EXPECT_LT(worst, 1e-10 + worst_own);
+  std::printf("factored: worst %.3g, the backend's own solve %.3g\n", worst, worst_own);
 }
 
 // Nothing is cached beyond the budget; the caller then solves from scratch.
