@@ -11,7 +11,8 @@ bool ActionFactoredWeights::Prepare(const Mdp& mdp, const KernelSystem& system,
   Clear();
   const int A = mdp.NumActions();
   const Eigen::Index n = train_states.rows(), ds = train_states.cols();
-  std::vector<int> order(n);
+  std::vector<int>& order = order_;
+  order.resize(n);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int i, int j) { return actions[i] < actions[j]; });
   if (!system.InverseColumns(order, &inverse_by_action_)) return false;
@@ -36,6 +37,7 @@ void ActionFactoredWeights::Clear() {
   ready_ = false;
   n_ = 0;  // inverse_by_action_ keeps its storage: the next fit's is a little larger
   states_by_action_.resize(0, 0);
+  order_.clear();
   begin_.clear();
   present_.clear();
 }
@@ -59,6 +61,35 @@ Eigen::Map<Eigen::MatrixXd> ActionFactoredWeights::Solve(const RowMatrix& states
   Eigen::Map<Eigen::MatrixXd> alpha_flat(alpha_.data(), n * q, A);
   alpha_flat.noalias() = y_flat * action_kernel_(present_, Eigen::all);
   return Eigen::Map<Eigen::MatrixXd>(alpha_.data(), n, q * A);
+}
+
+Eigen::Map<Eigen::MatrixXd> ActionFactoredWeights::TransposedProducts(
+    const Eigen::MatrixXd& E, const RowMatrix& states) const {
+  const Eigen::Index n = n_, m = E.cols(), q = states.rows();
+  const Eigen::Index A = action_kernel_.rows(), P = static_cast<Eigen::Index>(present_.size());
+  Eigen::MatrixXd e(n, m);  // E's rows grouped by action, zero past its end
+  for (Eigen::Index k = 0; k < n; ++k)
+    if (order_[k] < E.rows()) e.row(k) = E.row(order_[k]);
+    else e.row(k).setZero();
+  if (z_.size() < static_cast<size_t>(m * q * P)) z_.resize(m * q * P);
+  if (products_.size() < static_cast<size_t>(m * q * A)) products_.resize(m * q * A);
+  Eigen::Map<Eigen::MatrixXd> z(z_.data(), m, q * P);  // Z_c = E[I_c, :]ᵀ K_S[I_c, ·] at c·q
+  // K_S in chunks of query states: a few tens of MB at a time, not n × q at once.
+  constexpr Eigen::Index kChunk = 512;
+  RowMatrix ks;
+  for (Eigen::Index first = 0; first < q; first += kChunk) {
+    const Eigen::Index count = std::min(kChunk, q - first);
+    GramMatrix(state_kernel_, states_by_action_, states.middleRows(first, count), &ks);
+    for (Eigen::Index p = 0; p < P; ++p) {
+      const Eigen::Index b = begin_[present_[p]], size = begin_[present_[p] + 1] - b;
+      z.middleCols(p * q + first, count).noalias() =
+          e.middleRows(b, size).transpose() * ks.middleRows(b, size);
+    }
+  }
+  Eigen::Map<const Eigen::MatrixXd> z_flat(z_.data(), m * q, P);
+  Eigen::Map<Eigen::MatrixXd> out_flat(products_.data(), m * q, A);
+  out_flat.noalias() = z_flat * action_kernel_(present_, Eigen::all);
+  return Eigen::Map<Eigen::MatrixXd>(products_.data(), m, q * A);
 }
 
 }  // namespace cmerl

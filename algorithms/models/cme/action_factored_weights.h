@@ -31,6 +31,15 @@ class ActionFactoredWeights {
   // much as its products): valid until the next Solve.
   Eigen::Map<Eigen::MatrixXd> Solve(const RowMatrix& states) const;
 
+  // Eᵀ k(X, (s, a)) of every query state under every action, for E with one row per training
+  // point in their original order (rows past E's end count as zero: E of the system before an
+  // append) and m columns: m × (|A|·q), action a's q columns at a·q. With the product kernel it
+  // is Σ_c k_A(c, a) E[I_c, :]ᵀ K_S[I_c, ·], 2nmq flop for all actions where each action's own
+  // product costs 2nmq (the block update's Bᵀα = Eᵀk(X, Q), growing_weights.h). A view of a
+  // buffer kept across calls, valid until the next call.
+  Eigen::Map<Eigen::MatrixXd> TransposedProducts(const Eigen::MatrixXd& E,
+                                                 const RowMatrix& states) const;
+
  private:
   bool ready_ = false;
   GaussianKernel state_kernel_;
@@ -39,11 +48,12 @@ class ActionFactoredWeights {
   // took 2.52 s with a fresh buffer, 1.60 s with this, side by side; 1.28 s without the path).
   Eigen::MatrixXd inverse_by_action_;
   Eigen::Index n_ = 0;
+  std::vector<int> order_;             // training point of each grouped position
   RowMatrix states_by_action_;         // the training states in the same order
   std::vector<Eigen::Index> begin_;    // action c's columns: [begin_[c], begin_[c + 1])
   std::vector<int> present_;           // the actions c with training points
   Eigen::MatrixXd action_kernel_;      // k_A(c, a), |A| × |A|
-  mutable std::vector<double> y_, alpha_;
+  mutable std::vector<double> y_, alpha_, z_, products_;
 };
 
 }  // namespace cmerl

@@ -53,6 +53,11 @@ bool GrowingWeights::Refresh(const KernelSystem& system, const std::vector<RowMa
                       q >= cols_ && static_cast<Eigen::Index>(alpha_.size()) == actions;
   const Eigen::Index old_rows = update ? rows_ : 0, old_cols = update ? cols_ : 0;
   alpha_.resize(actions);
+  const bool all_actions = factored && factored->ready() && states;
+  // Bᵀα = Eᵀk(X, Q) of every action at once from the product kernel, or per action.
+  const double* e_products = nullptr;
+  if (all_actions && old_cols > 0)
+    e_products = factored->TransposedProducts(p.E, states->topRows(old_cols)).data();
   for (Eigen::Index a = 0; a < actions; ++a) {
     Eigen::MatrixXd& alpha = alpha_[a];
     ReserveTopLeft(&alpha, n, q);
@@ -61,13 +66,17 @@ bool GrowingWeights::Refresh(const KernelSystem& system, const std::vector<RowMa
     auto top = alpha.topLeftCorner(old_rows, old_cols);
     // β = S⁻¹(k(X_new, Q) − Bᵀα), then α ← α − Eβ.
     Eigen::MatrixXd beta = ColumnMajorGram(p.kernel, p.X_new, old_queries);
-    beta.noalias() -= p.B.transpose() * top;
+    const Eigen::Index m = beta.rows();
+    if (e_products)
+      beta -= Eigen::Map<const Eigen::MatrixXd>(e_products + a * m * old_cols, m, old_cols);
+    else
+      beta.noalias() -= p.B.transpose() * top;
     p.schur.solveInPlace(beta);
     top.noalias() -= p.E * beta;
     alpha.block(old_rows, 0, n - old_rows, old_cols) = beta;
   }
   // The new queries' columns.
-  if (factored && factored->ready() && states) {
+  if (all_actions) {
     // Every action's at once, in chunks of states whose columns under all actions (and the
     // factored path's products, as many again) stay about one action's cache matrix.
     const Eigen::Index chunk = std::max<Eigen::Index>(64, q / actions);

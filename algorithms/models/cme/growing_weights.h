@@ -41,9 +41,10 @@ class GrowingWeights {
   // Brings the cached weights to the system's size for `queries` (one matrix of state-action rows
   // per action, whose first rows are the cached queries when one append separates them):
   // updated by the block formula when BeforeAppend prepared it, else solved. False (and nothing
-  // cached) when they would exceed max_doubles. With `factored` ready for the system, the new
-  // queries' columns come from it, every action's at once (2n²c flop for c new states instead
-  // of 2n²c per action); `states` are then the queries' states (row i of every queries[a]).
+  // cached) when they would exceed max_doubles. With `factored` ready for the system, every
+  // action's Bᵀα (as Eᵀk(X, Q)) and new queries' columns come from it at once (2nmq and 2n²c
+  // flop for c new states, instead of that per action); `states` are then the queries' states
+  // (row i of every queries[a]).
   bool Refresh(const KernelSystem& system, const std::vector<RowMatrix>& queries,
                const ActionFactoredWeights* factored = nullptr, const RowMatrix* states = nullptr);
 

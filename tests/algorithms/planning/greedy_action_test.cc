@@ -25,7 +25,7 @@ TEST(GreedyAction, TheLargestValueWins) {
 TEST(GreedyAction, ValuesWithinTheToleranceAreTiesToTheLowestIndex) {
   EXPECT_EQ(GreedyAction(Eigen::Vector3d(0.2, 1.0, 1.0)), 1);
   EXPECT_EQ(GreedyAction(Eigen::Vector3d(0.2, 1.0, 1.0 + 1e-12)), 1);
-  EXPECT_EQ(GreedyAction(Eigen::Vector3d(-5.0 - 1e-11, -5.0, 0.0 - 6.0)), 0);
+  EXPECT_EQ(GreedyAction(Eigen::Vector3d(-5.0 - 1e-11, -5.0, -6.0)), 0);
   EXPECT_EQ(GreedyAction(Eigen::Vector3d(0.0, 0.0, 0.0)), 0);
 }
 
@@ -38,10 +38,11 @@ TEST(GreedyAction, AnInfiniteValueIsTheOnlyBest) {
 // The case that made the rule: navigation data that only hover (fig3_3_quad_nav's ε = 0 start),
 // so every direction's α(s, a) is k_A(hover, a)·α(s, hover) with the same k_A, and their Q̂ tie
 // in exact arithmetic. With v = −1 the directions (less mass) beat hover where the mass is
-// positive. The per-action solves and the action-factored weights round differently; their greedy
-// actions must not: hover or direction 1, the same at every state. (Strict argmax differed at 294 of 1000 states of
-// the real run's first fit, session 19.)
-TEST(GreedyAction, TheCmesBackendsAgreeWhereTheDataCannotTellActionsApart) {
+// positive. The per-action solves and the action-factored weights round differently; their
+// greedy actions must not: hover or direction 1, the same at every state. (The strict argmax
+// differed at 294 of 1000 states of the real run's first fit, session 19; with tolerance 0
+// this test fails.)
+TEST(GreedyAction, PerActionAndFactoredWeightsAgreeWhereTheDataCannotTellActionsApart) {
   std::string error;
   const auto mdp = MakeMdp("quad_navigation", true, Params{}, &error);
   ASSERT_TRUE(mdp) << error;

@@ -95,6 +95,39 @@ TEST(ActionFactoredWeights, DataOfOneActionServeEveryAction) {
   }
 }
 
+// Eᵀk(X, (s, a)) for every action from the product kernel against the Gram matrix of each
+// action's state-action queries, with E shorter than the data (the system before an append:
+// the missing rows count as zero), to 1e-12 relative.
+TEST(ActionFactoredWeights, TransposedProductsEqualEachActionsGramProduct) {
+  std::string error;
+  const auto mdp = MakeMdp("quad_navigation", true, Params{}, &error);
+  ASSERT_TRUE(mdp) << error;
+  Rng rng(9);
+  const Dataset data = RandomActionData(*mdp, 200, rng);
+  const Task task = NavigationTask();
+  const GaussianKernel kernel{task.sa_scaling, task.bandwidth};
+  auto system = CreateKernelSystem(KernelSystemType::kSchur);
+  ASSERT_TRUE(system->FactorKernel(kernel, data.StateActions(*mdp), 1e-3, &error)) << error;
+  ActionFactoredWeights factored;
+  ASSERT_TRUE(factored.Prepare(*mdp, *system, kernel,
+                               RowMatrix(data.StateActions(*mdp).leftCols(mdp->StateDim())),
+                               data.actions()));
+  const Eigen::MatrixXd E = Eigen::MatrixXd::Random(170, 7);
+  const RowMatrix queries = data.NextStates().topRows(9);
+  const Eigen::MatrixXd got = factored.TransposedProducts(E, queries);
+  ASSERT_EQ(got.rows(), 7);
+  ASSERT_EQ(got.cols(), 9 * 81);
+  const RowMatrix X = data.StateActions(*mdp).topRows(170);
+  double worst = 0.0;
+  for (int a = 0; a < 81; ++a) {
+    RowMatrix k;
+    GramMatrix(kernel, X, StateActionRows(*mdp, queries, a), &k);
+    const Eigen::MatrixXd want = E.transpose() * k;
+    worst = std::max(worst, (got.middleCols(a * 9, 9) - want).norm() / want.norm());
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
 TEST(ActionFactoredWeights, NeedsTheExplicitInverse) {
   std::string error;
   const auto mdp = MakeMdp("cart_pole", true, Params{}, &error);
