@@ -12,7 +12,9 @@
 #include "algorithms/learners/registry.h"
 #include "algorithms/models/cme/cme.h"
 #include "algorithms/planning/pseudo_mdp.h"
+#include "backends/column_major_gram.h"
 #include "backends/params.h"
+#include "backends/pivoted_cholesky.h"
 #include "bench/work_counters.h"
 #include "data/mdps/registry.h"
 #include "data/rollout.h"
@@ -66,9 +68,11 @@ void BM_RolloutQuery(benchmark::State& state) {
 }
 BENCHMARK(BM_RolloutQuery)->Apply([](auto* b) { AtLoopSizes(b); });
 
-// Floor, m = 0.8n training and t = 0.2n held-out points: the eigendecomposition's tridiagonal
-// reduction and back-transformation (4/3 m³ + 2m³; divide and conquer adds its own), Uᵀ L_tr U
-// (4m³), Uᵀ K_{tr,te} and Uᵀ L_te (2m²t each), B Bᵀ (m²t).
+// Floor, m = 0.8n training and t = 0.2n held-out points, r the rank of the next-state Gram's
+// factor W (cme.cc): the eigendecomposition's tridiagonal reduction and back-transformation
+// (4/3 m³ + 2m³; divide and conquer adds its own), B = Uᵀ K_{tr,te} and G = Uᵀ W_tr
+// (2m²(t + r)), B Bᵀ and G Gᵀ (m²(t + r)), Uᵀ L_te = G W_teᵀ (2mrt); and the pivoted Cholesky
+// of the n × n Gram (n²r − nr² + r³/3), which the whole CV shares but this one cell pays.
 void BM_CmeCvFold(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   std::string error;
@@ -87,7 +91,17 @@ void BM_CmeCvFold(benchmark::State& state) {
   for (auto _ : state)
     if (!model.CrossValidate(data, fold_of, &grid, &error)) state.SkipWithError(error.c_str());
   const double m = n - (n + 4) / 5, t = (n + 4) / 5;
-  Work(state, (4.0 / 3 + 2 + 4) * m * m * m + 5.0 * m * m * t, 0.0);
+  Eigen::MatrixXd W;
+  const RowMatrix S1 = data.NextStates();
+  PivotedCholesky(ColumnMajorGram({o.kernel.state_scaling, o.kernel.state_bandwidth}, S1, S1),
+                  kCvNextStateGramTolerance, &W);
+  const double r = static_cast<double>(W.cols());
+  const double nn = n;
+  Work(state,
+       (4.0 / 3 + 2) * m * m * m + 3.0 * m * m * (t + r) + 2.0 * m * r * t +
+           nn * nn * r - nn * r * r + r * r * r / 3,
+       0.0);
+  state.SetLabel("r = " + std::to_string(W.cols()));
 }
 BENCHMARK(BM_CmeCvFold)->Apply([](auto* b) { AtLoopSizes(b); });
 

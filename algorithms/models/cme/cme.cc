@@ -7,6 +7,7 @@
 #include "backends/column_major_gram.h"
 #include "backends/kernel.h"
 #include "backends/l1_projection.h"
+#include "backends/pivoted_cholesky.h"
 #include "backends/stopwatch.h"
 #include "backends/symmetric_eigen.h"
 
@@ -41,14 +42,20 @@ bool CmeModel::CrossValidate(const Dataset& data, const std::vector<int>& fold_o
   grid->bandwidths = options_.cv.Bandwidths();
   grid->lambdas = options_.cv.Lambdas();
   grid->losses = Eigen::MatrixXd::Zero(grid->bandwidths.size(), grid->lambdas.size());
+  // The next-state Gram as L ≈ W Wᵀ (n × r), once for every fold and σ: then Uᵀ L_tr U = G Gᵀ
+  // with G = Uᵀ W_tr, 3m²r flop instead of 4m³. r is a few percent of n on mountain car (138 at
+  // n = 2000) and 0.4–0.8n on cart-pole (docs/performance.md).
+  Eigen::MatrixXd W;
+  if (!PivotedCholesky(ColumnMajorGram(L, S1, S1), kCvNextStateGramTolerance, &W)) {
+    *error = "cross-validation: the next-state Gram's pivoted Cholesky failed";
+    return false;
+  }
   for (int f = 0; f < options_.cv.folds; ++f) {
     std::vector<int> tr, te;
     for (int i = 0; i < n; ++i) (fold_of[i] == f ? te : tr).push_back(i);
     if (te.empty() || tr.empty()) continue;
     const RowMatrix Xtr = X(tr, Eigen::all), Xte = X(te, Eigen::all);
-    const Eigen::MatrixXd Ltr = ColumnMajorGram(L, S1(tr, Eigen::all), S1(tr, Eigen::all));
-    const Eigen::MatrixXd Lte =
-        ColumnMajorGram(L, S1(tr, Eigen::all), S1(te, Eigen::all));  // tr × te
+    const Eigen::MatrixXd Wtr = W(tr, Eigen::all), Wte = W(te, Eigen::all);
     const double ntr = static_cast<double>(tr.size());
     for (Eigen::Index g = 0; g < grid->bandwidths.size(); ++g) {
       const GaussianKernel k{options_.kernel.state_action_scaling, grid->bandwidths[g]};
@@ -59,13 +66,13 @@ bool CmeModel::CrossValidate(const Dataset& data, const std::vector<int>& fold_o
         return false;
       }
       const Eigen::MatrixXd B = U.transpose() * ColumnMajorGram(k, Xtr, Xte);  // tr × te
-      const Eigen::MatrixXd C = U.transpose() * Lte;
-      const Eigen::MatrixXd M = U.transpose() * Ltr * U;
-      Eigen::MatrixXd H(B.rows(), B.rows());
-      H.setZero();
+      const Eigen::MatrixXd G = U.transpose() * Wtr;
+      const Eigen::MatrixXd C = G * Wte.transpose();  // Uᵀ L_te
+      Eigen::MatrixXd H = Eigen::MatrixXd::Zero(B.rows(), B.rows()), M = H;
       H.selfadjointView<Eigen::Lower>().rankUpdate(B);  // B Bᵀ
-      H = H.selfadjointView<Eigen::Lower>();
+      M.selfadjointView<Eigen::Lower>().rankUpdate(G);  // Uᵀ L_tr U
       H = H.cwiseProduct(M);
+      H = H.selfadjointView<Eigen::Lower>();
       const Eigen::VectorXd c = B.cwiseProduct(C).rowwise().sum();
       for (Eigen::Index l = 0; l < grid->lambdas.size(); ++l) {
         const Eigen::VectorXd d = (eig.array() + ntr * grid->lambdas[l]).inverse().matrix();

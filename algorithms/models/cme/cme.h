@@ -69,6 +69,10 @@ struct CmeOptions {
   bool IsValid(int state_dim, int action_dim, std::string* error) const;
 };
 
+// The CV writes the next-state Gram as L ≈ W Wᵀ (pivoted Cholesky) with every entry of
+// L − W Wᵀ at most this: 45 ulps of its unit diagonal (cme.cc, docs/performance.md).
+inline constexpr double kCvNextStateGramTolerance = 1e-14;
+
 // The held-out losses of a CV grid: losses(g, l) for bandwidth g and λ index l, averaged over
 // all points. Exposed for tests against a naive per-(fold, σ, λ) solve.
 struct CmeCvGrid {
