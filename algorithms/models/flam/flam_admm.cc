@@ -6,6 +6,7 @@
 #include "backends/kernel.h"
 #include "backends/stopwatch.h"
 #include "backends/l1_projection.h"
+#include "backends/symmetric_eigen.h"
 
 namespace cmerl {
 
@@ -19,7 +20,8 @@ class FStep {
   virtual bool Setup(const RowMatrix& K, Eigen::MatrixXd phi, double mu, double ridge,
                      std::string* error) = 0;
   virtual bool Apply(const Eigen::MatrixXd& X, Eigen::MatrixXd* FPhi, std::string* error) = 0;
-  virtual void F(Eigen::MatrixXd* F) const = 0;  // at the last Apply's X
+  virtual void F(const Eigen::MatrixXd& X, Eigen::MatrixXd* F) const = 0;  // X: the last Apply's
+  virtual Eigen::Index Rank() const { return 0; }
 };
 
 // The normal equations F G = K + μ X Φ_cᵀ with G = K² + μ Φ_c Φ_cᵀ + ridge·I = LLᵀ, factored
@@ -28,8 +30,16 @@ class FStep {
 // 12n³ flop per iteration on cart-pole (|A| = 3), where forming [I, √μX][K; √μΦ_cᵀ] and solving
 // for F, then F Φ_c, took 16n³. The same algebra as the `eigen` least squares, grouped
 // differently, so only the last bits differ from it.
+//
+// μRRᵀ = Q diag(λ) Qᵀ has λ in [0, 1) (μΦ_cΦ_cᵀ ⪯ G) and, for Gaussian features, mostly tiny
+// λ: on mountain car 359 of 1500 exceed 1e-14. With B = RᵀQ_k for the k directions above the
+// tolerance, RᵀR ≈ B Bᵀ, so an iteration costs 12n²k flop; the dropped part of μ X RᵀR is at
+// most the tolerance times ‖X‖. F itself needs X Rᵀ, whose dropped part is only below
+// √(tolerance/μ)‖X‖, so it is formed once with the whole R. Setting up costs about 10n³ once
+// per fit (μRRᵀ and its eigendecomposition), against 50 iterations of 12n³.
 class FactoredFStep final : public FStep {
  public:
+  explicit FactoredFStep(double rank_tolerance) : rank_tolerance_(rank_tolerance) {}
   bool Setup(const RowMatrix& K, Eigen::MatrixXd phi, double mu, double ridge,
              std::string* error) override {
     mu_ = mu;
@@ -49,25 +59,46 @@ class FactoredFStep final : public FStep {
     llt_.matrixL().solveInPlace(c0t);
     C0_ = c0t.transpose();
     C_.noalias() = C0_ * R_;
+    B_.resize(0, 0);
+    if (rank_tolerance_ > 0.0) {
+      Eigen::MatrixXd S = Eigen::MatrixXd::Zero(d, d);
+      S.selfadjointView<Eigen::Lower>().rankUpdate(R_, mu);
+      Eigen::VectorXd lambda;
+      if (!SymmetricEigen(&S, &lambda)) {
+        *error = "flam_admm: the F step's eigendecomposition failed";
+        return false;
+      }
+      const Eigen::Index k = (lambda.array() > rank_tolerance_).count();  // ascending: the last k
+      if (k < d) B_.noalias() = R_.transpose() * S.rightCols(k);
+    }
     return true;
   }
   bool Apply(const Eigen::MatrixXd& X, Eigen::MatrixXd* FPhi, std::string*) override {
-    W_.noalias() = X * R_.transpose();
     *FPhi = C_;
-    FPhi->noalias() += mu_ * (W_ * R_);
+    if (B_.size() == 0) {
+      W_.noalias() = X * R_.transpose();
+      FPhi->noalias() += mu_ * (W_ * R_);
+    } else {
+      W_.noalias() = X * B_;
+      FPhi->noalias() += mu_ * (W_ * B_.transpose());
+    }
     return true;
   }
-  void F(Eigen::MatrixXd* F) const override {
+  void F(const Eigen::MatrixXd& X, Eigen::MatrixXd* F) const override {
     // F L = C₀ + μW  ⇔  Lᵀ Fᵀ = (C₀ + μW)ᵀ.
-    Eigen::MatrixXd Ft = (C0_ + mu_ * W_).transpose();
+    Eigen::MatrixXd W;
+    if (B_.size() != 0) W.noalias() = X * R_.transpose();
+    Eigen::MatrixXd Ft = (C0_ + mu_ * (B_.size() == 0 ? W_ : W)).transpose();
     llt_.matrixU().solveInPlace(Ft);
     *F = Ft.transpose();
   }
+  Eigen::Index Rank() const override { return B_.size() == 0 ? R_.rows() : B_.cols(); }
 
  private:
+  double rank_tolerance_;
   double mu_ = 0.0;
   Eigen::LLT<Eigen::MatrixXd> llt_;
-  Eigen::MatrixXd R_, C0_, C_, W_;
+  Eigen::MatrixXd R_, C0_, C_, W_, B_;  // B_ = RᵀQ_k when compressed, else empty
 };
 
 // Any `least_squares` backend (ceres): the design [Ψᵀ, √μ Φ_c] and targets [I, √μ X] make the
@@ -93,7 +124,7 @@ class LeastSquaresFStep final : public FStep {
     FPhi->noalias() = F_ * phi_;
     return true;
   }
-  void F(Eigen::MatrixXd* F) const override { *F = F_; }
+  void F(const Eigen::MatrixXd&, Eigen::MatrixXd* F) const override { *F = F_; }
 
  private:
   RidgeLeastSquares& solver_;
@@ -104,7 +135,8 @@ class LeastSquaresFStep final : public FStep {
 }  // namespace
 
 bool FlamAdmmOptions::IsValid(std::string* error) const {
-  if (!(mu > 0.0) || !(ridge >= 0.0) || max_iterations < 1 || !(tolerance > 0.0)) {
+  if (!(mu > 0.0) || !(ridge >= 0.0) || max_iterations < 1 || !(tolerance > 0.0) ||
+      !(f_step_rank_tolerance >= 0.0)) {
     *error = "flam_admm: need mu > 0, ridge >= 0, max_iterations >= 1, tolerance > 0";
     return false;
   }
@@ -155,7 +187,7 @@ bool FlamAdmmModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std:
   GramMatrix({options_.cme.kernel.state_action_scaling, bandwidth_}, train_, train_, &k);
   std::unique_ptr<FStep> step;
   if (options_.least_squares == LeastSquaresType::kEigen)
-    step = std::make_unique<FactoredFStep>();
+    step = std::make_unique<FactoredFStep>(options_.f_step_rank_tolerance);
   else
     step = std::make_unique<LeastSquaresFStep>(*solver_);
   if (!step->Setup(k, std::move(phi), options_.mu, options_.ridge, error)) return false;
@@ -175,7 +207,8 @@ bool FlamAdmmModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std:
     U += FPhi - Z;  // (iii)
     residual = (FPhi - Z).norm() / std::sqrt(static_cast<double>(FPhi.size()));
   }
-  step->F(&F_);
+  step->F(X, &F_);
+  f_step_rank_ = step->Rank();
   max_constraint_norm_ = FPhi.colwise().lpNorm<1>().maxCoeff();
   summary->bandwidth = bandwidth_;
   summary->ridge = options_.ridge;

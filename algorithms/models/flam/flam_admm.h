@@ -7,8 +7,9 @@
 // by scaled ADMM on the split Z = F Φ_c (Φ_c: d × n|A| constraint features), each iteration
 //   (i)   Z ← column-wise projection of F Φ_c + U onto the unit L1 ball (Duchi et al. 2008),
 //   (ii)  F ← argmin ½‖FΨᵀ − I‖² + μ/2 ‖FΦ_c − Z + U‖² + ridge/2 ‖F‖²  (a ridge least squares:
-//         `eigen` factors its normal equations once per fit and iterates on F Φ_c alone, 12n³
-//         flop per iteration with 3 actions; `ceres` solves it row by row, the cross-check),
+//         `eigen` factors its normal equations once per fit and iterates on F Φ_c alone, 12n²k
+//         flop per iteration with 3 actions, k ≤ n the F step's numerical rank (flam_admm.cc);
+//         `ceres` solves it row by row, the cross-check),
 //   (iii) U ← U + F Φ_c − Z,
 // until the primal residual ‖FΦ_c − Z‖_F / √(n·n|A|) ≤ tolerance or max_iterations.
 // The thesis's modifications: μ = 0.5 and a ridge of 1e-6 in the F step; σ_SA is not
@@ -29,6 +30,9 @@ struct FlamAdmmOptions {
   int max_iterations = 50;
   double tolerance = 1e-4;
   LeastSquaresType least_squares = LeastSquaresType::kEigen;
+  // `eigen`'s F step keeps only the directions of μRRᵀ (flam_admm.cc) with eigenvalue above
+  // this, so F Φ_c moves by at most this times ‖Z − U‖; 0 keeps all n. Not a config key.
+  double f_step_rank_tolerance = 1e-14;
   bool IsValid(std::string* error) const;
 };
 
@@ -47,6 +51,8 @@ class FlamAdmmModel final : public TransitionModel {
   const Eigen::MatrixXd& F() const { return F_; }
   // The largest ‖F ψ(s'ᵢ, a)‖₁ over the constraint set after the last fit.
   double MaxConstraintNorm() const { return max_constraint_norm_; }
+  // The directions the last fit's `eigen` F step kept (n without compression).
+  Eigen::Index FStepRank() const { return f_step_rank_; }
 
  private:
   WeightMatrix ComputeWeights(const RowMatrix& states, int a, RowNorms* raw) const override;
@@ -60,6 +66,7 @@ class FlamAdmmModel final : public TransitionModel {
   RowMatrix train_, support_;
   Eigen::MatrixXd F_;  // m × d
   double max_constraint_norm_ = 0.0;
+  Eigen::Index f_step_rank_ = 0;
 };
 
 // The model: section's parameters of FLAM-ADMM (its bandwidth's CV is the CME's).

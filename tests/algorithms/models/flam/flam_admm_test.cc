@@ -4,6 +4,7 @@
 
 #include "backends/kernel.h"
 #include "data/mdps/cart_pole.h"
+#include "data/mdps/mountain_car.h"
 #include "data/rollout.h"
 
 namespace cmerl {
@@ -124,6 +125,44 @@ TEST_F(FlamAdmmFit, TheConstraintHoldsAtConvergence) {
   FlamAdmmModel first(mdp, loose);
   ASSERT_TRUE(first.Fit(data, rng, &s, &error));
   EXPECT_GT(first.MaxConstraintNorm(), 1.05);
+}
+
+// The F step restricted to μRRᵀ's directions above 1e-14 against all n of them, through 50
+// ADMM iterations, on mountain car data at its scalings with a wide σ_SA, where the Gaussian
+// features are of low numerical rank (59 of 200 directions kept). Measured: the weights
+// 8.6e-13 apart, F 2.0e-14; asserted at 1e-10.
+TEST(FlamAdmm, CompressedFStepEqualsTheFullOne) {
+  MountainCar mdp{MountainCarOptions{}};
+  Dataset data(2);
+  Rng rng(5);
+  for (int e = 0; e < 2; ++e) Rollout(mdp, ConstantPolicy(1), 1.0, 100, 0.99, rng, &data);
+  FlamAdmmOptions full = Options(LeastSquaresType::kEigen);
+  full.cme.kernel.state_action_scaling = Eigen::VectorXd{{1, 100, 0.04}};
+  full.cme.kernel.state_scaling = Eigen::VectorXd{{1, 100}};
+  full.cme.bandwidth = 2.0;
+  full.max_iterations = 50;
+  FlamAdmmOptions compressed = full;
+  full.f_step_rank_tolerance = 0.0;
+  FlamAdmmModel a(mdp, full), b(mdp, compressed);
+  Rng r1(1), r2(1);
+  FitSummary sa, sb;
+  std::string error;
+  ASSERT_TRUE(a.Fit(data, r1, &sa, &error)) << error;
+  ASSERT_TRUE(b.Fit(data, r2, &sb, &error)) << error;
+  EXPECT_EQ(a.FStepRank(), data.size());
+  EXPECT_LT(b.FStepRank(), data.size() / 2);
+  double worst = 0.0;
+  for (int act = 0; act < 3; ++act) {
+    const Eigen::MatrixXd wa = a.Weights(data.NextStates(), act).dense();
+    const Eigen::MatrixXd wb = b.Weights(data.NextStates(), act).dense();
+    worst = std::max(worst, (wa - wb).cwiseAbs().maxCoeff() / wa.cwiseAbs().maxCoeff());
+  }
+  const double f_error = (a.F() - b.F()).norm() / a.F().norm();
+  std::printf("F step rank %ld of %d; weights' worst relative difference %.3g, F's %.3g\n",
+              long(b.FStepRank()), data.size(), worst, f_error);
+  EXPECT_LT(worst, 1e-10);
+  EXPECT_LT(f_error, 1e-10);
+  EXPECT_NEAR(sa.solver_residual, sb.solver_residual, 1e-9 * sa.solver_residual);
 }
 
 #ifdef CMERL_WITH_CERES
