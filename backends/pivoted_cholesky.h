@@ -8,8 +8,9 @@
 
 namespace cmerl {
 
-// Reads A's lower triangle. False if LAPACK reports an error (A not semi-definite beyond
-// rounding is not one: dpstrf then stops early, and the residual bound still holds).
+// Reads A's lower triangle. False if LAPACK reports an illegal argument; a rank below n is not
+// an error. For A not semi-definite dpstrf stops at the first pivot ≤ tolerance, and the bound
+// above need not hold.
 bool PivotedCholesky(Eigen::MatrixXd A, double tolerance, Eigen::MatrixXd* W);
 
 }  // namespace cmerl

@@ -137,7 +137,8 @@ class LeastSquaresFStep final : public FStep {
 bool FlamAdmmOptions::IsValid(std::string* error) const {
   if (!(mu > 0.0) || !(ridge >= 0.0) || max_iterations < 1 || !(tolerance > 0.0) ||
       !(f_step_rank_tolerance >= 0.0)) {
-    *error = "flam_admm: need mu > 0, ridge >= 0, max_iterations >= 1, tolerance > 0";
+    *error = "flam_admm: need mu > 0, ridge >= 0, max_iterations >= 1, tolerance > 0, "
+             "f_step_rank_tolerance >= 0";
     return false;
   }
   return true;

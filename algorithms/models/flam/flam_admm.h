@@ -51,7 +51,7 @@ class FlamAdmmModel final : public TransitionModel {
   const Eigen::MatrixXd& F() const { return F_; }
   // The largest ‖F ψ(s'ᵢ, a)‖₁ over the constraint set after the last fit.
   double MaxConstraintNorm() const { return max_constraint_norm_; }
-  // The directions the last fit's `eigen` F step kept (n without compression).
+  // The directions the last fit's `eigen` F step kept (n without compression; 0 with `ceres`).
   Eigen::Index FStepRank() const { return f_step_rank_; }
 
  private:
