@@ -97,18 +97,21 @@ Eigen::MatrixXd PcmeLearner::ExpectedNextFeatures(const RowMatrix& states,
 }
 
 Eigen::MatrixXd PcmeLearner::ActionValues(const RowMatrix& states) const {
-  const Eigen::Index q = states.rows();
+  const Eigen::Index q = states.rows(), ds = states.cols();
   const int actions = mdp_.NumActions();
-  Eigen::MatrixXd Q(q, actions);
   // E[φ(s′) | s, a]ᵀw = ψ(s, a)ᵀ(W w) (+ φ(s)ᵀw): one d-vector instead of a q × m product.
   const Eigen::VectorXd u = model_ * value_;
-  const Eigen::VectorXd base =
-      options_.delta_model ? Eigen::VectorXd(StateFeatures(states) * value_)
-                           : Eigen::VectorXd::Zero(q);
-  for (int a = 0; a < actions; ++a) {
-    Q.col(a) = gamma_ * (Psi(StateActionRows(mdp_, states, a)) * u + base);
+  // With ψ's product kernel every action's ψ(s, a)ᵀu is one product K_S (diag(u) K_Aᵀ): q·d
+  // state-kernel values for all actions, where forming each action's Ψ took |A|·q·d (81
+  // actions on the quadrocopter).
+  const Eigen::MatrixXd state_kernel =
+      ColumnMajorGram({options_.kernel.state_action_scaling.head(ds), psi_bandwidth_}, states,
+                      psi_state_centres_);
+  Eigen::MatrixXd Q = state_kernel * (u.asDiagonal() * psi_action_kernel_.transpose());
+  if (options_.delta_model) Q.colwise() += StateFeatures(states) * value_;
+  Q *= gamma_;
+  for (int a = 0; a < actions; ++a)
     for (Eigen::Index i = 0; i < q; ++i) Q(i, a) += mdp_.Reward(states.row(i).transpose(), a);
-  }
   return Q;
 }
 
@@ -157,6 +160,15 @@ bool PcmeLearner::LearnPsi(const Dataset& data, const std::vector<int>& eval, bo
   psi_bandwidth_ = basis.bandwidth;
   psi_ridge_ = basis.ridge;
   *weights = std::move(basis.weights);
+  // ψ's kernel is a product, ψ_j(s, a) = k_S(s, b_j^s)·k_A(a, b_j^a): its action factor for
+  // every action, once per ψ (ActionValues).
+  const Eigen::Index ds = mdp_.StateDim(), da = psi_centres_.cols() - ds;
+  const Eigen::VectorXd& scaling = options_.kernel.state_action_scaling;
+  RowMatrix values(mdp_.NumActions(), da);
+  for (int a = 0; a < mdp_.NumActions(); ++a) values.row(a) = mdp_.ActionValue(a).transpose();
+  psi_state_centres_ = psi_centres_.leftCols(ds);
+  psi_action_kernel_ = ColumnMajorGram({scaling.tail(da), psi_bandwidth_}, values,
+                                       RowMatrix(psi_centres_.rightCols(da)));
   return true;
 }
 
