@@ -68,7 +68,9 @@ bool PcmeOptions::IsValid(int state_dim, int action_dim, std::string* error) con
 
 PcmeLearner::PcmeLearner(const Mdp& mdp, std::string name, const PcmeOptions& options,
                          double gamma)
-    : mdp_(mdp), name_(std::move(name)), options_(options), gamma_(gamma), policy_(*this) {
+    : mdp_(mdp), name_(std::move(name)), options_(options), gamma_(gamma),
+      psi_state_centres_(0, mdp.StateDim()), psi_action_kernel_(mdp.NumActions(), 0),
+      policy_(*this) {
   if (!options_.learn_state_features) {
     const Eigen::VectorXd lo = options_.grid_lower.size() ? options_.grid_lower : mdp.StateLower();
     const Eigen::VectorXd hi = options_.grid_upper.size() ? options_.grid_upper : mdp.StateUpper();

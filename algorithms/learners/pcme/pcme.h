@@ -88,7 +88,6 @@ class PcmeLearner final : public Learner {
   double psi_bandwidth_ = 0.0;
   RowMatrix psi_state_centres_;        // B's state coordinates
   Eigen::MatrixXd psi_action_kernel_;  // k_A(a, b_j^a), |A| × |B|
-
   double psi_ridge_ = 0.0;     // ψ's backfit λ (eq. 4.8), cross-validated with σ at full updates
   RowMatrix phi_centres_;      // φ's centres (states)
   double phi_bandwidth_ = 0.0;

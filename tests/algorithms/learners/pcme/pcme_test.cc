@@ -73,6 +73,18 @@ TEST(Pcme, TheModelIsTheRidgeRegressionSolvedDirectly) {
   }
 }
 
+// Before any fit there is no ψ: the values are the rewards alone.
+TEST(Pcme, ActionValuesBeforeTheFirstFitAreTheRewards) {
+  MountainCar mdp{MountainCarOptions{}};
+  auto pcme = Make(mdp, MountainCarSettings());
+  const RowMatrix S = RandomData(mdp, 4).States().topRows(5);
+  const Eigen::MatrixXd Q = pcme->ActionValues(S);
+  ASSERT_EQ(Q.rows(), 5);
+  ASSERT_EQ(Q.cols(), mdp.NumActions());
+  for (int a = 0; a < mdp.NumActions(); ++a)
+    for (int i = 0; i < 5; ++i) EXPECT_EQ(Q(i, a), mdp.Reward(S.row(i).transpose(), a));
+}
+
 TEST(Pcme, ActionValuesAndThePolicyFollowTheModel) {
   MountainCar mdp{MountainCarOptions{}};
   for (bool delta : {false, true}) {
