@@ -53,6 +53,12 @@ RowMatrix StateActionRows(const Mdp& mdp, const RowMatrix& states, int a) {
   return q;
 }
 
+RowMatrix ActionValueRows(const Mdp& mdp) {
+  RowMatrix values(mdp.NumActions(), mdp.ActionValue(0).size());
+  for (int a = 0; a < mdp.NumActions(); ++a) values.row(a) = mdp.ActionValue(a).transpose();
+  return values;
+}
+
 RowMatrix Dataset::StateActions(const Mdp& mdp) const {
   const int da = static_cast<int>(mdp.ActionValue(0).size());
   RowMatrix X(size(), state_dim_ + da);

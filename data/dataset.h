@@ -47,5 +47,8 @@ class Dataset {
 Eigen::VectorXd StateAction(const Mdp& mdp, const State& s, int a);
 // The same for every row of `states`, all with action a.
 RowMatrix StateActionRows(const Mdp& mdp, const RowMatrix& states, int a);
+// Every action's value, one row per action (|A| × action dimension): the input of the action
+// factor k_A of a product kernel.
+RowMatrix ActionValueRows(const Mdp& mdp);
 
 }  // namespace cmerl

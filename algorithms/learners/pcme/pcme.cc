@@ -8,6 +8,7 @@
 #include "backends/kernel.h"
 #include "backends/stopwatch.h"
 #include "backends/symmetric_eigen.h"
+#include "data/dataset.h"
 
 namespace cmerl {
 
@@ -166,10 +167,8 @@ bool PcmeLearner::LearnPsi(const Dataset& data, const std::vector<int>& eval, bo
   // every action, once per ψ (ActionValues).
   const Eigen::Index ds = mdp_.StateDim(), da = psi_centres_.cols() - ds;
   const Eigen::VectorXd& scaling = options_.kernel.state_action_scaling;
-  RowMatrix values(mdp_.NumActions(), da);
-  for (int a = 0; a < mdp_.NumActions(); ++a) values.row(a) = mdp_.ActionValue(a).transpose();
   psi_state_centres_ = psi_centres_.leftCols(ds);
-  psi_action_kernel_ = ColumnMajorGram({scaling.tail(da), psi_bandwidth_}, values,
+  psi_action_kernel_ = ColumnMajorGram({scaling.tail(da), psi_bandwidth_}, ActionValueRows(mdp_),
                                        RowMatrix(psi_centres_.rightCols(da)));
   return true;
 }

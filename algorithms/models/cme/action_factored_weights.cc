@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "data/dataset.h"
+
 namespace cmerl {
 
 bool ActionFactoredWeights::Prepare(const Mdp& mdp, const KernelSystem& system,
@@ -24,8 +26,7 @@ bool ActionFactoredWeights::Prepare(const Mdp& mdp, const KernelSystem& system,
   for (int c = 0; c < A; ++c)
     if (begin_[c + 1] > begin_[c]) present_.push_back(c);
   state_kernel_ = {kernel.scaling.head(ds), kernel.bandwidth};
-  RowMatrix values(A, kernel.scaling.size() - ds);
-  for (int a = 0; a < A; ++a) values.row(a) = mdp.ActionValue(a).transpose();
+  const RowMatrix values = ActionValueRows(mdp);
   RowMatrix k;
   GramMatrix({kernel.scaling.tail(values.cols()), kernel.bandwidth}, values, values, &k);
   action_kernel_ = k;
