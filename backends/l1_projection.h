@@ -3,9 +3,9 @@
 //   minimise ½‖x − y‖²  subject to ‖x‖₁ ≤ z.
 // Outside the ball the solution is sign(y)·max(|y| − τ, 0) with τ the simplex threshold of |y|;
 // zeros appear wherever |y| ≤ τ, which is what makes projected weights sparse.
-// The threshold is found by Condat's algorithm (Condat 2016, "Fast projection onto the simplex
-// and the l1 ball", Math. Program. 158), O(n) in practice and deterministic; the sort-based
-// method of Duchi et al. (2008, Fig. 1) is the tests' reference.
+// The threshold is found by Michelot's algorithm (1986) from two lower bounds, O(n) in practice
+// and deterministic, τ summed in a fixed order over the entries kept (l1_projection.cc); the
+// sort-based method of Duchi et al. (2008, Fig. 1) is the tests' reference.
 #include <Eigen/Dense>
 
 namespace cmerl {

@@ -51,6 +51,38 @@ TEST(L1Projection, MatchesTheSortReferenceOnRandomVectors) {
   }
 }
 
+// Like a CME's raw weights: thousands of entries, mostly small, a few large, ‖y‖₁ ≫ z, so a
+// few dozen survive; and geometric spacings, where each of Michelot's passes drops few entries.
+TEST(L1Projection, MatchesTheSortReferenceOnLongHeavyTailedVectors) {
+  Rng rng(3);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int n = UniformInt(rng, 500, 4000);
+    Eigen::VectorXd y(n);
+    for (int i = 0; i < n; ++i) y[i] = StandardNormal(rng) * std::exp(3.0 * StandardNormal(rng)) / n;
+    ExpectMatchesReference(y, Uniform(rng, 0.1, 1.0) * y.lpNorm<1>());
+    ExpectMatchesReference(y, 1.0);
+  }
+  Eigen::VectorXd geometric(200);
+  for (int i = 0; i < 200; ++i) geometric[i] = std::pow(0.97, i) * (i % 2 ? -1 : 1);
+  ExpectMatchesReference(geometric, 1.0);
+  ExpectMatchesReference(geometric.reverse(), 5.0);
+}
+
+// τ's bits follow from the entries alone, not from where they lie in memory (the CME
+// contracts columns of matrices at every offset).
+TEST(L1Projection, ThresholdDoesNotDependOnTheAddress) {
+  Rng rng(11);
+  Eigen::VectorXd y(1001);
+  for (Eigen::Index i = 0; i < y.size(); ++i) y[i] = StandardNormal(rng) / 50.0;
+  const double tau = L1BallThreshold(y, 1.0);
+  EXPECT_GT(tau, 0.0);
+  Eigen::VectorXd buffer(y.size() + 8);
+  for (int offset = 1; offset < 8; ++offset) {
+    buffer.segment(offset, y.size()) = y;
+    EXPECT_EQ(L1BallThreshold(buffer.segment(offset, y.size()), 1.0), tau) << "offset " << offset;
+  }
+}
+
 TEST(L1Projection, TiesZerosAndSingleEntries) {
   ExpectMatchesReference(Eigen::VectorXd::Constant(7, 0.5), 1.0);             // all tied
   ExpectMatchesReference((Eigen::VectorXd(6) << 1, -1, 1, -1, 0, 0).finished(), 1.0);

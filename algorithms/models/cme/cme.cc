@@ -96,6 +96,9 @@ bool CmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::stri
   const bool relearn = !options_.incremental || system_->size() == 0 || n < n_old ||
                        options_.relearn.RelearnsAt(fits_);
   const RowMatrix X = data.StateActions(mdp_);
+  // factored_ still describes the last fit's system, the same backend as this one.
+  block_update_ = use_growing_ &&
+                  !(n_old > 0 && n > n_old && FreshSupportWeightsAreCheaper(n, n - n_old));
   if (relearn) {
     if (options_.bandwidth > 0.0) {
       bandwidth_ = options_.bandwidth;
@@ -117,7 +120,8 @@ bool CmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::stri
       return false;
   } else {
     const RowMatrix X_new = X.bottomRows(n - n_old);
-    if (use_growing_ &&
+    if (!block_update_) growing_.Clear();
+    if (block_update_ &&
         !growing_.BeforeAppend(*system_, {options_.kernel.state_action_scaling, bandwidth_},
                                train_, X_new, ridge_, error))
       return false;
@@ -137,8 +141,22 @@ bool CmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::stri
 bool CmeModel::Replay(const Dataset& data, Rng& rng, const FitSummary&, std::string* error) {
   FitSummary summary;
   if (!Fit(data, rng, &summary, error)) return false;
-  if (use_growing_) RefreshSupportWeights(mdp_.NumActions());
+  if (block_update_) RefreshSupportWeights(mdp_.NumActions());
   return true;
+}
+
+bool CmeModel::FreshSupportWeightsAreCheaper(Eigen::Index n, Eigen::Index m) const {
+  // After m rows join, the support's n weights under every action cost about 2n·m·n(|A| + 2)
+  // flop by the block update (growing_weights.h) and 2n³ + 2n²|A|² solved afresh by the factored
+  // path (action_factored_weights.h, at most |A| actions in the data). The quadrocopter's 81
+  // actions make the fresh solve the cheaper below n ≈ 10⁴ (navigation at n = 1800: the block
+  // update 5.3 s, the fresh solve 2.7 s); cart-pole's 3 only below n ≈ 990. Switching
+  // changes the weights' last bits, so it is only done where the update costs over 10¹⁰ flop:
+  // never on the 3-action tasks.
+  if (!factored_.ready()) return false;
+  const double a = mdp_.NumActions(), nn = static_cast<double>(n) * n;
+  const double block = 2.0 * nn * m * (a + 2), fresh = 2.0 * nn * n + 2.0 * nn * a * a;
+  return fresh < block && block > 1e10;
 }
 
 bool CmeModel::RefreshSupportWeights(int num_actions) const {
@@ -164,7 +182,7 @@ std::vector<WeightMatrix> CmeModel::WeightsAllActions(const RowMatrix& states, i
   // Several actions' kernel columns side by side: one solve reads the system once per chunk of
   // actions, whose right-hand side (n × q per action) stays under options_.max_rhs_doubles.
   std::vector<WeightMatrix> out;
-  if (use_growing_ && states.rows() == support_.rows() && states == support_) {
+  if (block_update_ && states.rows() == support_.rows() && states == support_) {
     if (RefreshSupportWeights(num_actions)) {
       for (int a = 0; a < num_actions; ++a) {
         auto alpha = growing_.Scratch();
@@ -178,8 +196,12 @@ std::vector<WeightMatrix> CmeModel::WeightsAllActions(const RowMatrix& states, i
   const Eigen::Index max_rhs = options_.max_rhs_doubles;
   if (factored_.ready() && num_actions == mdp_.NumActions() && q > 0) {
     // Chunks of query states whose weights under every action (and the products behind them,
-    // twice that) stay under the budget.
-    const Eigen::Index per = std::clamp<Eigen::Index>(max_rhs / (2 * n * num_actions), 1, q);
+    // twice that) stay under the budget, and of at most kFactoredChunkStates. The two buffers
+    // grow with the chunk, and their first touch costs ~2.3 s/GiB: navigation's support at
+    // n = 2000 took 8.6 s in chunks of 828 states (2 GB of buffers) and 3.2 s in chunks of 25,
+    // cold. Each chunk rereads A⁻¹: 8n² bytes against 2n² flop per state.
+    const Eigen::Index per = std::clamp<Eigen::Index>(max_rhs / (2 * n * num_actions), 1,
+                                                      std::min(q, kFactoredChunkStates));
     std::vector<std::vector<WeightMatrix>> parts(num_actions);
     for (Eigen::Index first = 0; first < q; first += per) {
       const Eigen::Index count = std::min(per, q - first);

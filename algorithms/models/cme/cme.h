@@ -80,6 +80,9 @@ struct CmeCvGrid {
   Eigen::MatrixXd losses;
 };
 
+// Query states per chunk of the action-factored weights (WeightsAllActions).
+inline constexpr Eigen::Index kFactoredChunkStates = 64;
+
 class CmeModel final : public TransitionModel {
  public:
   CmeModel(const Mdp& mdp, std::string name, const CmeOptions& options);
@@ -109,6 +112,9 @@ class CmeModel final : public TransitionModel {
   WeightMatrix ComputeWeights(const RowMatrix& states, int a, RowNorms* raw) const override;
   // GrowingWeights::Refresh for the support's state-actions under every action.
   bool RefreshSupportWeights(int num_actions) const;
+  // Whether solving the support's weights afresh by factored_ beats the block update after an
+  // append of m rows to n.
+  bool FreshSupportWeightsAreCheaper(Eigen::Index n, Eigen::Index m) const;
   // Contracts raw α (one column per query) and stores it dense or CSR.
   WeightMatrix Contract(Eigen::Ref<Eigen::MatrixXd> alpha, RowNorms* raw) const;
 
@@ -118,6 +124,7 @@ class CmeModel final : public TransitionModel {
   std::unique_ptr<KernelSystem> system_;
   // The support's raw weights between appends; a cache behind the const WeightsAllActions.
   bool use_growing_ = false;
+  bool block_update_ = false;  // use_growing_, unless this fit's fresh solve is cheaper
   mutable GrowingWeights growing_;
   // Every action's weights at once from A⁻¹ (schur): WeightsAllActions' path off the cache.
   ActionFactoredWeights factored_;

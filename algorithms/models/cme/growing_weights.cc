@@ -9,6 +9,7 @@ namespace cmerl {
 
 void GrowingWeights::Clear() {
   rows_ = cols_ = 0;
+  updated_columns_ = 0;
   pending_.valid = false;
 }
 

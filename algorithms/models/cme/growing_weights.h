@@ -10,6 +10,9 @@
 // exact backends (eigen, lapack, schur); the approximate ones (cholmod's taper, the low rank)
 // solve a different matrix than this formula assumes, so the CME does not use it for them.
 //
+// With the action-factored weights the CME solves afresh instead where that costs less (many
+// actions: CmeModel::FreshSupportWeightsAreCheaper).
+//
 // Memory: |A| matrices of n × |Q| doubles, held with capacity (grown by 1.25× when full) so an
 // iteration writes into pages it already touched (first touch costs ~2.3 s/GiB here). Beyond
 // `max_doubles` cached entries it declines and the CME solves from scratch as before. The new

@@ -184,5 +184,49 @@ TEST(ActionFactoredWeights, TheCmesWeightsAgreeWithTheCholeskyBackendsInChunks) 
   }
 }
 
+// After an append, CME-Schur solves the support's weights afresh through the factored path
+// where that is cheaper than the block update (81 actions, n = 600 after 300 new rows), and
+// keeps the block update on cart-pole's 3 actions at the same sizes. Either way its weights
+// equal the Cholesky backend's own solve, 1e-9 absolute (rows of unit L1 mass).
+TEST(ActionFactoredWeights, TheCmeSolvesManyActionsSupportWeightsAfreshWhereThatIsCheaper) {
+  for (const Task& task : {NavigationTask(), CartPoleTask()}) {
+    std::string error;
+    const auto mdp = MakeMdp(task.mdp, true, Params{}, &error);
+    ASSERT_TRUE(mdp) << error;
+    Rng data_rng(7);
+    const Dataset all = RandomActionData(*mdp, 600, data_rng);
+    std::vector<std::unique_ptr<CmeModel>> models;
+    for (const KernelSystemType type : {KernelSystemType::kSchur, KernelSystemType::kLapack}) {
+      CmeOptions o;
+      o.kernel.state_scaling = task.sa_scaling.head(mdp->StateDim());
+      o.kernel.state_action_scaling = task.sa_scaling;
+      o.bandwidth = task.bandwidth;
+      o.regulariser = 1e-4;
+      o.contraction = Contraction::kL1Projection;
+      o.system.type = type;
+      o.incremental = true;  // CME-Schur: fit 2 appends to fit 1's system
+      o.relearn.at = {1};
+      models.push_back(std::make_unique<CmeModel>(*mdp, "cme", o));
+    }
+    for (const int n : {300, 600}) {
+      for (auto& model : models) {
+        Rng rng(1);
+        FitSummary s;
+        ASSERT_TRUE(model->Fit(all.Head(n), rng, &s, &error)) << error;
+      }
+      const CmeModel &schur_model = *models[0], &lapack_model = *models[1];
+      const auto schur = schur_model.WeightsAllActions(schur_model.Support(), mdp->NumActions(), nullptr);
+      const bool many = mdp->NumActions() == 81;
+      EXPECT_EQ(schur_model.updated_weight_columns(), n == 600 && !many ? 300 : 0) << task.mdp;
+      for (const int a : {0, mdp->NumActions() / 2, mdp->NumActions() - 1}) {
+        const WeightMatrix own = lapack_model.Weights(lapack_model.Support(), a, nullptr);
+        const Eigen::MatrixXd diff =
+            Eigen::MatrixXd(schur[a].sparse()) - Eigen::MatrixXd(own.sparse());
+        EXPECT_LT(diff.cwiseAbs().maxCoeff(), 1e-9) << task.mdp << " n " << n << " action " << a;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace cmerl
