@@ -37,19 +37,22 @@ double ThresholdOutside(const Eigen::Ref<const Eigen::VectorXd>& y, double z, do
     active[k] = a;
     k += a > rho;
   }
-  // The largest entry always exceeds ρ (ρ < Σ_T/|T| ≤ max_T), so T is never empty; each pass
-  // that does not return drops at least one entry.
-  for (;;) {
-    rho = (LaneSum(active.data(), k) - z) / static_cast<double>(k);
+  // In exact arithmetic the largest entry always exceeds ρ (ρ < Σ_T/|T| ≤ max_T), so T never
+  // empties; rounding can empty it when z is below the entries' ulps, and then ρ, at or above
+  // every entry, is τ to rounding. Each pass that does not return drops at least one entry.
+  while (k > 0) {
+    const double next = (LaneSum(active.data(), k) - z) / static_cast<double>(k);
     size_t kept = 0;
     for (size_t i = 0; i < k; ++i) {
       const double a = active[i];
       active[kept] = a;
-      kept += a > rho;
+      kept += a > next;
     }
-    if (kept == k) return std::max(rho, 0.0);
+    rho = next;
+    if (kept == k) break;
     k = kept;
   }
+  return std::max(rho, 0.0);
 }
 
 void ProjectOutside(double z, double norm, Eigen::Ref<Eigen::VectorXd> y) {

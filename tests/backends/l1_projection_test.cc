@@ -89,6 +89,13 @@ TEST(L1Projection, TiesZerosAndSingleEntries) {
   ExpectMatchesReference((Eigen::VectorXd(5) << 0, 0, 3, 0, 0).finished(), 1.0);  // one spike
   ExpectMatchesReference((Eigen::VectorXd(1) << -4.0).finished(), 1.0);
   ExpectMatchesReference((Eigen::VectorXd(4) << 2, 2, 2, 1e-17).finished(), 1.0);
+  // A radius below the tied entries' rounding (z/n < ulp(0.1)/2): τ rounds to the entries, so
+  // the result is all zeros, within z of the exact one in ‖·‖₁, not y left outside the ball.
+  for (const double z : {1e-17, 1e-20}) {
+    Eigen::VectorXd tied = Eigen::VectorXd::Constant(1001, 0.1);
+    ProjectOntoL1Ball(z, tied);
+    EXPECT_LE(tied.lpNorm<1>(), 2 * z) << z;
+  }
   Eigen::VectorXd one_hot = Eigen::VectorXd::Zero(5);
   one_hot[2] = -3;
   ProjectOntoL1Ball(1.0, one_hot);
