@@ -197,7 +197,7 @@ std::vector<WeightMatrix> CmeModel::WeightsAllActions(const RowMatrix& states, i
   if (factored_.ready() && num_actions == mdp_.NumActions() && q > 0) {
     // Chunks of query states whose weights under every action (and the products behind them,
     // twice that) stay under the budget, and of at most kFactoredChunkStates. The two buffers
-    // grow with the chunk, and their first touch costs ~2.3 s/GiB: navigation's support at
+    // grow with the chunk, and their first touch costs ~2.8 s/GiB here: navigation's support at
     // n = 2000 took 8.6 s in chunks of 828 states (2 GB of buffers) and 3.2 s in chunks of 25,
     // cold. Each chunk rereads A⁻¹: 8n² bytes against 2n² flop per state.
     const Eigen::Index per = std::clamp<Eigen::Index>(max_rhs / (2 * n * num_actions), 1,
