@@ -8,12 +8,14 @@
 
 #include "algorithms/models/cme/growing_weights.h"
 #include "algorithms/planning/finite_mdp.h"
+#include "backends/blas_threads.h"
 #include "backends/kernel.h"
 #include "backends/kernel_system.h"
 #include "backends/l1_projection.h"
 #include "backends/least_squares.h"
 #include "backends/random.h"
 #include "backends/symmetric_eigen.h"
+#include "backends/thin_product.h"
 #include "bench/work_counters.h"
 
 namespace cmerl {
@@ -298,7 +300,7 @@ BENCHMARK(BM_SymmetricEigen)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// Projection of n-vectors onto the unit L1 ball (Condat): in cache, 16n bytes read and written.
+// Projection of n-vectors onto the unit L1 ball (Michelot): in cache, 16n bytes read and written.
 void BM_L1Projection(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const Eigen::VectorXd y = RandomMatrix(n, 1);
@@ -311,6 +313,30 @@ void BM_L1Projection(benchmark::State& state) {
   Work(state, 0.0, 16.0 * n);
 }
 BENCHMARK(BM_L1Projection)->Arg(1000)->Arg(2000)->Arg(4000)->Arg(8000);
+
+// The CME's weights at q query states, α = A⁻¹ K (n × n times n × q, 2n²q flops, A⁻¹'s 8n² bytes
+// read once), on one thread as the loop runs: range(2) = 0 the general product (OpenBLAS, which
+// packs A⁻¹ first), 1 backends/thin_product.h. q = 2 and 20 are the rollouts' collection and
+// evaluation steps, 64 the planner's chunks (kFactoredChunkStates).
+void BM_ThinProduct(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0)), q = static_cast<int>(state.range(1));
+  const Eigen::MatrixXd inverse = RandomMatrix(n, n, 1);
+  const RowMatrix k = RandomMatrix(n, q, 2);
+  Eigen::MatrixXd alpha(n, q);
+  const ScopedBlasThreads one(1);
+  for (auto _ : state) {
+    if (state.range(2) == 0)
+      alpha.noalias() = inverse * k;
+    else
+      ThinProduct(inverse, k, alpha);
+    benchmark::DoNotOptimize(alpha.data());
+  }
+  Work(state, 2.0 * n * double(n) * q, 8.0 * n * double(n));
+}
+BENCHMARK(BM_ThinProduct)
+    ->ArgsProduct({{1000, 2800, 7000}, {2, 20, 64}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // A pseudo-MDP with 3 actions: dense rows (the normalised CME) or CSR with 30 entries a row
 // (an L1-projected CME). 20 policy-evaluation sweeps per iteration; floor = reading the

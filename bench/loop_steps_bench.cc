@@ -47,8 +47,10 @@ LearnerSettings PeerSettings() {
   return s;
 }
 
-// Floor: the default schur backend multiplies its n × n inverse by 20 columns per action
-// (2n²·20 flops, 3 actions); the kernel columns and the projections are O(n) per column.
+// Floor: the default schur backend's action-factored weights multiply its n × n inverse by the
+// 20 states' kernel columns once for all 3 actions (2n²·20 flops, A⁻¹'s 8n² bytes;
+// action_factored_weights.h); the kernel columns, the mix over actions and the projections are
+// O(n) per column.
 void BM_RolloutQuery(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   std::string error;
@@ -63,7 +65,7 @@ void BM_RolloutQuery(benchmark::State& state) {
   const PseudoMdpGreedyPolicy policy(*mdp, *model, v, 0.99);
   const RowMatrix states = data.States().topRows(20);
   for (auto _ : state) benchmark::DoNotOptimize(policy.ActMany(states).data());
-  Work(state, 3.0 * 2.0 * n * double(n) * 20, 3.0 * 8.0 * n * double(n));
+  Work(state, 2.0 * n * double(n) * 20, 8.0 * n * double(n));
   state.SetLabel(model->Backend());
 }
 BENCHMARK(BM_RolloutQuery)->Apply([](auto* b) { AtLoopSizes(b); });

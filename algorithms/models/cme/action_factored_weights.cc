@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "backends/thin_product.h"
 #include "data/dataset.h"
 
 namespace cmerl {
@@ -51,10 +52,10 @@ Eigen::Map<Eigen::MatrixXd> ActionFactoredWeights::Solve(const RowMatrix& states
   RowMatrix ks;  // k_S(training states by action, query states): n × q
   GramMatrix(state_kernel_, states_by_action_, states, &ks);
   Eigen::Map<Eigen::MatrixXd> y(y_.data(), n, q * P);
+  // With q ≤ 64 (kFactoredChunkStates) a GEMM would spend as long packing A⁻¹ as multiplying.
   for (Eigen::Index p = 0; p < P; ++p) {
     const Eigen::Index b = begin_[present_[p]], m = begin_[present_[p] + 1] - b;
-    y.middleCols(p * q, q).noalias() =
-        inverse_by_action_.block(0, b, n, m) * ks.middleRows(b, m);
+    ThinProduct(inverse_by_action_.block(0, b, n, m), ks.middleRows(b, m), y.middleCols(p * q, q));
   }
   // α(·, a) = Σ_c k_A(c, a) Y_c over the actions c in the data: each Y_c is n·q contiguous
   // doubles, a column of (nq × P).

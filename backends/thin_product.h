@@ -1,0 +1,23 @@
+#pragma once
+// Y = B X for a tall B (n × m, column-major) and a thin X (m × q with q up to a few tens): the
+// CME's α = A⁻¹ k(X, Q) at the rollouts' 1–22 query states and the planner's chunks of 64
+// (action_factored_weights.cc). A general GEMM packs B into panels before it multiplies; with
+// thin X each element of B is used only 2q times, so packing it (a read and a write of all of B)
+// costs as much as the product: OpenBLAS spent 26 % of `make bench-peer`'s samples in
+// `dgemm_itcopy`. This product reads B where it lies, once, 8 rows by 16 columns at a time, with
+// B's columns prefetched ahead (thin_product.cc; measured in `BM_ThinProduct`).
+//
+// Every Yᵢₖ is one chain of fused multiply-adds over j = 0, 1, …, m − 1 in order, so its bits
+// depend only on row i of B and column k of X: not on q, the other columns, the blocking, the
+// alignment or the instruction set (the AVX2 path and the scalar one give the same bits).
+#include <Eigen/Core>
+
+#include "backends/kernel.h"
+
+namespace cmerl {
+
+// Y = B X. Y must be B.rows() × X.cols() and must not overlap B or X.
+void ThinProduct(const Eigen::Ref<const Eigen::MatrixXd>& B,
+                 const Eigen::Ref<const RowMatrix>& X, Eigen::Ref<Eigen::MatrixXd> Y);
+
+}  // namespace cmerl

@@ -1,0 +1,79 @@
+#include "backends/thin_product.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "backends/random.h"
+
+namespace cmerl {
+namespace {
+
+// The documented order, written out: Yᵢₖ = fma(B_{i,m−1}, X_{m−1,k}, … fma(B_{i0}, X_{0k}, +0)).
+Eigen::MatrixXd FmaChain(const Eigen::Ref<const Eigen::MatrixXd>& B,
+                         const Eigen::Ref<const RowMatrix>& X) {
+  Eigen::MatrixXd Y(B.rows(), X.cols());
+  for (Eigen::Index i = 0; i < B.rows(); ++i)
+    for (Eigen::Index k = 0; k < X.cols(); ++k) {
+      double acc = 0.0;
+      for (Eigen::Index j = 0; j < B.cols(); ++j) acc = std::fma(B(i, j), X(j, k), acc);
+      Y(i, k) = acc;
+    }
+  return Y;
+}
+
+bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// Views into larger matrices, so B's, X's and Y's strides exceed their shapes; sizes on both
+// sides of the 8-row tiles, the 16-column groups of B, the 6-column tiles and 64-column panels
+// of Y, and m = 0.
+TEST(ThinProduct, GivesTheBitsOfOneFmaChainPerEntryAtEveryShapeAndStride) {
+  Rng rng(5);
+  const int rows[] = {1, 7, 8, 9, 37, 300};
+  const int depths[] = {0, 1, 15, 16, 17, 250};
+  const int widths[] = {1, 2, 5, 6, 7, 13, 20, 64, 70};
+  for (int n : rows)
+    for (int m : depths)
+      for (int q : widths) {
+        Eigen::MatrixXd big_b(n + 3, m + 2);
+        RowMatrix big_x(m + 1, q + 4);
+        for (double& v : big_b.reshaped()) v = StandardNormal(rng);
+        for (double& v : big_x.reshaped()) v = StandardNormal(rng);
+        const auto B = big_b.block(2, 1, n, m);
+        const auto X = big_x.block(1, 3, m, q);
+        Eigen::MatrixXd big_y = Eigen::MatrixXd::Constant(n + 5, q + 1, 7.0);
+        ThinProduct(B, X, big_y.block(1, 1, n, q));
+        const Eigen::MatrixXd ref = FmaChain(B, X);
+        int differing = 0;
+        for (int i = 0; i < n; ++i)
+          for (int k = 0; k < q; ++k) differing += !SameBits(big_y(1 + i, 1 + k), ref(i, k));
+        EXPECT_EQ(differing, 0) << "n " << n << " m " << m << " q " << q;
+        // Nothing outside Y was written.
+        EXPECT_EQ((big_y.row(0).array() != 7.0).count(), 0);
+        EXPECT_EQ((big_y.col(0).array() != 7.0).count(), 0);
+        EXPECT_EQ((big_y.bottomRows(4).array() != 7.0).count(), 0);
+      }
+}
+
+// Against Eigen's (BLAS's) product, an independent summation, within the dot-product error
+// bound m·u·Σ|Bᵢⱼ||Xⱼₖ| (with room for both sides' rounding), at the loop's sizes.
+TEST(ThinProduct, AgreesWithTheGeneralProductWithinTheRoundingBound) {
+  Rng rng(6);
+  for (int n : {1000, 2803})
+    for (int q : {1, 3, 22}) {
+      const int m = n / 3 + 1;
+      Eigen::MatrixXd B(n, m);
+      RowMatrix X(m, q);
+      for (double& v : B.reshaped()) v = StandardNormal(rng);
+      for (double& v : X.reshaped()) v = StandardNormal(rng);
+      Eigen::MatrixXd Y(n, q);
+      ThinProduct(B, X, Y);
+      const Eigen::MatrixXd general = B * X;
+      const Eigen::MatrixXd bound = 2.0 * m * 1.1e-16 * (B.cwiseAbs() * X.cwiseAbs());
+      EXPECT_EQ(((Y - general).cwiseAbs().array() > bound.array()).count(), 0)
+          << "n " << n << " q " << q;
+    }
+}
+
+}  // namespace
+}  // namespace cmerl
