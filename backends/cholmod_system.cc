@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "backends/blas_threads.h"
 #include "backends/tapered_kernel.h"
 
 namespace cmerl {
@@ -78,6 +79,11 @@ class CholmodSystem final : public KernelSystem {
   }
 
   void Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X) const override {
+    // The supernodal solve makes one small BLAS call per supernode, and with two OpenBLAS
+    // threads each paid their hand-off: `BM_Solve` with one right-hand side took 10.0 / 10.3 /
+    // 13.1 ms at n = 1000 / 2000 / 4000 on two threads and 0.23 / 0.71 / 2.65 ms on one; with n
+    // right-hand sides two threads gained nothing (4.73 against 4.75 s at n = 4000).
+    const ScopedBlasThreads one(1);
     cholmod_dense b = View(B);
     cholmod_dense* x = factor_ ? cholmod_solve(CHOLMOD_A, factor_, &b, &common_) : nullptr;
     if (!x) {  // a solve without a factor, or out of memory: a broken invariant

@@ -1,6 +1,9 @@
 #include "backends/incomplete_cholesky.h"
 
 #include <algorithm>
+#include <optional>
+
+#include "backends/blas_threads.h"
 
 namespace cmerl {
 
@@ -120,6 +123,11 @@ double IncompleteCholeskySystem::FactorFlops() const {
 }
 
 void IncompleteCholeskySystem::Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X) const {
+  // A few right-hand sides on one BLAS thread: two threads' hand-off cost more than the
+  // products (`BM_Solve`, one right-hand side: 6.1 / 6.4 / 7.2 ms at n = 1000 / 2000 / 4000 on
+  // two threads, 1.7 / 2.6 / 4.7 ms on one); with n of them two threads were 1.2× faster.
+  std::optional<ScopedBlasThreads> one;
+  if (B.cols() <= 64) one.emplace(1);
   const Eigen::MatrixXd t = core_.solve(g_.transpose() * B);  // r × q
   *X = B;
   X->noalias() -= g_ * t;
