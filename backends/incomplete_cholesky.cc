@@ -123,7 +123,7 @@ double IncompleteCholeskySystem::FactorFlops() const {
 }
 
 void IncompleteCholeskySystem::Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X) const {
-  // A few right-hand sides on one BLAS thread: two threads' hand-off cost more than the
+  // Up to 64 right-hand sides on one BLAS thread: two threads' hand-off cost more than the
   // products (`BM_Solve`, one right-hand side: 6.1 / 6.4 / 7.2 ms at n = 1000 / 2000 / 4000 on
   // two threads, 1.7 / 2.6 / 4.7 ms on one); with n of them two threads were 1.2× faster.
   std::optional<ScopedBlasThreads> one;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
 
 #include "backends/random.h"
 
@@ -55,8 +56,8 @@ TEST(ThinProduct, GivesTheBitsOfOneFmaChainPerEntryAtEveryShapeAndStride) {
       }
 }
 
-// Against Eigen's (BLAS's) product, an independent summation, within the dot-product error
-// bound m·u·Σ|Bᵢⱼ||Xⱼₖ| (with room for both sides' rounding), at the loop's sizes.
+// Against Eigen's (BLAS's) product, an independent summation: each is within about m·u·Σ|Bᵢⱼ||Xⱼₖ|
+// of the exact product (u = ε/2), so they differ by at most m·ε·Σ|Bᵢⱼ||Xⱼₖ|; at the loop's sizes.
 TEST(ThinProduct, AgreesWithTheGeneralProductWithinTheRoundingBound) {
   Rng rng(6);
   for (int n : {1000, 2803})
@@ -69,7 +70,8 @@ TEST(ThinProduct, AgreesWithTheGeneralProductWithinTheRoundingBound) {
       Eigen::MatrixXd Y(n, q);
       ThinProduct(B, X, Y);
       const Eigen::MatrixXd general = B * X;
-      const Eigen::MatrixXd bound = 2.0 * m * 1.1e-16 * (B.cwiseAbs() * X.cwiseAbs());
+      const Eigen::MatrixXd bound =
+          m * std::numeric_limits<double>::epsilon() * (B.cwiseAbs() * X.cwiseAbs());
       EXPECT_EQ(((Y - general).cwiseAbs().array() > bound.array()).count(), 0)
           << "n " << n << " q " << q;
     }

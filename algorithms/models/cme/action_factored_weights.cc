@@ -52,7 +52,8 @@ Eigen::Map<Eigen::MatrixXd> ActionFactoredWeights::Solve(const RowMatrix& states
   RowMatrix ks;  // k_S(training states by action, query states): n × q
   GramMatrix(state_kernel_, states_by_action_, states, &ks);
   Eigen::Map<Eigen::MatrixXd> y(y_.data(), n, q * P);
-  // With q ≤ 64 (kFactoredChunkStates) a GEMM would spend as long packing A⁻¹ as multiplying.
+  // Thin: 1–22 states in the rollouts, chunks of 64 or the 200 new rows' states in planning,
+  // where a GEMM would spend about as long packing A⁻¹ as multiplying it (thin_product.h).
   for (Eigen::Index p = 0; p < P; ++p) {
     const Eigen::Index b = begin_[present_[p]], m = begin_[present_[p] + 1] - b;
     ThinProduct(inverse_by_action_.block(0, b, n, m), ks.middleRows(b, m), y.middleCols(p * q, q));
