@@ -30,7 +30,9 @@ double LaneSum(const double* v, size_t k) {
 double ThresholdOutside(const Eigen::Ref<const Eigen::VectorXd>& y, double z, double norm) {
   const Eigen::Index n = y.size();
   double rho = std::max((norm - z) / static_cast<double>(n), y.cwiseAbs().maxCoeff() - z);
-  std::vector<double> active(n);
+  // A buffer per thread, kept across calls: the contraction calls this once per weight column.
+  thread_local std::vector<double> active;
+  if (active.size() < static_cast<size_t>(n)) active.resize(n);
   size_t k = 0;
   for (Eigen::Index i = 0; i < n; ++i) {
     const double a = std::abs(y[i]);
