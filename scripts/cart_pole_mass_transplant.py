@@ -10,6 +10,8 @@ same data every iteration and plans with
   ks_l1_mass   row (s, a) of KS scaled by the L1 CME's mass Σα(s, a) there;
   ks_mean_mass every row of KS scaled by the mean of those masses over the support (the same
                loss of value on average, spread evenly);
+  ks_uniform   every row of KS scaled by a fixed --mass (default 0.65, about the lowest mean
+               the L1 CME's masses reach in ks_l1_mass's runs);
   l1           the L1 CME's own weights (the loop's check against `cmerl run`).
 The loop, planner and rollouts are bench/peer's (Alg 8: one greedy and one ε-greedy episode of
 100 steps per iteration, 10 policy improvements, 20 evaluation episodes); its random streams
@@ -33,12 +35,12 @@ import cmerl  # noqa: E402
 
 KERNEL = {"state_scaling": [1, 0.25], "state_action_scaling": [1, 0.25, 0.0001],
           "state_bandwidth": 0.5}
-MODES = ("ks", "ks_l1_mass", "ks_mean_mass", "l1")
+MODES = ("ks", "ks_l1_mass", "ks_mean_mass", "ks_uniform", "l1")
 
 
 class TransplantModel:
-    def __init__(self, mode):
-        self.mode = mode
+    def __init__(self, mode, uniform_mass):
+        self.mode, self.uniform_mass = mode, uniform_mass
         self.ks = cmerl.models.make("ks", mdp="cart_pole", kernel=KERNEL)
         self.l1 = cmerl.models.make("cme_schur_l1proj", mdp="cart_pole", kernel=KERNEL)
         self.fits = 0
@@ -61,6 +63,8 @@ class TransplantModel:
             return W
         if self.mode == "ks_mean_mass":
             return W * self.mean_mass
+        if self.mode == "ks_uniform":
+            return W * self.uniform_mass
         mass = np.asarray(self.l1.weights(states, a).sum(1)).ravel()
         return scipy.sparse.diags(mass) @ W
 
@@ -75,6 +79,7 @@ def main():
     parser.add_argument("mode", choices=MODES)
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--iterations", type=int, default=20)
+    parser.add_argument("--mass", type=float, default=0.65, help="ks_uniform's row mass")
     args = parser.parse_args()
     gamma, horizon, epsilon, num_actions = 0.99, 100, 0.3, 3
     make = lambda: cmerl.make("cart_pole", noise=True, start_sigma=[0.01, 0.01])
@@ -83,7 +88,7 @@ def main():
     collect_envs, eval_envs = [make(), make()], [make() for _ in range(20)]
     greedy = lambda states: np.zeros(len(states), dtype=int)  # π₀: all −50 N
     S = np.zeros((0, 2)); A = np.zeros(0, dtype=int); S1 = S.copy()
-    model = TransplantModel(args.mode)
+    model = TransplantModel(args.mode, args.mass)
     for k in range(1, args.iterations + 1):
         s, a, s1, _ = rollout(collect_envs[:1], greedy, 0.0, horizon, gamma, rng, num_actions)
         s_e, a_e, s1_e, _ = rollout(collect_envs[1:], greedy, epsilon, horizon, gamma, rng, num_actions)

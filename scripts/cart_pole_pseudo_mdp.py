@@ -3,9 +3,9 @@
 (docs/findings.md, "What keeps the L1-projected CME in the spinning basin").
 
 Fits CME-Schur-L1ProjSparse (its own CV), the same CME clipped and renormalised and
-α/‖α‖₁-normalised at the CV's point, and KS (its CV) on the dataset's transitions; then, per
-model, the row mass Σα of its weights at the support states by how densely the data cover each
-state-action (Σᵢ k_SA((s, a), (sᵢ, aᵢ)), the CME's own kernel), and the pseudo-MDP solved by
+α/‖α‖₁-normalised at the CV's point, KS (its CV) and CCME-LassoSparse (fig5_2's δ = 0.1,
+|B| ≤ 500) on the dataset's transitions; then, per model, the row mass Σα of its weights at its
+support states by how densely the data cover each state-action (Σᵢ k_SA((s, a), (sᵢ, aᵢ)), the CME's own kernel), and the pseudo-MDP solved by
 value iteration (γ = 0.99, to a sup-norm change of 1e-9): the value at the start state (π, 0),
 the mean value, the sweeps it took (an effective discount γ_eff ≈ (1e-9 / V_max)^(1/sweeps)),
 and how often the greedy action agrees with the clipped CME's.
@@ -64,10 +64,10 @@ def main():
         "clip": cmerl.models.make("cme_schur_clip", **at_cv).fit(S, A, S1),
         "normalised": cmerl.models.make("cme_schur", **at_cv).fit(S, A, S1),
         "KS": cmerl.models.make("ks", mdp="cart_pole", kernel=KERNEL).fit(S, A, S1, seed=1),
+        "CCME-LassoSparse": cmerl.models.make("ccme", mdp="cart_pole", kernel=KERNEL, delta=0.1,
+                                              max_basis=500).fit(S, A, S1, seed=1),
     }
     print(f"{len(S)} transitions; the L1 CME's CV: σ_SA = {bandwidth:.4g}, λ = {lam:.4g}")
-    Q = l1.support  # the CMEs share it (the successors in data order)
-    dens = [density(env, S, A, Q, a, bandwidth) for a in range(3)]
     print("row mass Σα, median, at the support states whose (s', a) the data cover least / "
           "most (deciles of Σᵢ k_SA), per action a = 0, 1, 2:")
     greedy = {}
@@ -76,11 +76,9 @@ def main():
         cells = []
         for a in range(3):
             mass = np.asarray(W[a].sum(1)).ravel()
-            if len(mass) != len(Q):  # KS's support need not be the CME's
-                cells.append("-")
-                continue
-            lo, hi = np.quantile(dens[a], [0.1, 0.9])
-            cells.append(f"{np.median(mass[dens[a] <= lo]):.2f} / {np.median(mass[dens[a] >= hi]):.2f}")
+            dens = density(env, S, A, model.support, a, bandwidth)  # at the model's own support
+            lo, hi = np.quantile(dens, [0.1, 0.9])
+            cells.append(f"{np.median(mass[dens <= lo]):.2f} / {np.median(mass[dens >= hi]):.2f}")
         gamma_eff = (1e-9 / max(V.max(), 1e-300)) ** (1.0 / sweeps)
         print(f"  {name:14s} mass {' | '.join(cells):32s} V(start) {v_start:6.2f}  V mean "
               f"{V.mean():6.2f}  sweeps {sweeps:5d} (γ_eff ≈ {gamma_eff:.3f})")
