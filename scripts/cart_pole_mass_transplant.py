@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Kernel smoothing in cart-pole's explorative loop with the L1-projected CME's row masses
-transplanted onto its weights (docs/findings.md, "What keeps the L1-projected CME in the
-spinning basin").
+transplanted onto its weights (docs/findings.md,
+"In the loop: the projection's mass loss, placed where the data are sparse").
 
 KS's weights are distributions (mass 1). The L1-ball projection leaves each CME row with mass
 Σα < 1, least where the data cover the state-action least. This loop fits both models on the

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """What each contraction of the CME makes of one cart-pole dataset's pseudo-MDP
-(docs/findings.md, "What keeps the L1-projected CME in the spinning basin").
+(docs/findings.md, "In the loop: the projection's mass loss, placed where the data are sparse").
 
 Fits CME-Schur-L1ProjSparse (its own CV), the same CME clipped and renormalised and
 α/‖α‖₁-normalised at the CV's point, KS (its CV) and CCME-LassoSparse (fig5_2's δ = 0.1,

@@ -1,10 +1,11 @@
 # Not a thesis figure: what keeps CME-Schur-L1ProjSparse in cart-pole's spinning basin
-# (docs/findings.md, "What keeps the L1-projected CME in the spinning basin"). Each run changes
-# one thing against fig3_2's CME-Schur-L1ProjSparse (the data, the contraction, or the horizon)
-# and asks whether the loop still leaves the basin. The measure is the data's coverage,
-# `python3 scripts/cart_pole_coverage.py --blocks cart_pole_basin`: the share of each 800
-# transitions near upright and slow and spinning. The pseudo-MDPs themselves:
-# `python3 scripts/cart_pole_pseudo_mdp.py data/reference/offline/cart_pole_cme_l1_800.csv`.
+# (docs/findings.md, "In the loop: the projection's mass loss, placed where the data are
+# sparse"). Each run changes one thing against fig3_2's CME-Schur-L1ProjSparse (the data, the
+# contraction, or the horizon) and asks whether the loop still leaves the basin. The measure is
+# the data's coverage, `python3 scripts/cart_pole_coverage.py --blocks cart_pole_basin fig3_2`
+# (fig3_2's folder holds the two same_as runs): the share of each 800 transitions near upright
+# and slow and spinning. The pseudo-MDPs themselves: `scripts/cart_pole_pseudo_mdp.py`; the
+# mass transplant onto KS: `scripts/cart_pole_mass_transplant.py`.
 id: cart_pole_basin
 title: "Cart-pole: what keeps the L1-projected CME in the spinning basin"
 thesis_figure: "none (the fig. 3.2 shortfall, measured)"
