@@ -18,7 +18,11 @@ The loop, planner and rollouts are bench/peer's (Alg 8: one greedy and one ε-gr
 are numpy's, so compare with `cmerl run` in distribution, not bit for bit. Prints, per
 iteration, the return and the shares of the data near upright and slow and spinning.
 
-    PYTHONPATH=build/python python3 scripts/cart_pole_mass_transplant.py ks_l1_mass --seed 1
+    OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 PYTHONPATH=build/python \
+        python3 scripts/cart_pole_mass_transplant.py ks_l1_mass --seed 1
+
+One thread, as the runs in docs/findings.md: two BLAS threads change the last bits of the
+weights, and with them a greedy action now and then (iteration 1's return 25.77 against 25.91).
 """
 import argparse
 import math
@@ -51,8 +55,10 @@ class TransplantModel:
         self.l1.fit(S, A, S1, seed=self.fits)
         for m in (self.ks, self.l1):  # both weigh the successors in data order
             assert np.array_equal(m.support, S1)
-        masses = [self.l1.weights(S1, a).sum(1) for a in range(3)]
-        self.mean_mass = float(np.mean(np.concatenate([np.asarray(m).ravel() for m in masses])))
+        # The L1 masses at the support, kept for the planner's weights (which query S1 itself).
+        self.S1 = S1
+        self.support_mass = [np.asarray(self.l1.weights(S1, a).sum(1)).ravel() for a in range(3)]
+        self.mean_mass = float(np.mean(np.concatenate(self.support_mass)))
 
     def weights(self, states, a):
         """CSR matrices: the peer's planner takes rows of them (csr_array has no 1-D rows)."""
@@ -65,7 +71,8 @@ class TransplantModel:
             return W * self.mean_mass
         if self.mode == "ks_uniform":
             return W * self.uniform_mass
-        mass = np.asarray(self.l1.weights(states, a).sum(1)).ravel()
+        mass = (self.support_mass[a] if states is self.S1
+                else np.asarray(self.l1.weights(states, a).sum(1)).ravel())
         return scipy.sparse.diags(mass) @ W
 
 
