@@ -457,8 +457,8 @@ struct DagBuilder {
 // The paper profile: each run a claim names runs to the largest budget of its claims, with the
 // seeds their verdicts call for, judged from the runs here and in the evidence store
 // (NextBatchSeeds: 5 → 10 → 15 → 20 while undecided).
-bool ClaimsPlan(const ReproduceOptions& options, std::map<std::string, Profile>* out,
-                std::string* error) {
+bool ClaimsPlan(const ReproduceOptions& options, const std::vector<Experiment>& experiments,
+                std::map<std::string, Profile>* out, std::string* error) {
   std::vector<ClaimSpec> claims;
   if (!LoadClaimRegistry(ResolveDataPath(options.claims_registry), &claims, nullptr, error))
     return false;
@@ -470,11 +470,33 @@ bool ClaimsPlan(const ReproduceOptions& options, std::map<std::string, Profile>*
   std::map<std::string, int> iterations;
   for (const auto& c : claims)
     for (const auto& r : c.AllRuns()) iterations[r] = std::max(iterations[r], c.BudgetIteration());
+  std::map<std::string, int> seeds = NextBatchSeeds(results);
+  // The headline's cells (chapter 7's table) get their columns' minimum seeds, at the column's
+  // budget, on the run each cell computes from (same_as resolved).
+  Headline headline;
+  if (!LoadHeadline(ResolveDataPath(options.claims_registry), &headline, error)) return false;
+  for (const auto& column : headline.columns) {
+    if (column.min_seeds == 0) continue;
+    for (const auto& [name, label] : headline.rows) {
+      const Experiment* owner = nullptr;
+      const ExperimentRun* run = FindRun(experiments, column.experiment, name, &owner);
+      if (!run) {
+        *error = options.claims_registry + ": headline: " + column.experiment + "/" + name +
+                 " is no experiment's run";
+        return false;
+      }
+      const std::string key = run->same_as_experiment.empty()
+                                  ? column.experiment + "/" + name
+                                  : run->same_as_experiment + "/" + run->same_as_run;
+      seeds[key] = std::max(seeds[key], column.min_seeds);
+      iterations[key] = std::max(iterations[key], column.budget / kSamplesPerIteration);
+    }
+  }
   std::map<int, int> histogram;
   out->clear();
-  for (const auto& [run, seeds] : NextBatchSeeds(results)) {
-    (*out)[run] = Profile{seeds, iterations[run]};
-    ++histogram[seeds];
+  for (const auto& [run, n] : seeds) {
+    (*out)[run] = Profile{n, iterations[run]};
+    ++histogram[n];
   }
   std::string text;
   for (const auto& [seeds, runs] : histogram)
@@ -621,8 +643,10 @@ bool Reproduce(const ReproduceOptions& options, std::string* error) {
                      {},
                      {},
                      {},
+                     {},
                      {}};
-  if (options.profile == kClaimsProfile && !ClaimsPlan(options, &builder.claims_plan, error))
+  if (options.profile == kClaimsProfile &&
+      !ClaimsPlan(options, experiments, &builder.claims_plan, error))
     return false;
   std::vector<int> index_inputs;
   for (const auto& e : experiments) {

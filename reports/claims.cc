@@ -188,9 +188,11 @@ bool LoadHeadline(const std::string& path, Headline* out, std::string* error) {
       if (!c["experiment"] || !c["label"] || !c["budget"])
         return Fail(where, "each column needs 'experiment', 'label' and 'budget'", error);
       out->columns.push_back({c["experiment"].as<std::string>(), c["label"].as<std::string>(),
-                              c["budget"].as<int>()});
+                              c["budget"].as<int>(), c["min_seeds"].as<int>(0)});
       if (out->columns.back().budget < 200 || out->columns.back().budget % 200 != 0)
         return Fail(where, "a budget must be a positive multiple of 200 samples", error);
+      if (out->columns.back().min_seeds < 0 || out->columns.back().min_seeds > kMaxSeeds)
+        return Fail(where, "min_seeds must be in [0, " + std::to_string(kMaxSeeds) + "]", error);
     }
     for (const auto& r : h["rows"]) {
       if (!r["run"] || !r["label"]) return Fail(where, "each row needs 'run' and 'label'", error);

@@ -31,6 +31,9 @@
 
 namespace cmerl {
 
+// A claim's budget is in samples; the loop collects n_new = 200 per iteration (§3.1.6).
+constexpr int kSamplesPerIteration = 200;
+
 struct ClaimSpec {
   std::string id, section, figure, words, note;
   // final_return | mean_return | samples_to_line | support_size | seconds_per_iteration | exponent
@@ -53,7 +56,7 @@ struct ClaimSpec {
   std::string direction;  // monotone: increasing | decreasing
   double alpha = 0.05;
   std::string better;  // "higher" | "lower": overrides the statistic's own sense of better
-  int BudgetIteration() const { return budget / 200; }
+  int BudgetIteration() const { return budget / kSamplesPerIteration; }
   bool LowerIsBetter() const {
     if (!better.empty()) return better == "lower";
     return statistic != "final_return" && statistic != "mean_return" && statistic != "support_size";
@@ -118,6 +121,10 @@ struct Headline {
   struct Column {
     std::string experiment, label;
     int budget = 0;
+    // The seeds the paper profile gives each of the column's runs at least, whatever their
+    // claims' verdicts: a headline cell is quoted with its interval, so it needs enough seeds
+    // to be worth quoting. 0: the claims' seeds only.
+    int min_seeds = 0;
   };
   std::string title;
   std::vector<Column> columns;

@@ -14,7 +14,8 @@ profile=${1:?profile}; ids=${2:?experiment ids}; pattern=${3:-.}; exclude=${4:-}
 cmerl=${CMERL:-build/cmerl}; describer=${DESCRIBE_CMERL:-$cmerl}; results=${RESULTS:-results}
 store=data/results
 . scripts/store_lib.sh
-common=(--profile "$profile" --only "$ids" --results "$results" --reports out/reports)
+# --reuse-store: a seed the store has (same config and seed) is taken from it, not run again.
+common=(--profile "$profile" --only "$ids" --results "$results" --reports out/reports --reuse-store)
 # --list-runs: "cached|pending <experiment> <run> seed <s>  <directory>", one line per run node,
 # in the order --run-ordinal counts.
 mapfile -t nodes < <("$cmerl" reproduce "${common[@]}" --list-runs)

@@ -23,7 +23,7 @@ store=data/results
 . scripts/store_lib.sh
 for i in $(seq "$first" "$shards"); do
   "$cmerl" reproduce --profile "$profile" --only "$ids" --jobs "$jobs" --results "$results" \
-    --reports out/reports --shard "$i/$shards"
+    --reports out/reports --reuse-store --shard "$i/$shards"
   added=0
   while IFS= read -r manifest; do
     seed_dir=$(dirname "$manifest")

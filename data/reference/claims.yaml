@@ -43,11 +43,13 @@
 
 # headline: chapter 7's comparison (figures 7.1–7.4) as one table of final returns at the
 # claims' budgets, in docs/claims.md; runs are named as the chapter-7 experiments name them.
+# min_seeds: the paper profile gives a column's runs at least this many seeds, decided or not,
+# so that each quoted cell rests on 10 seeds (the quadrocopter's come from its claims alone).
 headline:
   title: "Chapter 7's comparison: final return at the budget"
   columns:
-    - {experiment: fig7_1, label: "mountain car (line 40)", budget: 2000}
-    - {experiment: fig7_2, label: "cart-pole (line 50)", budget: 4000}
+    - {experiment: fig7_1, label: "mountain car (line 40)", budget: 2000, min_seeds: 10}
+    - {experiment: fig7_2, label: "cart-pole (line 50)", budget: 4000, min_seeds: 10}
     - {experiment: fig7_3, label: "navigation (line 45)", budget: 7000}
     - {experiment: fig7_4, label: "holding pattern (line 60)", budget: 7000}
   rows:
