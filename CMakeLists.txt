@@ -9,7 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 # The target instruction set. Portable by default (x86-64-v3: AVX2 and FMA, on every x86-64 CPU
 # since 2015, Intel and AMD alike), so one build gives the same bits on any such CPU and the
-# regression's bit-exact layer compares there (pipelines/golden.h). `-DCMERL_ARCH=native` for
+# regression's bit-exact layer compares there (pipelines/golden/golden.h). `-DCMERL_ARCH=native` for
 # speed studies (AVX-512 in Eigen's own kernels); the goldens then compare within their band only.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set(CMERL_ARCH_DEFAULT "x86-64-v3")
@@ -58,7 +58,7 @@ execute_process(COMMAND git status --porcelain -- ${CMERL_KEY_PATHS} ":!pipeline
 if(CMERL_DIRTY)
   string(APPEND CMERL_SOURCE_KEY "-dirty")
 endif()
-configure_file(${CMAKE_SOURCE_DIR}/pipelines/version.h.in ${CMAKE_BINARY_DIR}/generated/version.h)
+configure_file(${CMAKE_SOURCE_DIR}/pipelines/run/version.h.in ${CMAKE_BINARY_DIR}/generated/version.h)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-maybe-uninitialized)
 include_directories(${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
@@ -80,7 +80,7 @@ function(cmerl_layer name)
 endfunction()
 
 # --- backends: numerics behind small interfaces ---------------------------------------------
-file(GLOB BACKEND_SOURCES CONFIGURE_DEPENDS backends/*.cc)
+file(GLOB_RECURSE BACKEND_SOURCES CONFIGURE_DEPENDS backends/*.cc)
 cmerl_layer(backends ${BACKEND_SOURCES})
 target_link_libraries(cmerl_backends PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${LAPACKE_LIBRARY} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES})
 # The ISA is part of the interface: Eigen's alignment of its objects follows the vector width
@@ -126,8 +126,8 @@ cmerl_layer(reports ${REPORT_SOURCES})
 target_link_libraries(cmerl_reports PUBLIC cmerl_data nlohmann_json::nlohmann_json yaml-cpp)
 
 # --- pipelines: the loop, configs, experiments, the command line -----------------------------
-file(GLOB PIPELINE_SOURCES CONFIGURE_DEPENDS pipelines/*.cc)
-list(FILTER PIPELINE_SOURCES EXCLUDE REGEX ".*/main\\.cc$")
+file(GLOB_RECURSE PIPELINE_SOURCES CONFIGURE_DEPENDS pipelines/*.cc)
+list(FILTER PIPELINE_SOURCES EXCLUDE REGEX ".*/pipelines/cli/.*")
 cmerl_layer(pipelines ${PIPELINE_SOURCES})
 target_link_libraries(cmerl_pipelines PUBLIC cmerl_algorithms cmerl_reports yaml-cpp
                       nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
@@ -138,10 +138,11 @@ set_target_properties(cmerl_all PROPERTIES EXPORT_NAME cmerl)
 target_link_libraries(cmerl_all INTERFACE cmerl_pipelines)
 add_library(cmerl::cmerl ALIAS cmerl_all)
 
-add_executable(cmerl pipelines/main.cc)
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS pipelines/cli/*.cc)
+add_executable(cmerl ${CLI_SOURCES})
 target_link_libraries(cmerl PRIVATE cmerl_pipelines CLI11::CLI11)
 
-# The data root (pipelines/data_root.h): the build tree's share/cmerl is a link to the sources,
+# The data root (pipelines/run/data_root.h): the build tree's share/cmerl is a link to the sources,
 # an install's holds a copy of the experiments and the reference data.
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share)
 file(CREATE_LINK ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/share/cmerl SYMBOLIC)

@@ -38,7 +38,9 @@ reproduce: build
 claims: build
 	$(BUILD)/cmerl claims --results data/results --format markdown > docs/claims.md.tmp
 	@mv docs/claims.md.tmp docs/claims.md
-	@echo "wrote docs/claims.md"
+	scripts/readme_headline.sh $(BUILD)/cmerl . > README.md.tmp
+	@mv README.md.tmp README.md
+	@echo "wrote docs/claims.md and README.md's headline table"
 
 # Regenerates data/reference/golden/*.csv from the current code (single-threaded: the command
 # re-executes itself so). Only after a deliberate change of returns; docs/reproduce.md says when.

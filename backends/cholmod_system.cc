@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "backends/blas_threads.h"
+#include "backends/base/blas_threads.h"
 #include "backends/tapered_kernel.h"
 
 namespace cmerl {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <optional>
 
-#include "backends/blas_threads.h"
+#include "backends/base/blas_threads.h"
 
 namespace cmerl {
 

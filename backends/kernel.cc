@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "backends/params.h"
+#include "backends/base/params.h"
 
 namespace cmerl {
 

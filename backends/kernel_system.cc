@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "backends/capacity.h"
+#include "backends/base/capacity.h"
 #include "backends/cholmod_system.h"
 #include "backends/incomplete_cholesky.h"
 
@@ -73,15 +73,26 @@ ParamSpecs KernelSystemParamSpecs(KernelSystemType type) {
   const KernelSystemOptions d;
   switch (type) {
     case KernelSystemType::kCholmod:
-      return {{"taper_radius", ParamKind::kNumber, {d.taper_radius}, 0, true, kNoBound,
-               "Wendland taper's support radius in units of σ_SA (larger: nearer the Gaussian, "
-               "denser factor)"}};
+      return {{.name = "taper_radius",
+               .kind = ParamKind::kNumber,
+               .fallback = {d.taper_radius},
+               .lower = 0,
+               .lower_open = true,
+               .doc = "Wendland taper's support radius in units of σ_SA (larger: nearer the Gaussian, "
+                      "denser factor)"}};
     case KernelSystemType::kIncompleteCholesky:
-      return {{"rank_cap", ParamKind::kInteger, {double(d.rank_cap)}, 1, false, kNoBound,
-               "pivots at most (the rank of the approximation)"},
-              {"tolerance", ParamKind::kNumber, {d.tolerance}, 0, false, 1,
-               "stop when the largest residual diagonal is <= tolerance * max diag K", false,
-               true}};
+      return {{.name = "rank_cap",
+               .kind = ParamKind::kInteger,
+               .fallback = {double(d.rank_cap)},
+               .lower = 1,
+               .doc = "pivots at most (the rank of the approximation)"},
+              {.name = "tolerance",
+               .kind = ParamKind::kNumber,
+               .fallback = {d.tolerance},
+               .lower = 0,
+               .upper = 1,
+               .upper_open = true,
+               .doc = "stop when the largest residual diagonal is <= tolerance * max diag K"}};
     default:
       return {};
   }
@@ -153,7 +164,7 @@ bool CholeskyInPlace(bool lapack, Eigen::Ref<Eigen::MatrixXd> a) {
 Eigen::Index Headroom(Eigen::Index n) { return n + n / 4; }
 
 // A = L Lᵀ with L kept in the lower triangle of the top-left n × n of `storage_`, which keeps
-// capacity across appends (backends/capacity.h): an append writes its rows in place.
+// capacity across appends (backends/base/capacity.h): an append writes its rows in place.
 class CholeskySystem final : public KernelSystem {
  public:
   explicit CholeskySystem(bool lapack) : lapack_(lapack) {}

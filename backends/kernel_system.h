@@ -29,7 +29,7 @@
 #include <vector>
 
 #include "backends/kernel.h"
-#include "backends/param_spec.h"
+#include "backends/base/param_spec.h"
 
 namespace cmerl {
 
@@ -79,7 +79,7 @@ class KernelSystem {
   virtual void SolveKernel(const RowMatrix& Q, Eigen::MatrixXd* alpha) const;
 
   // A⁻¹[:, order], the inverse's columns in the given order, into the top-left n × |order|
-  // block of *out (which keeps its capacity: backends/capacity.h), when the backend holds A⁻¹
+  // block of *out (which keeps its capacity: backends/base/capacity.h), when the backend holds A⁻¹
   // explicitly (schur); false otherwise, and *out is untouched.
   virtual bool InverseColumns(const std::vector<int>& /*order*/, Eigen::MatrixXd* /*out*/) const {
     return false;

@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "backends/least_squares.h"
-#include "backends/param_spec.h"
+#include "backends/base/param_spec.h"
 
 namespace cmerl {
 

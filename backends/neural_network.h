@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "backends/kernel.h"
-#include "backends/params.h"
-#include "backends/random.h"
+#include "backends/base/params.h"
+#include "backends/base/random.h"
 
 namespace cmerl {
 

@@ -8,7 +8,7 @@
 #include "backends/incomplete_cholesky.h"
 #include "backends/kernel.h"
 #include "backends/lasso.h"
-#include "backends/random.h"
+#include "backends/base/random.h"
 
 namespace cmerl {
 namespace {

@@ -8,12 +8,12 @@
 
 #include "algorithms/models/cme/growing_weights.h"
 #include "algorithms/planning/finite_mdp.h"
-#include "backends/blas_threads.h"
+#include "backends/base/blas_threads.h"
 #include "backends/kernel.h"
 #include "backends/kernel_system.h"
 #include "backends/l1_projection.h"
 #include "backends/least_squares.h"
-#include "backends/random.h"
+#include "backends/base/random.h"
 #include "backends/symmetric_eigen.h"
 #include "backends/thin_product.h"
 #include "bench/work_counters.h"
@@ -71,7 +71,7 @@ constexpr double kRidge = 1e-2;
 
 // The symmetric n × n Gram (lower triangle computed, mirrored): floor = writing 8n² bytes.
 // range(1) = 0: into a buffer touched before (as the kernel systems and CME-Schur's weights
-// keep theirs, backends/capacity.h); 1: into a fresh one each time, whose first touch (page
+// keep theirs, backends/base/capacity.h); 1: into a fresh one each time, whose first touch (page
 // faults, ~2.3 s/GiB here) the time then includes.
 void BM_Gram(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));

@@ -13,7 +13,7 @@
 #include "algorithms/models/cme/cme.h"
 #include "algorithms/planning/pseudo_mdp.h"
 #include "backends/column_major_gram.h"
-#include "backends/params.h"
+#include "backends/base/params.h"
 #include "backends/pivoted_cholesky.h"
 #include "bench/work_counters.h"
 #include "data/mdps/registry.h"

@@ -7,7 +7,7 @@
 #include "algorithms/models/cme/cme.h"
 #include "algorithms/models/kernel_smoothing/kernel_smoothing.h"
 #include "algorithms/planning/pseudo_mdp.h"
-#include "backends/params.h"
+#include "backends/base/params.h"
 #include "data/mdps/registry.h"
 #include "data/rollout.h"
 

@@ -3,7 +3,7 @@
 //   Model        a transition model fitted on numpy arrays, queried for its weights α(s, a)
 //   run          one run of the explorative loop from a config, results as columns
 // Python values reach the C++ layers as YAML nodes, so a dict is checked exactly as the same
-// YAML file would be (pipelines/config.h), with the same one-line messages (ValueError here).
+// YAML file would be (pipelines/run/config.h), with the same one-line messages (ValueError here).
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -16,12 +16,12 @@
 
 #include "algorithms/learners/registry.h"
 #include "data/mdps/registry.h"
-#include "pipelines/config.h"
-#include "pipelines/data_root.h"
-#include "pipelines/run_directory.h"
-#include "pipelines/run_log.h"
-#include "pipelines/run_loop.h"
-#include "pipelines/run_output.h"
+#include "pipelines/run/config.h"
+#include "pipelines/run/data_root.h"
+#include "pipelines/run/run_directory.h"
+#include "pipelines/run/run_log.h"
+#include "pipelines/run/run_loop.h"
+#include "pipelines/run/run_output.h"
 #include "reports/csv_table.h"
 #include "reports/results_schema.h"
 
@@ -250,23 +250,18 @@ class Model {
   }
 
   py::dict Summary() const {
-    py::dict d;
-    d["bandwidth"] = summary_.bandwidth;
-    d["ridge"] = summary_.ridge;
-    d["cross_validated"] = summary_.cross_validated;
-    d["cv_loss"] = summary_.cv_loss;
-    d["solver_iterations"] = summary_.solver_iterations;
-    d["solver_residual"] = summary_.solver_residual;
-    return d;
+    return py::dict(py::arg("bandwidth") = summary_.bandwidth, py::arg("ridge") = summary_.ridge,
+                    py::arg("cross_validated") = summary_.cross_validated,
+                    py::arg("cv_loss") = summary_.cv_loss,
+                    py::arg("solver_iterations") = summary_.solver_iterations,
+                    py::arg("solver_residual") = summary_.solver_residual);
   }
 
   py::dict Parameters() const {
-    py::dict d;
-    d["kernel"] = ParamsDict(parameters_.kernel);
-    d["model"] = ParamsDict(parameters_.model);
-    d["backend"] = parameters_.backend;
-    d["backend_options"] = ParamsDict(parameters_.backend_options);
-    return d;
+    return py::dict(py::arg("kernel") = ParamsDict(parameters_.kernel),
+                    py::arg("model") = ParamsDict(parameters_.model),
+                    py::arg("backend") = parameters_.backend,
+                    py::arg("backend_options") = ParamsDict(parameters_.backend_options));
   }
 
   std::string Name() const { return model_->Name(); }

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "backends/text_hash.h"
+#include "backends/base/text_hash.h"
 #include "data/atomic_file.h"
 #include "reports/csv_table.h"
 #include "reports/number_format.h"

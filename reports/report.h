@@ -1,6 +1,6 @@
 #pragma once
 // The report, built only from saved results files, in three steps that `cmerl reproduce`
-// caches as DAG nodes (pipelines/dag.h) and `cmerl report` runs in sequence:
+// caches as DAG nodes (pipelines/reproduce/dag.h) and `cmerl report` runs in sequence:
 //   WriteRunAggregate  one run's seeds → REPORTS/data/<experiment>_<run>.csv, a row per
 //                      iteration: mean return with its 95% t-interval (the thesis), the IQM
 //                      with its stratified-bootstrap 95% interval (rliable), seed-mean seconds;

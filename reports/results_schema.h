@@ -1,5 +1,5 @@
 #pragma once
-// The columns of a run's results.csv and timings.csv, in order: pipelines/run_output.cc writes
+// The columns of a run's results.csv and timings.csv, in order: pipelines/run/run_output.cc writes
 // them through CsvRow (which refuses a row that misses or adds a column), and the report reads
 // them by these names. One list, so writer and readers cannot drift apart.
 #include <cstdlib>

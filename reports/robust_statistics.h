@@ -5,7 +5,7 @@
 // within each task, so every task keeps its number of runs).
 #include <vector>
 
-#include "backends/random.h"
+#include "backends/base/random.h"
 
 namespace cmerl {
 

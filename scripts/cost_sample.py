@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes a cheap timing sample so `cmerl reproduce --plan` can price a whole profile.
 
-The plan's cost model (pipelines/cost_model.h) fits each (algorithm, MDP)'s stages as power laws
+The plan's cost model (pipelines/reproduce/cost_model.h) fits each (algorithm, MDP)'s stages as power laws
 in n from finished runs; a pair that never ran is left out of the estimate. This script picks,
 for every pair in the profile, the run that carries most of its core-hours (the experiment with
 the most seeds x iterations of it; runs that start from fixed data are skipped when another
@@ -43,14 +43,18 @@ def main():
     parser.add_argument("--out", required=True)
     parser.add_argument("--profile", default="full")
     parser.add_argument("--iterations", type=int, default=12)
+    parser.add_argument("--mdp", default="", help="only MDPs whose name starts so, e.g. quad_")
     args = parser.parse_args()
 
     best = {}  # (algorithm, mdp) -> (from scratch, weight, file, run name)
     documents = {}
-    for f in sorted(os.listdir(EXPERIMENTS)):
-        if not f.endswith(".yaml"):
-            continue
-        with open(os.path.join(EXPERIMENTS, f)) as stream:
+    files = {}  # file name -> path: thesis/ and studies/ (examples/ holds run configs)
+    for folder in ("thesis", "studies"):
+        for f in os.listdir(os.path.join(EXPERIMENTS, folder)):
+            if f.endswith(".yaml"):
+                files[f] = os.path.join(EXPERIMENTS, folder, f)
+    for f in sorted(files):
+        with open(files[f]) as stream:
             e = yaml.safe_load(stream)
         documents[f] = e
         for run in e.get("runs", []):
@@ -59,6 +63,8 @@ def main():
             config = merged(e.get("base", {}), run.get("config", {}))
             p = profile_of(e, run, args.profile)
             key = (config["algorithm"], config["mdp"]["name"])
+            if not key[1].startswith(args.mdp):
+                continue
             rank = ("initial" not in config.get("data", {}), p["seeds"] * p["iterations"])
             if key not in best or rank > best[key][:2]:
                 best[key] = rank + (f, run["name"])

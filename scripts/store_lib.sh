@@ -19,18 +19,22 @@ store_seed() {
   cp "$src/manifest.json" "$dst/manifest.json"  # last: it marks the seed complete
 }
 
-# store_commit MESSAGE: describes the store's experiments, regenerates docs/claims.md (a test
-# checks that it follows the store) and commits both alone, whatever else is staged.
+# store_commit MESSAGE: describes the store's experiments, regenerates docs/claims.md and
+# README.md's headline table (a test checks that they follow the store) and commits them alone,
+# whatever else is staged.
 store_commit() {
   "$describer" reproduce --profile "$profile" --results "$store" --reports out/reports \
     --describe >/dev/null
   find "$store" -name experiment.key -delete  # the cache's stamps are not evidence
   "$describer" claims --results "$store" --format markdown > "docs/claims.md.$$.tmp"
   mv "docs/claims.md.$$.tmp" docs/claims.md
+  scripts/readme_headline.sh "$describer" . > "README.md.$$.tmp"
+  mv "README.md.$$.tmp" README.md
   # Another git command (a second store script) may hold the index for a moment: wait for it.
   local attempt
   for attempt in 1 2 3 4 5; do
-    git add "$store" docs/claims.md && git commit -q -m "$1" -- "$store" docs/claims.md && return
+    git add "$store" docs/claims.md README.md &&
+      git commit -q -m "$1" -- "$store" docs/claims.md README.md && return
     sleep 5
   done
   return 1

@@ -16,19 +16,30 @@ store=data/results
 . scripts/store_lib.sh
 # --reuse-store: a seed the store has (same config and seed) is taken from it, not run again.
 common=(--profile "$profile" --only "$ids" --results "$results" --reports out/reports --reuse-store)
-# --list-runs: "cached|pending <experiment> <run> seed <s>  <directory>", one line per run node,
-# in the order --run-ordinal counts.
-mapfile -t nodes < <("$cmerl" reproduce "${common[@]}" --list-runs)
-for ordinal in "${!nodes[@]}"; do
-  line=${nodes[$ordinal]}
-  name=$(echo "$line" | awk '{print $2, $3, $4, $5}')
-  dir=$(echo "$line" | awk '{print $NF}')
-  [[ $line == pending* ]] || continue
-  [[ $name =~ $pattern ]] || continue
-  [ -n "$exclude" ] && [[ $name =~ $exclude ]] && continue
-  "$cmerl" reproduce "${common[@]}" --jobs 1 --run-ordinal "$ordinal"
+# --list-runs: "cached|pending <experiment> <run> seed <s>  <directory>", one line per run node
+# (the plan's own lines, on stdout too, are left out). The list is read again before each run:
+# a finished seed can complete a look and grow the paper profile's plan (the next batch of an
+# undecided claim), which adds run nodes and moves the later ones.
+list_runs() { "$cmerl" reproduce "${common[@]}" --list-runs | grep -E '^(cached|pending) '; }
+declare -A tried
+while :; do
+  mapfile -t nodes < <(list_runs)
+  next=""
+  for line in "${nodes[@]}"; do
+    name=$(echo "$line" | awk '{print $2, $3, $4, $5}')
+    [[ $name =~ $pattern ]] || continue
+    [ -n "$exclude" ] && [[ $name =~ $exclude ]] && continue
+    [ -n "${tried[$name]:-}" ] && continue
+    next=$line
+    break
+  done
+  [ -n "$next" ] || break
+  name=$(echo "$next" | awk '{print $2, $3, $4, $5}')
+  dir=$(echo "$next" | awk '{print $NF}')
+  tried[$name]=1
+  # A cached run may have finished here without reaching the store (stopped before its commit).
+  [[ $next == pending* ]] && "$cmerl" reproduce "${common[@]}" --jobs 1 --run "$name"
   store_seed "$dir" "${dir#"$results"/}" || continue
   store_commit "Evidence store: $profile, $name"
   echo "store_runs: committed $name"
 done
-

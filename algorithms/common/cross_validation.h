@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "backends/param_spec.h"
-#include "backends/random.h"
+#include "backends/base/param_spec.h"
+#include "backends/base/random.h"
 
 namespace cmerl {
 

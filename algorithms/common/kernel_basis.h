@@ -11,7 +11,7 @@
 
 #include "algorithms/common/matching_pursuit.h"
 #include "backends/kernel.h"
-#include "backends/random.h"
+#include "backends/base/random.h"
 
 namespace cmerl {
 

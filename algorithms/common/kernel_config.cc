@@ -19,23 +19,22 @@ bool KernelConfig::IsValid(int state_dim, int action_dim, std::string* error) co
 }
 
 ParamSpecs KernelParamSpecs() {
-  return {{"state_action_scaling",
-           ParamKind::kList,
-           {},
-           0,
-           false,
-           kNoBound,
-           "diag(M_SA) of the state-action kernel: state dimensions, then action dimensions",
-           true},
-          {"state_scaling",
-           ParamKind::kList,
-           {},
-           0,
-           false,
-           kNoBound,
-           "diag(M_S) of the state kernel L that embeds successors in the CV loss",
-           true},
-          {"state_bandwidth", ParamKind::kNumber, {0.5}, 0, true, kNoBound, "σ_S of L"}};
+  return {{.name = "state_action_scaling",
+           .kind = ParamKind::kList,
+           .required = true,
+           .lower = 0,
+           .doc = "diag(M_SA) of the state-action kernel: state dimensions, then action dimensions"},
+          {.name = "state_scaling",
+           .kind = ParamKind::kList,
+           .required = true,
+           .lower = 0,
+           .doc = "diag(M_S) of the state kernel L that embeds successors in the CV loss"},
+          {.name = "state_bandwidth",
+           .kind = ParamKind::kNumber,
+           .fallback = {0.5},
+           .lower = 0,
+           .lower_open = true,
+           .doc = "σ_S of L"}};
 }
 
 bool ReadKernelConfig(const Params& p, int state_dim, int action_dim, KernelConfig* out,

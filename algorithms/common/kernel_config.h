@@ -7,7 +7,7 @@
 #include <Eigen/Dense>
 #include <string>
 
-#include "backends/param_spec.h"
+#include "backends/base/param_spec.h"
 
 namespace cmerl {
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "backends/param_spec.h"
+#include "backends/base/param_spec.h"
 
 namespace cmerl {
 
@@ -15,13 +15,11 @@ struct RelearnSchedule {
 };
 
 inline ParamSpec RelearnParamSpec() {
-  return {"relearn_at",
-          ParamKind::kList,
-          {1, 2, 5},
-          1,
-          false,
-          kNoBound,
-          "fits (from 1) at which an incremental model relearns with CV instead of growing"};
+  return {.name = "relearn_at",
+          .kind = ParamKind::kList,
+          .fallback = {1, 2, 5},
+          .lower = 1,
+          .doc = "fits (from 1) at which an incremental model relearns with CV instead of growing"};
 }
 
 inline bool ReadRelearnSchedule(const Params& p, RelearnSchedule* out, std::string* error) {

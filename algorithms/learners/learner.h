@@ -41,6 +41,13 @@ class Learner {
   virtual bool Update(const Dataset& data, Rng& rng, LearnerRecord* record, std::string* error) = 0;
   // The greedy policy of the last successful Update, valid until the next.
   virtual const Policy& GreedyPolicy() const = 0;
+  // Q̂(s, a) under the last successful Update at each row of `states` (row i, column a): what
+  // GreedyPolicy maximises. Diagnostics and the conformance suite read every learner through it.
+  virtual Eigen::MatrixXd ActionValues(const RowMatrix& states) const = 0;
+  // The pseudo-MDP the last Update planned (its model's weights α(s, a) over the support and the
+  // plan's values v there: thesis §2.3, Alg 8), for a learner that plans one; null for the
+  // others (PCME plans by LSTD on features, DQN plans nothing).
+  virtual const PseudoMdpGreedyPolicy* PseudoMdpPlan() const { return nullptr; }
   // Brings a new learner to the state its earlier updates left, so a run killed after iteration
   // k resumes there with the same bytes as a run never stopped: replays `steps` (the
   // first k updates) on the prefixes of `data` (D_k). Afterwards GreedyPolicy is π_{k+1}. The

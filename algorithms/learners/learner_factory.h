@@ -8,7 +8,7 @@
 
 #include "algorithms/learners/learner.h"
 #include "algorithms/planning/finite_mdp.h"
-#include "backends/params.h"
+#include "backends/base/params.h"
 #include "data/mdps/mdp.h"
 
 namespace cmerl {

@@ -1,6 +1,6 @@
 #include "algorithms/learners/pseudo_mdp_learner.h"
 
-#include "backends/stopwatch.h"
+#include "backends/base/stopwatch.h"
 
 namespace cmerl {
 

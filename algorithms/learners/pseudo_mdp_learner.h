@@ -20,6 +20,10 @@ class PseudoMdpLearner final : public Learner {
   bool Resume(const Dataset& data, const std::vector<UpdateStep>& steps,
               std::string* error) override;
   const Policy& GreedyPolicy() const override { return *policy_; }
+  Eigen::MatrixXd ActionValues(const RowMatrix& states) const override {
+    return policy_->ActionValues(states);
+  }
+  const PseudoMdpGreedyPolicy* PseudoMdpPlan() const override { return policy_.get(); }
   std::string Backend() const override { return model_->Backend(); }
   const TransitionModel& model() const { return *model_; }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Learners by name ("ks", "cme_schur_l1proj", ...): one registry line each (registry.cc). Each
-// line declares its model: parameters (backends/param_spec.h); the kernel: and backend:
+// line declares its model: parameters (backends/base/param_spec.h); the kernel: and backend:
 // sections have their own declarations, and no key of one section reaches another's code.
 #include <memory>
 #include <string>
@@ -9,12 +9,12 @@
 #include "algorithms/learners/learner.h"
 #include "algorithms/models/transition_model.h"
 #include "algorithms/planning/finite_mdp.h"
-#include "backends/param_spec.h"
+#include "backends/base/param_spec.h"
 #include "data/mdps/mdp.h"
 
 namespace cmerl {
 
-// A run config's sections as the learner sees them (pipelines/config.h parses them).
+// A run config's sections as the learner sees them (pipelines/run/config.h parses them).
 struct LearnerSettings {
   Params kernel;                   // kernel: the kernels' scalings and σ_S
   Params model;                    // model: the algorithm's own parameters
@@ -34,9 +34,16 @@ struct AlgorithmInfo {
   std::string name, description;
   ParamSpecs model;      // its model: section
   std::string backends;  // "" when it solves no system, else the names it accepts
+  // A transition model planned as a pseudo-MDP (Learner::PseudoMdpPlan is set after Update),
+  // rather than a learner of another shape (PCME, DQN).
+  bool plans_pseudo_mdp = false;
+  // The conformance suite's settings for a quick run on a small dataset (the registry line's).
+  void (*conformance)(const Mdp& mdp, Params* model) = nullptr;
 };
 std::vector<AlgorithmInfo> Algorithms();
 std::vector<std::string> AlgorithmNames();
+// The registry's entry for `name`; false when there is none.
+bool FindAlgorithm(const std::string& name, AlgorithmInfo* out);
 
 // Builds the learner after checking every section against its declaration. Returns nullptr
 // with a one-line *error for an unknown name, an unknown, missing or ill-typed key, or an

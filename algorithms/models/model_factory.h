@@ -7,7 +7,7 @@
 #include <string>
 
 #include "algorithms/models/transition_model.h"
-#include "backends/params.h"
+#include "backends/base/params.h"
 #include "data/mdps/mdp.h"
 
 namespace cmerl {

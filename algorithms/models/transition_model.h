@@ -8,7 +8,7 @@
 
 #include "algorithms/common/row_norms.h"
 #include "algorithms/planning/weight_matrix.h"
-#include "backends/random.h"
+#include "backends/base/random.h"
 #include "data/dataset.h"
 #include "data/mdps/mdp.h"
 

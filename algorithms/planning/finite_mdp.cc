@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "backends/stopwatch.h"
+#include "backends/base/stopwatch.h"
 
 namespace cmerl {
 

@@ -1,7 +1,7 @@
 #include "algorithms/planning/pseudo_mdp.h"
 
 #include "algorithms/planning/greedy_action.h"
-#include "backends/stopwatch.h"
+#include "backends/base/stopwatch.h"
 
 namespace cmerl {
 

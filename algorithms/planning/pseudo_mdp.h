@@ -29,6 +29,7 @@ class PseudoMdpGreedyPolicy final : public Policy {
   Eigen::MatrixXd ActionValues(const RowMatrix& states) const;
   const Eigen::VectorXd& values() const { return values_; }
   double gamma() const { return gamma_; }
+  const TransitionModel& model() const { return model_; }
 
  private:
   const Mdp& mdp_;

@@ -23,7 +23,8 @@ struct CartPoleOptions {
 class CartPole final : public Mdp {
  public:
   static constexpr double kGravity = 9.8, kPoleMass = 2.0, kCartMass = 8.0, kLength = 0.5;
-  // |θ̇| never exceeds this from the dynamics' energy bound in practice; grid DP and figures use it.
+  // The box's |θ̇| for grid DP, figures and the networks' input scaling. The dynamics do not
+  // clamp θ̇, and random actions exceed it (tests/conformance: −10.86 within 48 steps).
   static constexpr double kMaxAngularVelocity = 10.0;
 
   explicit CartPole(const CartPoleOptions& options) : options_(options) {}

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "backends/random.h"
+#include "backends/base/random.h"
 
 namespace cmerl {
 

@@ -12,7 +12,7 @@
 #include <Eigen/Dense>
 #include <string>
 
-#include "backends/random.h"
+#include "backends/base/random.h"
 
 namespace cmerl {
 

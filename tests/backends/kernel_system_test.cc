@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "backends/incomplete_cholesky.h"
-#include "backends/random.h"
+#include "backends/base/random.h"
 #include "backends/tapered_kernel.h"
 
 namespace cmerl {

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "backends/random.h"
+#include "backends/base/random.h"
 #include "backends/tapered_kernel.h"
 
 namespace cmerl {

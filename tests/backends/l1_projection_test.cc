@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <numeric>
 
-#include "backends/random.h"
+#include "backends/base/random.h"
 
 namespace cmerl {
 namespace {

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "backends/kernel.h"
-#include "backends/random.h"
+#include "backends/base/random.h"
 
 namespace cmerl {
 namespace {

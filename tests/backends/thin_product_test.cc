@@ -5,7 +5,7 @@
 #include <cstring>
 #include <limits>
 
-#include "backends/random.h"
+#include "backends/base/random.h"
 
 namespace cmerl {
 namespace {

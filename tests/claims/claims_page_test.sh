@@ -1,11 +1,19 @@
 #!/usr/bin/env bash
-# docs/claims.md must be what the claims registry and the committed evidence store generate:
-# an edited results.csv row, claim or registry entry fails here until `make claims` is rerun.
+# docs/claims.md and README.md's headline table must be what the claims registry and the
+# committed evidence store generate: an edited results.csv row, claim or registry entry fails
+# here until `make claims` is rerun.
 set -euo pipefail
 cmerl=$1 source=$2
 if ! "$cmerl" claims --results "$source/data/results" --claims "$source/data/reference/claims.yaml" \
     --format markdown | diff -u "$source/docs/claims.md" - > /tmp/cmerl_claims_page.diff; then
   head -n 40 /tmp/cmerl_claims_page.diff
   echo "docs/claims.md is stale: run 'make claims' and commit it" >&2
+  exit 1
+fi
+# And README.md's headline table, between its markers.
+if ! "$source/scripts/readme_headline.sh" "$cmerl" "$source" |
+    diff -u "$source/README.md" - > /tmp/cmerl_readme_headline.diff; then
+  head -n 40 /tmp/cmerl_readme_headline.diff
+  echo "README.md's headline table is stale: run 'make claims' and commit it" >&2
   exit 1
 fi

@@ -15,15 +15,12 @@
 #include <filesystem>
 #include <fstream>
 
-#include "algorithms/learners/dqn/dqn.h"
-#include "algorithms/learners/pcme/pcme.h"
-#include "algorithms/learners/pseudo_mdp_learner.h"
 #include "algorithms/common/kernel_config.h"
 #include "algorithms/learners/registry.h"
 #include "data/atomic_file.h"
 #include "data/mdps/registry.h"
-#include "pipelines/run_loop.h"
-#include "pipelines/run_output.h"
+#include "pipelines/run/run_loop.h"
+#include "pipelines/run/run_output.h"
 
 namespace cmerl {
 namespace {
@@ -61,13 +58,8 @@ LearnerSettings GenericSettings(const Mdp& mdp) {
 // train a small network briefly.
 LearnerSettings SettingsFor(const std::string& algorithm, const Mdp& mdp) {
   LearnerSettings settings = GenericSettings(mdp);
-  if (algorithm == "pcme" && mdp.StateDim() > 3) settings.model.Set("learn_state_features", 1.0);
-  if (algorithm == "dqn") settings.model.Set("hidden", std::vector<double>{16, 16});
-  if (algorithm == "dccme" || algorithm == "dccme_topn" || algorithm == "accme" ||
-      algorithm == "accme_r") {
-    settings.model.Set("hidden", std::vector<double>{32, 32});  // Table 6.1's net takes seconds
-    settings.model.Set("minibatches", 60);
-  }
+  AlgorithmInfo info;
+  if (FindAlgorithm(algorithm, &info) && info.conformance) info.conformance(mdp, &settings.model);
   return settings;
 }
 
@@ -94,26 +86,12 @@ TEST_P(LearnerConformance, WeightsContractAndAllActionsEqualPerAction) {
   Rng rng(2);
   LearnerRecord record;
   ASSERT_TRUE(learner->Update(data, rng, &record, &error)) << error;
-  const auto* pseudo = dynamic_cast<const PseudoMdpLearner*>(learner.get());
-  if (!pseudo) {  // no weights to contract: its greedy policy acts in range at random states
-    RowMatrix states(20, mdp->StateDim());
-    Rng draw(3);
-    for (int i = 0; i < 20; ++i)
-      for (int d = 0; d < mdp->StateDim(); ++d)
-        states(i, d) = Uniform(draw, mdp->StateLower()[d], mdp->StateUpper()[d]);
-    if (const auto* pcme = dynamic_cast<const PcmeLearner*>(learner.get()))
-      EXPECT_TRUE(pcme->ActionValues(states).allFinite());
-    else if (const auto* dqn = dynamic_cast<const DqnLearner*>(learner.get()))
-      EXPECT_TRUE(dqn->ActionValues(states).allFinite());
-    else
-      FAIL() << "a learner without a transition model: give it its own checks";
-    for (int a : learner->GreedyPolicy().ActMany(states)) {
-      EXPECT_GE(a, 0);
-      EXPECT_LT(a, mdp->NumActions());
-    }
-    return;
-  }
-  const TransitionModel& model = pseudo->model();
+  const PseudoMdpGreedyPolicy* plan = learner->PseudoMdpPlan();
+  AlgorithmInfo info;
+  ASSERT_TRUE(FindAlgorithm(algorithm, &info));
+  ASSERT_EQ(plan != nullptr, info.plans_pseudo_mdp);
+  if (!plan) return;  // no weights to contract (ActionValuesAreFiniteAndTheGreedyActionsTheirMax)
+  const TransitionModel& model = plan->model();
   // The support and random states of the box.
   RowMatrix states(model.Support().rows() + 20, mdp->StateDim());
   states.topRows(model.Support().rows()) = model.Support();
@@ -144,6 +122,40 @@ TEST_P(LearnerConformance, WeightsContractAndAllActionsEqualPerAction) {
   const int act = learner->GreedyPolicy().Act(states.row(0).transpose());
   EXPECT_GE(act, 0);
   EXPECT_LT(act, mdp->NumActions());
+}
+
+// Every learner, whatever its shape: after an update its Q̂ is finite at the support of the
+// data and at random states of the box, and its greedy policy picks a maximiser of that Q̂.
+TEST_P(LearnerConformance, ActionValuesAreFiniteAndTheGreedyActionsTheirMax) {
+  const auto& [algorithm, mdp_name] = GetParam();
+  auto mdp = Make(mdp_name, true);
+  ASSERT_NE(mdp, nullptr);
+  std::string error;
+  auto learner = MakeLearner(algorithm, *mdp, SettingsFor(algorithm, *mdp), nullptr, &error);
+  ASSERT_NE(learner, nullptr) << error;
+  const Dataset data = RandomData(*mdp, 3, 20, 1);
+  Rng rng(2);
+  LearnerRecord record;
+  ASSERT_TRUE(learner->Update(data, rng, &record, &error)) << error;
+  RowMatrix states(data.size() + 20, mdp->StateDim());
+  for (int i = 0; i < data.size(); ++i) states.row(i) = data.state(i).transpose();
+  Rng draw(3);
+  for (int i = 0; i < 20; ++i)
+    for (int d = 0; d < mdp->StateDim(); ++d)
+      states(data.size() + i, d) = Uniform(draw, mdp->StateLower()[d], mdp->StateUpper()[d]);
+  const Eigen::MatrixXd q = learner->ActionValues(states);
+  ASSERT_EQ(q.rows(), states.rows());
+  ASSERT_EQ(q.cols(), mdp->NumActions());
+  EXPECT_TRUE(q.allFinite());
+  const std::vector<int> greedy = learner->GreedyPolicy().ActMany(states);
+  ASSERT_EQ(static_cast<Eigen::Index>(greedy.size()), states.rows());
+  for (Eigen::Index i = 0; i < states.rows(); ++i) {
+    ASSERT_GE(greedy[i], 0);
+    ASSERT_LT(greedy[i], mdp->NumActions());
+    // A maximiser, up to the rounding of a Q̂ computed in another order (float networks).
+    EXPECT_GE(q(i, greedy[i]), q.row(i).maxCoeff() - 1e-6 * (1.0 + std::abs(q.row(i).maxCoeff())))
+        << "state " << i << ": action " << greedy[i];
+  }
 }
 
 TEST_P(LearnerConformance, TheSameSeedGivesTheSameRun) {
@@ -260,6 +272,45 @@ TEST_P(MdpConformance, NoiseOffSteppingIsDeterministic) {
   EXPECT_NE(noisy->Step(noisy->Reset(c), 0, c), noisy->Step(noisy->Reset(d), 0, d));
 }
 
+// Noisy random episodes stay in the MDP's box (what grid DP, the figures, DQN's and the deep
+// CMEs' input scaling and every learner's random states assume), wrapped coordinates included,
+// and earn finite rewards.
+TEST_P(MdpConformance, StatesStayInTheBoxAndRewardsAreFinite) {
+  auto mdp = Make(GetParam(), true);
+  ASSERT_NE(mdp, nullptr);
+  const Eigen::VectorXd lo = mdp->StateLower(), hi = mdp->StateUpper();
+  // One known exception: cart-pole's θ̇ is not clamped by its dynamics, and random actions take
+  // it past the box's ±10 (to −10.86 at step 48 of the first episode here). Widening the box
+  // changes DQN's and the deep CMEs' input scaling and the grid-DP optimum, so every stored
+  // cart-pole result of theirs; until then this test shows the excursion is real.
+  const bool cart_pole_velocity = GetParam() == "cart_pole";
+  double widest = 0.0;
+  Rng rng(5);
+  int steps = 0;
+  for (int episode = 0; episode < 20; ++episode) {
+    State s = mdp->Reset(rng);
+    for (int t = 0; t < 100; ++t, ++steps) {
+      for (int d = 0; d < mdp->StateDim(); ++d) {
+        if (cart_pole_velocity && d == 1) {
+          widest = std::max(widest, std::abs(s[d]));
+          continue;
+        }
+        ASSERT_TRUE(s[d] >= lo[d] && s[d] <= hi[d])
+            << "episode " << episode << " step " << t << ": s[" << d << "] = " << s[d]
+            << " outside [" << lo[d] << ", " << hi[d] << "]";
+      }
+      if (mdp->IsAbsorbing(s)) break;
+      const int a = UniformInt(rng, 0, mdp->NumActions() - 1);
+      ASSERT_TRUE(std::isfinite(mdp->Reward(s, a))) << "episode " << episode << " step " << t;
+      s = mdp->Step(s, a, rng);
+    }
+  }
+  EXPECT_GT(steps, 100);
+  if (cart_pole_velocity) {
+    EXPECT_GT(widest, hi[1]) << "the box holds θ̇ now: drop the exception";
+  }
+}
+
 TEST_P(MdpConformance, AnUnknownParameterIsOneLine) {
   Params p;
   p.Set("no_such_parameter", 1.0);
@@ -267,6 +318,31 @@ TEST_P(MdpConformance, AnUnknownParameterIsOneLine) {
   EXPECT_EQ(MakeMdp(GetParam(), true, p, &error), nullptr);
   EXPECT_NE(error.find("no_such_parameter"), std::string::npos) << error;
   EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+}
+
+// Every declared parameter of every MDP: its default builds the MDP, and a value past each
+// declared bound is one line naming the key.
+TEST_P(MdpConformance, EveryDeclaredBoundIsOneLine) {
+  const ParamSpecs specs = MdpParamSpecs(GetParam());
+  ASSERT_FALSE(specs.empty());
+  std::string error;
+  for (const auto& s : specs) {
+    SCOPED_TRACE(s.name);
+    Params defaults;
+    if (!s.fallback.empty()) defaults.Set(s.name, s.fallback);
+    EXPECT_NE(MakeMdp(GetParam(), true, defaults, &error), nullptr) << error;
+    for (const bool below : {true, false}) {
+      const double bound = below ? s.lower : s.upper;
+      if (!std::isfinite(bound)) continue;
+      const bool open = below ? s.lower_open : s.upper_open;
+      const double past = open ? bound : bound + (below ? -1.0 : 1.0);
+      Params bad;
+      bad.Set(s.name, std::vector<double>(std::max<size_t>(1, s.fallback.size()), past));
+      EXPECT_EQ(MakeMdp(GetParam(), true, bad, &error), nullptr);
+      EXPECT_NE(error.find("mdp." + s.name), std::string::npos) << error;
+      EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, MdpConformance, ::testing::ValuesIn(MdpNames()));

@@ -118,8 +118,7 @@ slurm=("$CMERL" reproduce --results "$S" --reports "$T/slurm_reports" --executor
 "${slurm[@]}" --no-wait | tee "$T/submit1.txt"
 grep -q "4 to submit" "$T/submit1.txt" || fail "expected 4 runs submitted"
 job=$(sed -n 's/^slurm: job \([0-9]*\),.*/\1/p' "$T/submit1.txt")
-ordinal=$("$CMERL" reproduce --results "$S" --list-runs | grep -n "flam_admm seed 1" | cut -d: -f1)
-task=$(( $(grep -nx "$((ordinal - 1))" "$S/quick/.slurm/array_0.tasks" | cut -d: -f1) - 1 ))
+task=$(( $(grep -nx "slurm_tiny flam_admm seed 1" "$S/quick/.slurm/array_0.tasks" | cut -d: -f1) - 1 ))
 checkpoint="$S/quick/slurm_tiny/flam_admm/seed_1/checkpoint.bin"
 for _ in $(seq 600); do [ -e "$checkpoint" ] && break; sleep 0.1; done
 [ -e "$checkpoint" ] || fail "task ${job}_$task never checkpointed"

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "backends/blas_threads.h"
-#include "backends/stopwatch.h"
+#include "backends/base/blas_threads.h"
+#include "backends/base/stopwatch.h"
 
 namespace cmerl {
 
@@ -26,14 +26,14 @@ DqnLearner::DqnLearner(const Mdp& mdp, std::string name, const DqnOptions& optio
   options_.network.linear_outputs = mdp.NumActions();
 }
 
-RowMatrix DqnLearner::ActionValues(const RowMatrix& states) const {
+Eigen::MatrixXd DqnLearner::ActionValues(const RowMatrix& states) const {
   RowMatrix q;
   online_->Predict(scaling_.Apply(states), &q);
   return q;
 }
 
 std::vector<int> DqnLearner::Greedy::ActMany(const RowMatrix& states) const {
-  const RowMatrix q = dqn_.ActionValues(states);
+  const Eigen::MatrixXd q = dqn_.ActionValues(states);
   std::vector<int> best(q.rows());
   for (Eigen::Index i = 0; i < q.rows(); ++i) q.row(i).maxCoeff(&best[i]);  // ties: lowest
   return best;
@@ -106,20 +106,42 @@ bool DqnLearner::Update(const Dataset& data, Rng& rng, LearnerRecord* record, st
 ParamSpecs DqnParamSpecs() {
   const DqnOptions d;
   return {
-      {"hidden", ParamKind::kList, {25, 50, 100, 200, 300}, 1, false, kNoBound,
-       "ReLU layer widths, input side first (App. A.2; the quadrocopter adds 500)"},
-      {"learning_rate", ParamKind::kNumber, {1e-3}, 0, true, kNoBound,
-       "Adam's rate (App. A.2's OCR reads 1x10^-2; 1e-3 here)"},
-      {"init_std", ParamKind::kNumber, {0.1}, 0, false, kNoBound,
-       "standard deviation of the initial weights (the thesis does not say)"},
-      {"updates_per_transition", ParamKind::kInteger, {double(d.updates_per_transition)}, 1, false,
-       kNoBound, "minibatch updates after each new transition (App. A.2: 5 is best, fig. A.2)"},
-      {"target_refresh", ParamKind::kInteger, {double(d.target_refresh)}, 1, false, kNoBound,
-       "updates between copies of the target network (App. A.2: 100 on 2-D tasks, 2000 quad)"},
-      {"minibatch_size", ParamKind::kInteger, {double(d.minibatch_size)}, 1, false, kNoBound,
-       "transitions per minibatch, drawn with replacement (the thesis does not say)"},
-      {"huber", ParamKind::kNumber, {d.huber}, 0, false, kNoBound,
-       "clip of the TD error in the gradient (Mnih et al. 2015); 0 for the squared loss"},
+      {.name = "hidden",
+       .kind = ParamKind::kList,
+       .fallback = {25, 50, 100, 200, 300},
+       .lower = 1,
+       .doc = "ReLU layer widths, input side first (App. A.2; the quadrocopter adds 500)"},
+      {.name = "learning_rate",
+       .kind = ParamKind::kNumber,
+       .fallback = {1e-3},
+       .lower = 0,
+       .lower_open = true,
+       .doc = "Adam's rate (App. A.2's OCR reads 1x10^-2; 1e-3 here)"},
+      {.name = "init_std",
+       .kind = ParamKind::kNumber,
+       .fallback = {0.1},
+       .lower = 0,
+       .doc = "standard deviation of the initial weights (the thesis does not say)"},
+      {.name = "updates_per_transition",
+       .kind = ParamKind::kInteger,
+       .fallback = {double(d.updates_per_transition)},
+       .lower = 1,
+       .doc = "minibatch updates after each new transition (App. A.2: 5 is best, fig. A.2)"},
+      {.name = "target_refresh",
+       .kind = ParamKind::kInteger,
+       .fallback = {double(d.target_refresh)},
+       .lower = 1,
+       .doc = "updates between copies of the target network (App. A.2: 100 on 2-D tasks, 2000 quad)"},
+      {.name = "minibatch_size",
+       .kind = ParamKind::kInteger,
+       .fallback = {double(d.minibatch_size)},
+       .lower = 1,
+       .doc = "transitions per minibatch, drawn with replacement (the thesis does not say)"},
+      {.name = "huber",
+       .kind = ParamKind::kNumber,
+       .fallback = {d.huber},
+       .lower = 0,
+       .doc = "clip of the TD error in the gradient (Mnih et al. 2015); 0 for the squared loss"},
   };
 }
 

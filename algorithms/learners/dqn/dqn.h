@@ -17,7 +17,7 @@
 #include "algorithms/common/box_scaling.h"
 #include "algorithms/learners/learner_factory.h"
 #include "backends/neural_network.h"
-#include "backends/param_spec.h"
+#include "backends/base/param_spec.h"
 
 namespace cmerl {
 
@@ -40,7 +40,7 @@ class DqnLearner final : public Learner {
   std::string Backend() const override { return "libtorch"; }
 
   // Q_θ(s, ·) for each row of `states` (rows × |A|).
-  RowMatrix ActionValues(const RowMatrix& states) const;
+  Eigen::MatrixXd ActionValues(const RowMatrix& states) const override;
   int updates() const { return updates_; }
 
  private:

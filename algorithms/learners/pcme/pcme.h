@@ -24,7 +24,7 @@
 #include "algorithms/common/relearn_schedule.h"
 #include "algorithms/learners/learner_factory.h"
 #include "algorithms/learners/pcme/value_fitting.h"
-#include "backends/param_spec.h"
+#include "backends/base/param_spec.h"
 
 namespace cmerl {
 
@@ -55,7 +55,7 @@ class PcmeLearner final : public Learner {
   const Policy& GreedyPolicy() const override { return policy_; }
 
   // q(s, a) for every row of `states` (rows) and action (columns) under the current fit.
-  Eigen::MatrixXd ActionValues(const RowMatrix& states) const;
+  Eigen::MatrixXd ActionValues(const RowMatrix& states) const override;
   // φ at the rows of `states` (rows × m), and the model's E[φ(s′) | s, a] (rows × m).
   Eigen::MatrixXd StateFeatures(const RowMatrix& states) const;
   Eigen::MatrixXd ExpectedNextFeatures(const RowMatrix& states, const std::vector<int>& a) const;

@@ -4,14 +4,14 @@
 #include <cmath>
 #include <limits>
 
-#include "backends/backend_names.h"
+#include "backends/base/backend_names.h"
 #include "backends/column_major_gram.h"
 #include "algorithms/common/kernel_basis.h"
 #include "algorithms/models/ccme/primal_weights.h"
-#include "backends/blas_threads.h"
+#include "backends/base/blas_threads.h"
 #include "backends/incomplete_cholesky.h"
 #include "backends/l1_projection.h"
-#include "backends/stopwatch.h"
+#include "backends/base/stopwatch.h"
 
 namespace cmerl {
 
@@ -184,15 +184,28 @@ WeightMatrix CcmeModel::ComputeWeights(const RowMatrix& states, int a, RowNorms*
 ParamSpecs CcmeParamSpecs() {
   const CcmeOptions d;
   ParamSpecs s = {
-      {"delta", ParamKind::kNumber, {d.delta}, 0, true, kNoBound,
-       "delta_lossy: a successor joins C when its best |b|_1 <= 1 combination of C misses it by "
-       "more than this (RKHS distance, Alg 26)"},
-      {"max_basis", ParamKind::kInteger, {double(d.max_basis)}, 1, false, kNoBound,
-       "d_max: state-action basis functions |B| at most"},
-      {"cholesky_rank", ParamKind::kInteger, {double(d.cholesky_rank)}, 1, false, kNoBound,
-       "m_chol: rank of the incomplete Cholesky features (matching pursuit targets, LassoSparse)"},
-      {"eval_samples", ParamKind::kInteger, {double(d.eval_samples)}, 2, false, kNoBound,
-       "|D_eval|: transitions matching pursuit fits (a seeded subset when there are more)"}};
+      {.name = "delta",
+       .kind = ParamKind::kNumber,
+       .fallback = {d.delta},
+       .lower = 0,
+       .lower_open = true,
+       .doc = "delta_lossy: a successor joins C when its best |b|_1 <= 1 combination of C misses it by "
+              "more than this (RKHS distance, Alg 26)"},
+      {.name = "max_basis",
+       .kind = ParamKind::kInteger,
+       .fallback = {double(d.max_basis)},
+       .lower = 1,
+       .doc = "d_max: state-action basis functions |B| at most"},
+      {.name = "cholesky_rank",
+       .kind = ParamKind::kInteger,
+       .fallback = {double(d.cholesky_rank)},
+       .lower = 1,
+       .doc = "m_chol: rank of the incomplete Cholesky features (matching pursuit targets, LassoSparse)"},
+      {.name = "eval_samples",
+       .kind = ParamKind::kInteger,
+       .fallback = {double(d.eval_samples)},
+       .lower = 2,
+       .doc = "|D_eval|: transitions matching pursuit fits (a seeded subset when there are more)"}};
   // Alg 20's bandwidths {0.01, ..., 5} (8 log-spaced: the thesis gives no count) and Alg 21's
   // λ ∈ {1e-7, ..., 1} (one per decade).
   for (auto cv : CrossValidationParamSpecs(true)) {

@@ -5,12 +5,12 @@
 #include <limits>
 
 #include "algorithms/common/bandwidth_check.h"
-#include "backends/backend_names.h"
+#include "backends/base/backend_names.h"
 #include "backends/column_major_gram.h"
 #include "backends/kernel.h"
 #include "backends/l1_projection.h"
 #include "backends/pivoted_cholesky.h"
-#include "backends/stopwatch.h"
+#include "backends/base/stopwatch.h"
 #include "backends/symmetric_eigen.h"
 
 namespace cmerl {
@@ -268,18 +268,32 @@ WeightMatrix CmeModel::Contract(Eigen::Ref<Eigen::MatrixXd> alpha, RowNorms* raw
 }
 
 ParamSpecs CmeParamSpecs() {
-  ParamSpecs s = {{"bandwidth", ParamKind::kNumber, {}, 0, true, kNoBound,
-                   "σ_SA; with regulariser, fixes both and skips cross-validation"},
-                  {"regulariser", ParamKind::kNumber, {}, 0, true, kNoBound,
-                   "λ (the ridge is κ = nλ); with bandwidth, fixes both"}};
+  ParamSpecs s = {{.name = "bandwidth",
+                   .kind = ParamKind::kNumber,
+                   .lower = 0,
+                   .lower_open = true,
+                   .doc = "σ_SA; with regulariser, fixes both and skips cross-validation"},
+                  {.name = "regulariser",
+                   .kind = ParamKind::kNumber,
+                   .lower = 0,
+                   .lower_open = true,
+                   .doc = "λ (the ridge is κ = nλ); with bandwidth, fixes both"}};
   for (auto& cv : CrossValidationParamSpecs(true)) s.push_back(cv);
   s.push_back(RelearnParamSpec());
-  s.push_back({"incremental_weights", ParamKind::kFlag, {1}, 0, false, 1,
-               "CME-Schur, exact backends: between relearns update the support's weights by the "
-               "block inverse (O(n²m) for m new rows) instead of solving them again (O(n³))"});
-  s.push_back({"action_factored_weights", ParamKind::kFlag, {1}, 0, false, 1,
-               "schur backend: every action's weights at once from A⁻¹ and the product kernel "
-               "(about |A| times less arithmetic; other backends solve each action)"});
+  s.push_back({.name = "incremental_weights",
+               .kind = ParamKind::kFlag,
+               .fallback = {1},
+               .lower = 0,
+               .upper = 1,
+               .doc = "CME-Schur, exact backends: between relearns update the support's weights by the "
+                      "block inverse (O(n²m) for m new rows) instead of solving them again (O(n³))"});
+  s.push_back({.name = "action_factored_weights",
+               .kind = ParamKind::kFlag,
+               .fallback = {1},
+               .lower = 0,
+               .upper = 1,
+               .doc = "schur backend: every action's weights at once from A⁻¹ and the product kernel "
+                      "(about |A| times less arithmetic; other backends solve each action)"});
   return s;
 }
 

@@ -35,7 +35,7 @@
 #include "algorithms/models/model_factory.h"
 #include "algorithms/models/transition_model.h"
 #include "backends/kernel_system.h"
-#include "backends/params.h"
+#include "backends/base/params.h"
 #include "data/mdps/mdp.h"
 
 namespace cmerl {

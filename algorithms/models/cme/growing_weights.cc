@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "backends/column_major_gram.h"
-#include "backends/capacity.h"
+#include "backends/base/capacity.h"
 
 namespace cmerl {
 

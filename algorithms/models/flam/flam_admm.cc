@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "backends/kernel.h"
-#include "backends/stopwatch.h"
+#include "backends/base/stopwatch.h"
 #include "backends/l1_projection.h"
 #include "backends/symmetric_eigen.h"
 
@@ -234,15 +234,33 @@ WeightMatrix FlamAdmmModel::ComputeWeights(const RowMatrix& states, int a, RowNo
 
 ParamSpecs FlamAdmmParamSpecs() {
   const FlamAdmmOptions d;
-  ParamSpecs s = {{"bandwidth", ParamKind::kNumber, {}, 0, true, kNoBound,
-                   "σ_SA; absent: the CME's cross-validation picks it (at relearn_at)"},
-                  {"mu", ParamKind::kNumber, {d.mu}, 0, true, kNoBound, "ADMM penalty μ"},
-                  {"ridge", ParamKind::kNumber, {d.ridge}, 0, false, kNoBound,
-                   "ridge of the F step"},
-                  {"max_iterations", ParamKind::kInteger, {double(d.max_iterations)}, 1, false,
-                   kNoBound, "ADMM iterations at most"},
-                  {"tolerance", ParamKind::kNumber, {d.tolerance}, 0, true, kNoBound,
-                   "stop at this primal residual (RMS of F Φ_c − Z)"}};
+  ParamSpecs s = {{.name = "bandwidth",
+                   .kind = ParamKind::kNumber,
+                   .lower = 0,
+                   .lower_open = true,
+                   .doc = "σ_SA; absent: the CME's cross-validation picks it (at relearn_at)"},
+                  {.name = "mu",
+                   .kind = ParamKind::kNumber,
+                   .fallback = {d.mu},
+                   .lower = 0,
+                   .lower_open = true,
+                   .doc = "ADMM penalty μ"},
+                  {.name = "ridge",
+                   .kind = ParamKind::kNumber,
+                   .fallback = {d.ridge},
+                   .lower = 0,
+                   .doc = "ridge of the F step"},
+                  {.name = "max_iterations",
+                   .kind = ParamKind::kInteger,
+                   .fallback = {double(d.max_iterations)},
+                   .lower = 1,
+                   .doc = "ADMM iterations at most"},
+                  {.name = "tolerance",
+                   .kind = ParamKind::kNumber,
+                   .fallback = {d.tolerance},
+                   .lower = 0,
+                   .lower_open = true,
+                   .doc = "stop at this primal residual (RMS of F Φ_c − Z)"}};
   for (auto& cv : CrossValidationParamSpecs(true)) s.push_back(cv);
   s.push_back(RelearnParamSpec());
   return s;

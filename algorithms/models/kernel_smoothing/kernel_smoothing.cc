@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "backends/stopwatch.h"
+#include "backends/base/stopwatch.h"
 
 namespace cmerl {
 
@@ -289,8 +289,11 @@ std::vector<WeightMatrix> KernelSmoothingModel::WeightsAllActions(const RowMatri
 }
 
 ParamSpecs KernelSmoothingParamSpecs() {
-  ParamSpecs s = {{"bandwidth", ParamKind::kNumber, {}, 0, true, kNoBound,
-                   "σ_SA; absent: cross-validated over the grid below"}};
+  ParamSpecs s = {{.name = "bandwidth",
+                   .kind = ParamKind::kNumber,
+                   .lower = 0,
+                   .lower_open = true,
+                   .doc = "σ_SA; absent: cross-validated over the grid below"}};
   for (auto& cv : CrossValidationParamSpecs(false)) s.push_back(cv);
   return s;
 }

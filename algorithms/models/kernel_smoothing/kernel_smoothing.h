@@ -18,7 +18,7 @@
 #include "algorithms/common/kernel_config.h"
 #include "algorithms/models/model_factory.h"
 #include "algorithms/models/transition_model.h"
-#include "backends/params.h"
+#include "backends/base/params.h"
 #include "data/mdps/mdp.h"
 
 namespace cmerl {

@@ -1,5 +1,5 @@
-# The CI regression on reported returns (tests/pipelines/golden_regression_test.cc, layers in
-# pipelines/golden.h): groups MDP × algorithm, each run for seeds 1..N, whose results.csv rows
+# The CI regression on reported returns (tests/pipelines/golden/golden_regression_test.cc, layers in
+# pipelines/golden/golden.h): groups MDP × algorithm, each run for seeds 1..N, whose results.csv rows
 # are kept in <group>.csv beside this file; the band is computed from them. `make golden` regenerates them; see docs/reproduce.md ("The regression on
 # returns"). Settings are fig3_1's and fig3_2's, shortened to 8 iterations (1600 samples) and 10
 # evaluation episodes so a group of 8 seeds takes about a minute on one core.
@@ -17,7 +17,7 @@ bases:
 iterations: 8
 algorithms: [ks, cme_schur_l1proj]
 seeds: 8                # each group runs seeds 1..8
-# The band (pipelines/golden.h): per seed the mean over iterations of each column, then the seed
+# The band (pipelines/golden/golden.h): per seed the mean over iterations of each column, then the seed
 # mean within t_{1-α/2,7} · √2 · sd/√8 of the golden's: return, the contracted weights' median
 # mass (the effective discount), the planner's sweeps (its solver's work, which grows with the
 # horizon) and the planned values' mean (the solution's scale, about r̄/(1 − γ·mass)).

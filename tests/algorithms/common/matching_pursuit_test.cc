@@ -8,7 +8,7 @@
 #include <random>
 
 #include "backends/kernel.h"
-#include "backends/random.h"
+#include "backends/base/random.h"
 #include "algorithms/common/cross_validation.h"
 
 namespace cmerl {

@@ -1,5 +1,5 @@
 // A learner that is neither a transition model nor a pseudo-MDP runs through the unchanged
-// loop (pipelines/run_loop.h): LSPI (Lagoudakis & Parr 2003), model-free and feature-based,
+// loop (pipelines/run/run_loop.h): LSPI (Lagoudakis & Parr 2003), model-free and feature-based,
 // planned by LSTD-Q on fixed Gaussian features. It stands in for the shapes of DQN (no model)
 // and PCME (features planned by LSTD) that the Learner interface must take without a special
 // case in the loop.
@@ -10,7 +10,7 @@
 #include <cmath>
 
 #include "data/mdps/mountain_car.h"
-#include "pipelines/run_loop.h"
+#include "pipelines/run/run_loop.h"
 
 namespace cmerl {
 namespace {
@@ -50,6 +50,13 @@ class Lspi final : public Learner {
     return true;
   }
   const Policy& GreedyPolicy() const override { return policy_; }
+  Eigen::MatrixXd ActionValues(const RowMatrix& states) const override {
+    Eigen::MatrixXd q(states.rows(), mdp_.NumActions());
+    for (Eigen::Index i = 0; i < states.rows(); ++i)
+      for (int a = 0; a < mdp_.NumActions(); ++a)
+        q(i, a) = weights_.back().dot(Psi(states.row(i).transpose(), a));
+    return q;
+  }
 
   int updates() const { return updates_; }
   // The greedy action under the weights of update `k` (1-based).

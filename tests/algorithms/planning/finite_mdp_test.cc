@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "backends/random.h"
+#include "backends/base/random.h"
 
 namespace cmerl {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "algorithms/models/cme/cme.h"
 #include "algorithms/planning/pseudo_mdp.h"
-#include "backends/params.h"
+#include "backends/base/params.h"
 #include "data/mdps/registry.h"
 #include "data/rollout.h"
 

@@ -108,7 +108,8 @@ TEST(MdpRegistry, UnknownNamesAndParametersAreErrors) {
   Params p;
   p.Set("action_repeet", 3);
   EXPECT_EQ(MakeMdp("mountain_car", true, p, &error), nullptr);
-  EXPECT_NE(error.find("unknown parameter 'action_repeet'"), std::string::npos);
+  EXPECT_NE(error.find("unknown key 'mdp.action_repeet' for mountain_car"), std::string::npos)
+      << error;
   Params bad;
   bad.Set("action_repeat", 0);
   EXPECT_EQ(MakeMdp("mountain_car", true, bad, &error), nullptr);

@@ -220,15 +220,15 @@ TEST(QuadRegistry, BothTasksByNameAndBadOptionsGiveOneClearLine) {
   Params bad;
   bad.Set("action_repeat", 0.0);
   EXPECT_FALSE(MakeMdp("quad_holding", true, bad, &error));
-  EXPECT_EQ(error, "quadrotor: action_repeat must be >= 1");
+  EXPECT_EQ(error, "mdp.action_repeat must be >= 1, got 0");
   Params wind;
   wind.Set("mean_wind_w20", -1.0);
   EXPECT_FALSE(MakeMdp("quad_navigation", true, wind, &error));
-  EXPECT_EQ(error, "wind: mean_w20 and turbulence_w20 must be >= 0");
+  EXPECT_EQ(error, "mdp.mean_wind_w20 must be >= 0, got -1");
   Params typo;
   typo.Set("sped", 2.0);
   EXPECT_FALSE(MakeMdp("quad_navigation", true, typo, &error));
-  EXPECT_NE(error.find("quad_navigation: unknown parameter 'sped'"), std::string::npos) << error;
+  EXPECT_EQ(error.rfind("unknown key 'mdp.sped' for quad_navigation (known: ", 0), 0u) << error;
   EXPECT_EQ(error.find('\n'), std::string::npos);
 }
 

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "data/mdps/registry.h"
-#include "pipelines/run_loop.h"
+#include "pipelines/run/run_loop.h"
 
 namespace cmerl {
 namespace {
@@ -68,7 +68,7 @@ TEST(DqnTest, FirstUpdateIsOneAdamStepOnTheTdError) {
   const RowMatrix probe = (RowMatrix(3, 2) << -0.5, 0.01, -1.0, 0.0, 0.2, -0.03).finished();
   RowMatrix q_expected;
   reference->Predict(box.Apply(probe), &q_expected);
-  const RowMatrix q_learnt = static_cast<const DqnLearner&>(*learner).ActionValues(probe);
+  const Eigen::MatrixXd q_learnt = learner->ActionValues(probe);
   EXPECT_LT((q_learnt - q_expected).lpNorm<Eigen::Infinity>(), 1e-6);
   EXPECT_GT((q_learnt - q).lpNorm<Eigen::Infinity>(), 0.0);
 }

@@ -11,7 +11,7 @@
 #include "data/mdps/mountain_car.h"
 #include "data/mdps/registry.h"
 #include "data/rollout.h"
-#include "pipelines/run_loop.h"
+#include "pipelines/run/run_loop.h"
 
 namespace cmerl {
 namespace {

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "algorithms/models/cme/cme.h"
-#include "backends/params.h"
+#include "backends/base/params.h"
 #include "data/mdps/registry.h"
 #include "data/rollout.h"
 

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "algorithms/models/deep_cme/top_n_max.h"
-#include "backends/random.h"
+#include "backends/base/random.h"
 
 namespace cmerl {
 namespace {

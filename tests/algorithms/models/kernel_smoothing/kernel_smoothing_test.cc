@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "algorithms/learners/registry.h"
-#include "backends/params.h"
+#include "backends/base/params.h"
 #include "data/mdps/registry.h"
 #include "data/mdps/mountain_car.h"
 #include "data/rollout.h"
