@@ -31,10 +31,12 @@ store_commit() {
   scripts/readme_headline.sh "$describer" . > "README.md.$$.tmp"
   mv "README.md.$$.tmp" README.md
   # Another git command (a second store script) may hold the index for a moment: wait for it.
+  # A second script's commit may also have taken these files with its own: then nothing is left.
   local attempt
   for attempt in 1 2 3 4 5; do
     git add "$store" docs/claims.md README.md &&
-      git commit -q -m "$1" -- "$store" docs/claims.md README.md && return
+      { git diff --cached --quiet -- "$store" docs/claims.md README.md ||
+        git commit -q -m "$1" -- "$store" docs/claims.md README.md; } && return
     sleep 5
   done
   return 1
