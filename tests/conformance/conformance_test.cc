@@ -71,6 +71,21 @@ Dataset RandomData(const Mdp& mdp, int episodes, int horizon, std::uint64_t seed
   return data;
 }
 
+// A learner of `algorithm` after one update on `data`; null (and a test failure) otherwise.
+std::unique_ptr<Learner> UpdatedLearner(const std::string& algorithm, const Mdp& mdp,
+                                        const Dataset& data) {
+  std::string error;
+  auto learner = MakeLearner(algorithm, mdp, SettingsFor(algorithm, mdp), nullptr, &error);
+  EXPECT_NE(learner, nullptr) << error;
+  Rng rng(2);
+  LearnerRecord record;
+  if (!learner || !learner->Update(data, rng, &record, &error)) {
+    ADD_FAILURE() << algorithm << ": " << error;
+    return nullptr;
+  }
+  return learner;
+}
+
 using Pair = std::tuple<std::string, std::string>;  // algorithm, MDP
 
 class LearnerConformance : public ::testing::TestWithParam<Pair> {};
@@ -79,13 +94,9 @@ TEST_P(LearnerConformance, WeightsContractAndAllActionsEqualPerAction) {
   const auto& [algorithm, mdp_name] = GetParam();
   auto mdp = Make(mdp_name, true);
   ASSERT_NE(mdp, nullptr);
-  std::string error;
-  auto learner = MakeLearner(algorithm, *mdp, SettingsFor(algorithm, *mdp), nullptr, &error);
-  ASSERT_NE(learner, nullptr) << error;
   const Dataset data = RandomData(*mdp, 3, 20, 1);
-  Rng rng(2);
-  LearnerRecord record;
-  ASSERT_TRUE(learner->Update(data, rng, &record, &error)) << error;
+  const auto learner = UpdatedLearner(algorithm, *mdp, data);
+  ASSERT_NE(learner, nullptr);
   const PseudoMdpGreedyPolicy* plan = learner->PseudoMdpPlan();
   AlgorithmInfo info;
   ASSERT_TRUE(FindAlgorithm(algorithm, &info));
@@ -130,13 +141,9 @@ TEST_P(LearnerConformance, ActionValuesAreFiniteAndTheGreedyActionsTheirMax) {
   const auto& [algorithm, mdp_name] = GetParam();
   auto mdp = Make(mdp_name, true);
   ASSERT_NE(mdp, nullptr);
-  std::string error;
-  auto learner = MakeLearner(algorithm, *mdp, SettingsFor(algorithm, *mdp), nullptr, &error);
-  ASSERT_NE(learner, nullptr) << error;
   const Dataset data = RandomData(*mdp, 3, 20, 1);
-  Rng rng(2);
-  LearnerRecord record;
-  ASSERT_TRUE(learner->Update(data, rng, &record, &error)) << error;
+  const auto learner = UpdatedLearner(algorithm, *mdp, data);
+  ASSERT_NE(learner, nullptr);
   RowMatrix states(data.size() + 20, mdp->StateDim());
   for (int i = 0; i < data.size(); ++i) states.row(i) = data.state(i).transpose();
   Rng draw(3);

@@ -53,7 +53,6 @@ void ExpectGradientMatches(int kept) {
   Problem p = MakeProblem(3, 4, 9, rng);
   const RkhsLossGradient g = ComputeRkhsLoss(p.psi, p.W, p.L_CC, p.L_cs, kept);
   EXPECT_NEAR(g.loss, ReferenceLoss(p, kept), 1e-14);
-  EXPECT_GE(g.loss, 0.0);  // a squared distance
   RowMatrix dense_W = RowMatrix::Zero(p.W.rows(), p.W.cols());
   dense_W(g.active, Eigen::all) = g.W;
   const double h = 1e-6;
@@ -74,6 +73,36 @@ void ExpectGradientMatches(int kept) {
 }
 
 TEST(RkhsLossTest, SoftmaxLossAndGradientMatchTheDefinition) { ExpectGradientMatches(100); }
+
+// With a kernel whose feature map is explicit, L(x, y) = xᵀy on unit vectors of R³ (so that
+// L(s′, s′) = 1, as the loss assumes), the loss is the mean of ½‖Σ_j α_j c_j − s′_b‖²,
+// computed here as a distance between vectors rather than as a quadratic form in L.
+TEST(RkhsLossTest, IsTheSquaredDistanceInAnExplicitFeatureSpace) {
+  Rng rng(11);
+  Problem p = MakeProblem(4, 3, 7, rng);
+  auto unit_rows = [&](int rows) {
+    RowMatrix x(rows, 3);
+    for (Eigen::Index i = 0; i < x.size(); ++i) x.data()[i] = StandardNormal(rng);
+    x.rowwise().normalize();
+    return x;
+  };
+  const RowMatrix C = unit_rows(7), S = unit_rows(4);
+  p.L_CC = C * C.transpose();
+  p.L_cs = S * C.transpose();
+  for (const int kept : {100, 3}) {
+    const RkhsLossGradient g = ComputeRkhsLoss(p.psi, p.W, p.L_CC, p.L_cs, kept);
+    double distance = 0.0;
+    for (Eigen::Index b = 0; b < 4; ++b) {
+      const Eigen::VectorXd h = p.W.leftCols(3) * p.psi.row(b).transpose() + p.W.col(3);
+      const TopNMaxResult t = TopNMax(h, kept);
+      Eigen::Vector3d embedded = Eigen::Vector3d::Zero();
+      for (size_t j = 0; j < t.index.size(); ++j)
+        embedded += t.probability[j] * C.row(t.index[j]).transpose();
+      distance += 0.5 * (embedded - S.row(b).transpose()).squaredNorm();
+    }
+    EXPECT_NEAR(g.loss, distance / 4, 1e-14) << "N = " << kept;
+  }
+}
 
 TEST(RkhsLossTest, TopNMaxLossAndGradientMatchTheDefinition) { ExpectGradientMatches(3); }
 
