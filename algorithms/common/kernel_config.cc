@@ -14,8 +14,20 @@ bool KernelConfig::IsValid(int state_dim, int action_dim, std::string* error) co
     *error = "state_scaling must have " + std::to_string(state_dim) + " entries";
     return false;
   }
-  return GaussianKernel{state_scaling, state_bandwidth}.IsValid(error) &&
-         GaussianKernel{state_action_scaling, 1.0}.IsValid(error);
+  if (!GaussianKernel{state_scaling, state_bandwidth}.IsValid(error) ||
+      !GaussianKernel{state_action_scaling, 1.0}.IsValid(error))
+    return false;
+  // Within their bound (>= 0) but meaningless: with every state entry 0, the kernel is 1
+  // between any two states, and no model can tell one state from another.
+  for (const auto& [key, scaling] :
+       {std::pair{"state_scaling", state_scaling.head(state_dim)},
+        std::pair{"state_action_scaling", state_action_scaling.head(state_dim)}})
+    if ((scaling.array() == 0.0).all()) {
+      *error = std::string("kernel.") + key + ": every state entry is 0, so the kernel is 1 "
+               "between any two states and cannot tell them apart";
+      return false;
+    }
+  return true;
 }
 
 ParamSpecs KernelParamSpecs() {

@@ -320,6 +320,11 @@ TEST_F(Cli, RunBadInputIsOneLineAndNoResults) {
                      " --set algorithm=cme_schur --set model.bandwidth=1e-300"
                      " --set model.regulariser=0.01",
                  "model.bandwidth=1e-300: every off-diagonal kernel value of the data underflows");
+  // Within its bound (>= 0) but meaningless: a kernel that sees no state coordinate.
+  ExpectBadInput("run --config " + WriteConfig("scale0.yaml", ok) +
+                     " --set kernel.state_scaling=[0,0]",
+                 "kernel.state_scaling: every state entry is 0, so the kernel is 1 between any "
+                 "two states");
   // Backends and their options by name (a CME config: KS solves no system).
   const std::string cme = "algorithm: cme_schur_l1proj\nseed: 1\niterations: 1\n"
                           "mdp: {name: cart_pole}\nkernel: {state_scaling: [1, 0.25], "
