@@ -28,8 +28,8 @@
 #include <string>
 #include <vector>
 
-#include "backends/kernel.h"
 #include "backends/base/param_spec.h"
+#include "backends/kernel.h"
 
 namespace cmerl {
 

@@ -23,8 +23,8 @@
 #include <string>
 #include <vector>
 
-#include "backends/least_squares.h"
 #include "backends/base/param_spec.h"
+#include "backends/least_squares.h"
 
 namespace cmerl {
 

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "backends/kernel.h"
 #include "backends/base/params.h"
 #include "backends/base/random.h"
+#include "backends/kernel.h"
 
 namespace cmerl {
 

@@ -5,10 +5,10 @@
 // the work of a coordinate-descent path depends on the data, not on a fixed flop count.
 #include <benchmark/benchmark.h>
 
+#include "backends/base/random.h"
 #include "backends/incomplete_cholesky.h"
 #include "backends/kernel.h"
 #include "backends/lasso.h"
-#include "backends/base/random.h"
 
 namespace cmerl {
 namespace {

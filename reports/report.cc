@@ -12,16 +12,16 @@
 #include "data/atomic_file.h"
 #include "reports/claims.h"
 #include "reports/claims_page.h"
-#include "reports/stage_seconds.h"
-#include "reports/store_comparison.h"
 #include "reports/complexity_table.h"
 #include "reports/csv_table.h"
 #include "reports/exports.h"
-#include "reports/summary_page.h"
 #include "reports/html_text.h"
 #include "reports/number_format.h"
 #include "reports/robust_statistics.h"
+#include "reports/stage_seconds.h"
 #include "reports/statistics.h"
+#include "reports/store_comparison.h"
+#include "reports/summary_page.h"
 
 namespace cmerl {
 

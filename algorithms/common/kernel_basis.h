@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "algorithms/common/matching_pursuit.h"
-#include "backends/kernel.h"
 #include "backends/base/random.h"
+#include "backends/kernel.h"
 
 namespace cmerl {
 

@@ -5,8 +5,8 @@
 // policy extends to any continuous state s through the model: π(s) = argmax_a r(s, a) + γ α(s, a)ᵀ v.
 #include <memory>
 
-#include "algorithms/planning/finite_mdp.h"
 #include "algorithms/models/transition_model.h"
+#include "algorithms/planning/finite_mdp.h"
 #include "data/rollout.h"
 
 namespace cmerl {

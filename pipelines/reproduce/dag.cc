@@ -11,8 +11,8 @@
 
 #include "backends/base/blas_threads.h"
 #include "data/atomic_file.h"
-#include "pipelines/run/config.h"
 #include "pipelines/reproduce/progress.h"
+#include "pipelines/run/config.h"
 
 namespace cmerl {
 

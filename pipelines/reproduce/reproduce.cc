@@ -9,11 +9,11 @@
 #include "algorithms/planning/grid_dp.h"
 #include "data/atomic_file.h"
 #include "data/mdps/registry.h"
-#include "pipelines/run/config.h"
 #include "pipelines/reproduce/cost_model.h"
 #include "pipelines/reproduce/dag.h"
-#include "pipelines/run/data_root.h"
 #include "pipelines/reproduce/progress.h"
+#include "pipelines/run/config.h"
+#include "pipelines/run/data_root.h"
 #include "pipelines/run/run_directory.h"
 #include "pipelines/run/run_loop.h"
 #include "pipelines/run/run_output.h"
@@ -35,7 +35,6 @@ std::optional<Profile> ProfileIn(const Experiment& e, const ExperimentRun& run,
   if (run.profiles.count(profile) || e.profiles.count(profile)) return RunProfile(e, run, profile);
   return std::nullopt;
 }
-
 
 namespace {
 
@@ -88,10 +87,6 @@ bool WriteExperimentJson(const Experiment& e, const std::string& profile,
                          : "no grid-DP optimum for " + probe.mdp + " (reference_grid_points: 0)";
   return WriteFileAtomically((dir / "experiment.json").string(), j.dump(2) + "\n", error);
 }
-
-}  // namespace
-
-namespace {
 
 // The DAG as it is built: each Add* makes one kind of node and returns its index.
 struct DagBuilder {

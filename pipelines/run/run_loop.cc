@@ -1,8 +1,8 @@
 #include "pipelines/run/run_loop.h"
 
+#include "backends/base/stopwatch.h"
 #include "data/mdps/registry.h"
 #include "data/rollout.h"
-#include "backends/base/stopwatch.h"
 #include "pipelines/run/data_root.h"
 #include "pipelines/run/run_checkpoint.h"
 

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "backends/incomplete_cholesky.h"
 #include "backends/base/random.h"
+#include "backends/incomplete_cholesky.h"
 #include "backends/tapered_kernel.h"
 
 namespace cmerl {

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "backends/kernel.h"
 #include "backends/base/random.h"
+#include "backends/kernel.h"
 
 namespace cmerl {
 namespace {

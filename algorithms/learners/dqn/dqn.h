@@ -16,8 +16,8 @@
 
 #include "algorithms/common/box_scaling.h"
 #include "algorithms/learners/learner_factory.h"
-#include "backends/neural_network.h"
 #include "backends/base/param_spec.h"
+#include "backends/neural_network.h"
 
 namespace cmerl {
 

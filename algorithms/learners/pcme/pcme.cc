@@ -4,9 +4,9 @@
 
 #include "algorithms/common/kernel_basis.h"
 #include "algorithms/planning/greedy_action.h"
+#include "backends/base/stopwatch.h"
 #include "backends/column_major_gram.h"
 #include "backends/kernel.h"
-#include "backends/base/stopwatch.h"
 #include "backends/symmetric_eigen.h"
 #include "data/dataset.h"
 

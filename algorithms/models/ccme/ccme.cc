@@ -4,14 +4,14 @@
 #include <cmath>
 #include <limits>
 
-#include "backends/base/backend_names.h"
-#include "backends/column_major_gram.h"
 #include "algorithms/common/kernel_basis.h"
 #include "algorithms/models/ccme/primal_weights.h"
+#include "backends/base/backend_names.h"
 #include "backends/base/blas_threads.h"
+#include "backends/base/stopwatch.h"
+#include "backends/column_major_gram.h"
 #include "backends/incomplete_cholesky.h"
 #include "backends/l1_projection.h"
-#include "backends/base/stopwatch.h"
 
 namespace cmerl {
 

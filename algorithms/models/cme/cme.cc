@@ -6,11 +6,11 @@
 
 #include "algorithms/common/bandwidth_check.h"
 #include "backends/base/backend_names.h"
+#include "backends/base/stopwatch.h"
 #include "backends/column_major_gram.h"
 #include "backends/kernel.h"
 #include "backends/l1_projection.h"
 #include "backends/pivoted_cholesky.h"
-#include "backends/base/stopwatch.h"
 #include "backends/symmetric_eigen.h"
 
 namespace cmerl {

@@ -34,8 +34,8 @@
 #include "algorithms/models/cme/growing_weights.h"
 #include "algorithms/models/model_factory.h"
 #include "algorithms/models/transition_model.h"
-#include "backends/kernel_system.h"
 #include "backends/base/params.h"
+#include "backends/kernel_system.h"
 #include "data/mdps/mdp.h"
 
 namespace cmerl {

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "backends/column_major_gram.h"
 #include "backends/base/capacity.h"
+#include "backends/column_major_gram.h"
 
 namespace cmerl {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "backends/kernel.h"
 #include "backends/base/stopwatch.h"
+#include "backends/kernel.h"
 #include "backends/l1_projection.h"
 #include "backends/symmetric_eigen.h"
 

@@ -4,11 +4,11 @@
 #include <filesystem>
 #include <sstream>
 
-#include "backends/column_major_gram.h"
 #include "algorithms/common/cross_validation.h"
 #include "algorithms/common/kernel_config.h"
 #include "algorithms/common/matching_pursuit.h"
 #include "algorithms/common/rkhs_norm_pursuit.h"
+#include "backends/column_major_gram.h"
 #include "backends/incomplete_cholesky.h"
 #include "backends/kernel.h"
 #include "data/atomic_file.h"

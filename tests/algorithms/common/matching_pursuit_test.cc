@@ -7,9 +7,9 @@
 
 #include <random>
 
-#include "backends/kernel.h"
-#include "backends/base/random.h"
 #include "algorithms/common/cross_validation.h"
+#include "backends/base/random.h"
+#include "backends/kernel.h"
 
 namespace cmerl {
 namespace {

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "backends/column_major_gram.h"
 #include "algorithms/learners/registry.h"
+#include "backends/column_major_gram.h"
 #include "data/mdps/mountain_car.h"
 #include "data/mdps/registry.h"
 #include "data/rollout.h"

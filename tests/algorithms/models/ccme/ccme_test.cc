@@ -6,10 +6,10 @@
 #include <random>
 
 #include "algorithms/common/kernel_config.h"
-#include "backends/column_major_gram.h"
 #include "algorithms/models/ccme/ccme.h"
 #include "algorithms/models/ccme/compression_set.h"
 #include "algorithms/models/ccme/primal_weights.h"
+#include "backends/column_major_gram.h"
 #include "data/mdps/registry.h"
 #include "data/rollout.h"
 

@@ -7,8 +7,8 @@
 
 #include "algorithms/learners/registry.h"
 #include "backends/base/params.h"
-#include "data/mdps/registry.h"
 #include "data/mdps/mountain_car.h"
+#include "data/mdps/registry.h"
 #include "data/rollout.h"
 
 namespace cmerl {
