@@ -86,6 +86,14 @@ std::unique_ptr<Learner> UpdatedLearner(const std::string& algorithm, const Mdp&
   return learner;
 }
 
+// Rows `first` onwards of *states: uniform draws over the MDP's box (seeded, the same each call).
+void FillWithBoxStates(const Mdp& mdp, Eigen::Index first, RowMatrix* states) {
+  Rng draw(3);
+  for (Eigen::Index i = first; i < states->rows(); ++i)
+    for (int d = 0; d < mdp.StateDim(); ++d)
+      (*states)(i, d) = Uniform(draw, mdp.StateLower()[d], mdp.StateUpper()[d]);
+}
+
 using Pair = std::tuple<std::string, std::string>;  // algorithm, MDP
 
 class LearnerConformance : public ::testing::TestWithParam<Pair> {};
@@ -106,11 +114,7 @@ TEST_P(LearnerConformance, WeightsContractAndAllActionsEqualPerAction) {
   // The support and random states of the box.
   RowMatrix states(model.Support().rows() + 20, mdp->StateDim());
   states.topRows(model.Support().rows()) = model.Support();
-  Rng draw(3);
-  for (int i = 0; i < 20; ++i)
-    for (int d = 0; d < mdp->StateDim(); ++d)
-      states(model.Support().rows() + i, d) =
-          Uniform(draw, mdp->StateLower()[d], mdp->StateUpper()[d]);
+  FillWithBoxStates(*mdp, model.Support().rows(), &states);
   const auto all = model.WeightsAllActions(states, mdp->NumActions(), nullptr);
   ASSERT_EQ(static_cast<int>(all.size()), mdp->NumActions());
   for (int a = 0; a < mdp->NumActions(); ++a) {
@@ -146,10 +150,7 @@ TEST_P(LearnerConformance, ActionValuesAreFiniteAndTheGreedyActionsTheirMax) {
   ASSERT_NE(learner, nullptr);
   RowMatrix states(data.size() + 20, mdp->StateDim());
   for (int i = 0; i < data.size(); ++i) states.row(i) = data.state(i).transpose();
-  Rng draw(3);
-  for (int i = 0; i < 20; ++i)
-    for (int d = 0; d < mdp->StateDim(); ++d)
-      states(data.size() + i, d) = Uniform(draw, mdp->StateLower()[d], mdp->StateUpper()[d]);
+  FillWithBoxStates(*mdp, data.size(), &states);
   const Eigen::MatrixXd q = learner->ActionValues(states);
   ASSERT_EQ(q.rows(), states.rows());
   ASSERT_EQ(q.cols(), mdp->NumActions());
