@@ -23,6 +23,11 @@ option(WITH_CHOLMOD "Build the SuiteSparse CHOLMOD backend" ON)
 option(WITH_CERES "Build the Ceres least-squares backend" ON)
 option(BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(BUILD_TESTING "Build the GoogleTest suite" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer on every target (`make check-sanitize`).
+option(CMERL_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# libFuzzer targets of tests/fuzz (clang only): every target is built with coverage
+# instrumentation, so that the fuzzers see the branches of the readers they drive.
+option(CMERL_FUZZ "Build the libFuzzer targets (clang)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
@@ -60,7 +65,24 @@ if(CMERL_DIRTY)
 endif()
 configure_file(${CMAKE_SOURCE_DIR}/pipelines/run/version.h.in ${CMAKE_BINARY_DIR}/generated/version.h)
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-maybe-uninitialized)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter
+                    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+# GCC fuses a multiply and an add into an FMA across statements by default; clang only within
+# one. The tests that two code paths give the same bits (all actions at once and each action)
+# rely on both paths being fused alike, so clang builds fuse as GCC does.
+add_compile_options($<$<CXX_COMPILER_ID:Clang>:-ffp-contract=fast>)
+if(CMERL_SANITIZE)
+  # Undefined behaviour stops the process (no recovery), so that a test fails on it.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(CMERL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CMERL_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 include_directories(${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 
 # Every layer is a static library named cmerl_<layer>, exported as cmerl::<layer>; the Python
@@ -103,7 +125,10 @@ endif()
 # includes its headers.
 find_package(Torch REQUIRED)
 target_link_libraries(cmerl_backends PRIVATE ${TORCH_LIBRARIES})
-set_source_files_properties(backends/torch_network.cc PROPERTIES COMPILE_OPTIONS "-Wno-extra")
+# clang 14 cannot instantiate libtorch's headers (c10::IValue, an incomplete type in ATen's List)
+# as C++20; as C++17 it can, and this file needs nothing newer.
+set_source_files_properties(backends/torch_network.cc PROPERTIES COMPILE_OPTIONS
+                            "-Wno-extra;$<$<CXX_COMPILER_ID:Clang>:-std=c++17>")
 if(WITH_CERES)
   find_package(Ceres REQUIRED)
   target_link_libraries(cmerl_backends PUBLIC Ceres::ceres)
@@ -195,7 +220,7 @@ if(BUILD_TESTING)
                              CMERL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   # GCC 12 flags Eigen's AVX-512 packet loads when a fixed-size Vector2d/3d is assigned to a
   # dynamic vector (a dead branch for those sizes): a false positive, silenced for the tests.
-  target_compile_options(cmerl_tests PRIVATE -Wno-array-bounds)
+  target_compile_options(cmerl_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds>)
   add_dependencies(cmerl_tests cmerl)
   include(GoogleTest)
   gtest_discover_tests(cmerl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
@@ -215,6 +240,12 @@ if(BUILD_TESTING)
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/report/browser_test.sh $<TARGET_FILE:cmerl>
                    ${CMAKE_SOURCE_DIR})
   set_tests_properties(report_in_browser PROPERTIES TIMEOUT 300)
+  # A results folder on a full disk (a tiny tmpfs): one line, no partial files, and a resume
+  # once space is freed. It needs root to mount; elsewhere it exits 77 and ctest reports it skipped.
+  add_test(NAME full_disk
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/reliability/full_disk_test.sh $<TARGET_FILE:cmerl>
+                   ${CMAKE_SOURCE_DIR})
+  set_tests_properties(full_disk PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   # The installed CMake package, used by a consumer project (tests/package).
   add_test(NAME package_consumer
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/package/consumer_test.sh ${CMAKE_BINARY_DIR}
@@ -228,6 +259,22 @@ if(BUILD_TESTING)
     set_tests_properties(python_module PROPERTIES TIMEOUT 600 ENVIRONMENT
         "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CMERL_BINARY=$<TARGET_FILE:cmerl>")
   endif()
+
+  # The fuzz targets' inputs (tests/fuzz/corpus: the corpus and every crash found, once fixed),
+  # replayed through each target's harness in every build: a crash found once stays fixed.
+  file(GLOB FUZZ_SOURCES CONFIGURE_DEPENDS tests/fuzz/*_fuzz.cc)
+  foreach(source ${FUZZ_SOURCES})
+    get_filename_component(target ${source} NAME_WE)
+    add_executable(cmerl_${target}_replay ${source} tests/fuzz/replay_main.cc)
+    target_link_libraries(cmerl_${target}_replay PRIVATE cmerl_pipelines)
+    add_test(NAME ${target}_corpus
+             COMMAND cmerl_${target}_replay ${CMAKE_SOURCE_DIR}/tests/fuzz/corpus/${target})
+    if(CMERL_FUZZ)
+      add_executable(cmerl_${target} ${source})
+      target_link_libraries(cmerl_${target} PRIVATE cmerl_pipelines)
+      target_link_options(cmerl_${target} PRIVATE -fsanitize=fuzzer)
+    endif()
+  endforeach()
 endif()
 
 if(BUILD_BENCHMARKS)

@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: deps build test reproduce claims golden bench bench-peer clean
+.PHONY: deps build test sanitize-build check-sanitize fuzz reproduce claims golden bench bench-peer clean
 
 deps:
 	@scripts/install_deps.sh
@@ -17,6 +17,38 @@ test: build
 	@# One OpenMP thread per test process: ctest runs $(JOBS) at once, and spinning OpenMP teams
 	@# oversubscribing two cores made the suite 3x slower.
 	cd $(BUILD) && OMP_NUM_THREADS=1 ctest --output-on-failure -j $(JOBS)
+
+# AddressSanitizer + UndefinedBehaviorSanitizer (clang-14, -O1, Eigen's bounds checks on), in
+# its own folder: the unit and conformance tests and the fuzz corpus replays
+# (scripts/check_sanitize.sh says what stays out). The same build holds the libFuzzer targets.
+SANITIZE_BUILD ?= build-sanitize
+SANITIZE_ENV = OMP_NUM_THREADS=1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/fuzz/lsan.supp UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+sanitize-build: deps
+	@cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMERL_SANITIZE=ON -DCMERL_FUZZ=ON \
+	  -DBUILD_BENCHMARKS=OFF -DWITH_PYTHON=OFF $(CMAKE_FLAGS) > $(SANITIZE_BUILD).configure.log 2>&1 \
+	  || (cat $(SANITIZE_BUILD).configure.log; exit 1)
+	@cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+
+check-sanitize: sanitize-build
+	scripts/check_sanitize.sh $(SANITIZE_BUILD) $(JOBS)
+
+# Each libFuzzer target for FUZZ_SECONDS (default 600), from its committed corpus
+# (tests/fuzz/corpus/<target>); new inputs that add coverage go to out/fuzz/<target>, crashes to
+# out/fuzz/crashes. FUZZ_TARGETS to pick some.
+FUZZ_SECONDS ?= 600
+FUZZ_TARGETS ?= config_fuzz experiment_fuzz dataset_fuzz checkpoint_fuzz results_fuzz
+fuzz: sanitize-build
+	@mkdir -p out/fuzz/crashes
+	@for t in $(FUZZ_TARGETS); do \
+	  mkdir -p out/fuzz/$$t; \
+	  echo "fuzz: $$t for $(FUZZ_SECONDS) s"; \
+	  $(SANITIZE_ENV) $(SANITIZE_BUILD)/cmerl_$$t out/fuzz/$$t tests/fuzz/corpus/$$t \
+	    -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+	    -artifact_prefix=out/fuzz/crashes/$$t- -print_final_stats=1 > out/fuzz/$$t.log 2>&1; \
+	  status=$$?; tail -n 14 out/fuzz/$$t.log; [ $$status -eq 0 ] || exit 1; \
+	done
 
 # PROFILE=full for the thesis's scale. Every core by default: one run per core, the OpenMP
 # threads shared between them (one each on these 2-core machines); REPRODUCE_JOBS=1 for one run
@@ -74,4 +106,4 @@ bench-peer: build
 	@/usr/bin/python3 bench/peer/compare.py out/bench-peer | tee out/bench-peer/comparison.txt
 
 clean:
-	rm -rf $(BUILD) $(BUILD).configure.log $(BENCH_BUILD) $(BENCH_BUILD).configure.log
+	rm -rf $(BUILD) $(BUILD).configure.log $(BENCH_BUILD) $(BENCH_BUILD).configure.log $(SANITIZE_BUILD) $(SANITIZE_BUILD).configure.log

@@ -74,7 +74,13 @@ ParamSpecs LassoParamSpecs(LassoType type) {
              .lower_open = true,
              .upper = 1,
              .upper_open = true,
-             .doc = "the path ends at lambda_max * this (the constraint does not bind there)"}};
+             .doc = "the path ends at lambda_max * this (the constraint does not bind there)"},
+            {.name = "exact_finish",
+             .kind = ParamKind::kFlag,
+             .fallback = {double(d.exact_finish)},
+             .lower = 0,
+             .upper = 1,
+             .doc = "finish with the KKT solve on the support and signs found, kept when it is optimal"}};
   return {{.name = "tolerance",
            .kind = ParamKind::kNumber,
            .fallback = {1e-6},
@@ -93,14 +99,21 @@ ParamSpecs LassoParamSpecs(LassoType type) {
            .fallback = {d.admm_rho},
            .lower = 0,
            .lower_open = true,
-           .doc = "ADMM penalty, in units of the mean squared column norm of X"}};
+           .doc = "ADMM penalty, in units of the mean squared column norm of X"},
+          {.name = "exact_finish",
+           .kind = ParamKind::kFlag,
+           .fallback = {double(d.exact_finish)},
+           .lower = 0,
+           .upper = 1,
+           .doc = "finish with the KKT solve on the support and signs found, kept when it is optimal"}};
 }
 
 bool ReadLassoOptions(const Params& p, LassoOptions* o, std::string* error) {
   if (!p.Get("tolerance", &o->tolerance, error) ||
       !p.Get("max_iterations", &o->max_iterations, error) ||
       !p.Get("path_ratio", &o->path_ratio, error) ||
-      !p.Get("path_min_ratio", &o->path_min_ratio, error) || !p.Get("rho", &o->admm_rho, error))
+      !p.Get("path_min_ratio", &o->path_min_ratio, error) || !p.Get("rho", &o->admm_rho, error) ||
+      !p.Get("exact_finish", &o->exact_finish, error))
     return false;
   return o->IsValid(error);
 }

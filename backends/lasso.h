@@ -17,7 +17,9 @@
 //                       (backends/l1_projection.h);
 //   admm_ceres          the same ADMM with the b-step solved by Ceres (`ceres`: DENSE_QR per
 //                       column and iteration; slow, there to compare a library solver).
-// Both return feasible b (‖b‖₁ ≤ radius(1 + 1e-12)).
+// Both return feasible b (‖b‖₁ ≤ radius(1 + 1e-12)). Both then finish exactly by default: where
+// the constraint binds, the support and signs they found give the optimum by a KKT solve of size
+// |S| + 1, kept when it satisfies every optimality condition (backends/lasso_exact_finish.h).
 #include <Eigen/Dense>
 #include <memory>
 #include <string>
@@ -44,6 +46,9 @@ struct LassoOptions {
   double path_ratio = 0.7;      // coordinate descent: λ_{k+1} = ratio · λ_k down the path
   double path_min_ratio = 1e-6;  // ... to λ_max · this; below it the constraint does not bind
   double admm_rho = 1.0;        // ADMM penalty ρ, relative to the mean ‖x_j‖²
+  // The KKT solve on the found support (backends/lasso_exact_finish.h): coordinate descent at
+  // tolerance 1e-8 was off by up to 2.6e-2 in a coefficient on kernel designs of 200 × 50 atoms.
+  bool exact_finish = true;
   bool IsValid(std::string* error) const;
 };
 
@@ -54,6 +59,7 @@ bool ReadLassoOptions(const Params& params, LassoOptions* out, std::string* erro
 struct LassoStats {
   long long iterations = 0;  // coordinate sweeps or ADMM iterations, summed over columns
   int not_converged = 0;     // columns that hit max_iterations
+  int not_exact = 0;         // binding columns whose exact finish failed its conditions
 };
 
 class ConstrainedLasso {

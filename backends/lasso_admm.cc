@@ -11,6 +11,7 @@
 
 #include "backends/l1_projection.h"
 #include "backends/lasso.h"
+#include "backends/lasso_exact_finish.h"
 
 namespace cmerl {
 
@@ -30,6 +31,7 @@ class AdmmLasso final : public ConstrainedLasso {
     X_ = X;
     const double mean_sq = X.cols() > 0 ? X.squaredNorm() / X.cols() : 1.0;
     rho_ = options_.admm_rho * (mean_sq > 0.0 ? mean_sq : 1.0);
+    gram_ = X.transpose() * X;
     return ls_->Setup(X.transpose(), rho_, error);
   }
 
@@ -80,6 +82,17 @@ class AdmmLasso final : public ConstrainedLasso {
       stats->iterations += static_cast<long long>(active.size()) * options_.max_iterations;
       stats->not_converged += static_cast<int>(active.size());
     }
+    if (!options_.exact_finish) return true;
+    // Where the solution lies on the ball's surface, the constraint binds.
+    const Eigen::MatrixXd C = X_.transpose() * Y;
+    for (Eigen::Index i = 0; i < Y.cols(); ++i) {
+      Eigen::VectorXd b_i = B->col(i);
+      if (b_i.lpNorm<1>() < radius * (1.0 - 1e-9)) continue;
+      if (FinishLassoExactly(gram_, C.col(i), radius, &b_i))
+        B->col(i) = b_i;
+      else if (stats)
+        ++stats->not_exact;
+    }
     return true;
   }
 
@@ -87,6 +100,7 @@ class AdmmLasso final : public ConstrainedLasso {
   LassoOptions options_;
   std::unique_ptr<RidgeLeastSquares> ls_;
   Eigen::MatrixXd X_;
+  Eigen::MatrixXd gram_;  // XᵀX, for the exact finish
   double rho_ = 1.0;
 };
 

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "backends/lasso.h"
+#include "backends/lasso_exact_finish.h"
 
 namespace cmerl {
 
@@ -92,26 +93,31 @@ class CoordinateDescentLasso final : public ConstrainedLasso {
     B->setZero(X_.cols(), Y.cols());
     const Eigen::MatrixXd C = X_.transpose() * Y;
     long long iterations = 0;
-    int not_converged = 0;
-#pragma omp parallel for schedule(dynamic) reduction(+ : iterations, not_converged)
+    int not_converged = 0, not_exact = 0;
+#pragma omp parallel for schedule(dynamic) reduction(+ : iterations, not_converged, not_exact)
     for (Eigen::Index i = 0; i < Y.cols(); ++i) {
       Eigen::VectorXd b(X_.cols());
-      const int sweeps = SolveOne(C.col(i), Y.col(i).squaredNorm(), radius, &b);
+      bool binds = false;
+      const int sweeps = SolveOne(C.col(i), Y.col(i).squaredNorm(), radius, &b, &binds);
       iterations += std::abs(sweeps);
       not_converged += sweeps < 0;
+      if (binds && options_.exact_finish)
+        not_exact += !FinishLassoExactly(gram_, C.col(i), radius, &b);
       B->col(i) = b;
     }
     if (stats) {
       stats->iterations += iterations;
       stats->not_converged += not_converged;
+      stats->not_exact += not_exact;
     }
     return true;
   }
 
  private:
-  // Returns the sweeps run, negated when a solve hit max_iterations.
-  // c = Xᵀy.
-  int SolveOne(const Eigen::VectorXd& c, double y_sq, double radius, Eigen::VectorXd* b) const {
+  // Returns the sweeps run, negated when a solve hit max_iterations; *binds: the radius was met
+  // on the path (the constraint binds). c = Xᵀy.
+  int SolveOne(const Eigen::VectorXd& c, double y_sq, double radius, Eigen::VectorXd* b,
+               bool* binds) const {
     b->setZero();
     const double lambda_max = c.cwiseAbs().maxCoeff();
     if (!(lambda_max > 0.0) || radius == 0.0) return 0;
@@ -138,6 +144,7 @@ class CoordinateDescentLasso final : public ConstrainedLasso {
       norm_hi = norm_lo;
       b_hi = *b;
     }
+    *binds = true;
     Eigen::VectorXd b_lo = *b;
     // Regula falsi (Illinois) on f(λ) = ‖b(λ)‖₁ − radius until one linear piece holds both ends:
     // the secant's root, halving the f of an end kept twice in a row.

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -54,19 +55,24 @@ bool WriteFileAtomically(const std::string& path, const std::string& text, std::
   const std::string tmp = TemporaryPathFor(path);
   const int fd = open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
   if (fd < 0) {
-    *error = "cannot write " + tmp;
+    *error = "cannot write " + path + ": " + std::strerror(errno);
     return false;
   }
   size_t done = 0;
+  int failure = 0;  // the errno of the write or sync that failed (a full disk: ENOSPC)
   while (done < text.size()) {
     const ssize_t n = write(fd, text.data() + done, text.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
+    if (n <= 0) {
+      failure = n < 0 ? errno : ENOSPC;
+      break;
+    }
     done += static_cast<size_t>(n);
   }
-  const bool written = done == text.size() && fsync(fd) == 0;
-  if (close(fd) != 0 || !written) {
-    *error = "cannot write " + tmp;
+  if (failure == 0 && fsync(fd) != 0) failure = errno;
+  if (close(fd) != 0 && failure == 0) failure = errno;
+  if (failure != 0) {
+    *error = "cannot write " + path + ": " + std::strerror(failure);
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
     return false;

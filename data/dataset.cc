@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -88,6 +89,12 @@ bool Dataset::Save(const std::string& path, std::string* error) const {
 }
 
 bool Dataset::Load(const std::string& path, int num_actions, Dataset* out, std::string* error) {
+  // A regular file only: a device (/dev/zero) or a fifo would be read without end.
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
+    *error = "cannot read dataset " + path + ": not a regular file";
+    return false;
+  }
   std::ifstream in(path);
   if (!in) {
     *error = "cannot read dataset " + path;

@@ -21,6 +21,7 @@ PACKAGES=(
   python3-yaml                 # bench/peer reads the run config
   slurmctld slurmd slurm-client munge  # the local Slurm cluster of tests/slurm
   chromium                 # the report tested in a real browser (tests/report)
+  clang-14 libclang-rt-14-dev libomp-14-dev  # make check-sanitize and make fuzz (ASan, UBSan, libFuzzer)
 )
 
 missing=()

@@ -15,6 +15,10 @@ bool PseudoMdpLearner::Update(const Dataset& data, Rng& rng, LearnerRecord* reco
   start = Stopwatch();
   PlanResult plan = PlanPseudoMdp(mdp_, *model_, gamma_, planner_);
   record->planning_seconds = start.Seconds();
+  if (!plan.policy) {
+    *error = plan.error;
+    return false;
+  }
   record->plan = plan.summary;
   policy_ = std::move(plan.policy);
   return true;

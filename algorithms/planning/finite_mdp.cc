@@ -5,6 +5,8 @@
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 #include "backends/base/stopwatch.h"
 
@@ -62,6 +64,25 @@ bool EvaluationOptions::IsValid(std::string* error) const {
     return false;
   }
   return true;
+}
+
+bool CheckToleranceIsReachable(const FiniteMdp& mdp, const EvaluationOptions& options,
+                               std::string* error) {
+  if (options.mode == EvaluationMode::kSweeps || options.mode == EvaluationMode::kDirect)
+    return true;
+  const double scale = mdp.rewards.size() > 0
+                           ? mdp.rewards.cwiseAbs().maxCoeff() / (1.0 - mdp.gamma)
+                           : 0.0;
+  const double floor = std::numeric_limits<double>::epsilon() * scale;
+  if (options.tolerance >= floor) return true;
+  char text[300];
+  std::snprintf(text, sizeof text,
+                "planner.tolerance=%.3g is below the rounding floor %.3g of values up to %.3g "
+                "(max|R|/(1 - gamma)): no evaluation can meet it, each would run max_sweeps=%d "
+                "sweeps; use at least %.1g",
+                options.tolerance, floor, scale, options.max_sweeps, 10 * floor);
+  *error = text;
+  return false;
 }
 
 bool PolicyIterationOptions::IsValid(std::string* error) const {

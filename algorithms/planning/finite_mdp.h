@@ -48,6 +48,13 @@ struct EvaluationSummary {
   double residual = 0.0;   // ‖T^π v − v‖∞ at the returned v
 };
 
+// A tolerance the values cannot meet: below ε·max|R|/(1 − γ) (ε the spacing of doubles at 1,
+// max|R|/(1 − γ) the bound on ‖v‖∞), ‖T^π v − v‖∞ ≤ tolerance asks for an exact fixed point
+// in floating point, and every evaluation would run to max_sweeps. False with one line naming
+// planner.tolerance, the floor and the values' scale. Checked where the rewards meet the setting.
+bool CheckToleranceIsReachable(const FiniteMdp& mdp, const EvaluationOptions& options,
+                               std::string* error);
+
 // Alg 1 (iterative) and Alg 2 (direct) policy evaluation. *v is the starting point of the
 // iterative modes (warm start) and receives v^π.
 EvaluationSummary EvaluatePolicy(const FiniteMdp& mdp, const FinitePolicy& policy,

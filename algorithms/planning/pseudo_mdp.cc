@@ -52,6 +52,7 @@ PlanResult PlanPseudoMdp(const Mdp& mdp, const TransitionModel& model, double ga
                                 ? out.summary.weights
                                 : ComputeWeightStats(std::move(raw.mass), std::move(raw.l1));
 
+  if (!CheckToleranceIsReachable(pseudo, options.evaluation, &out.error)) return out;
   start = Stopwatch();
   const FinitePolicy initial = GreedyPolicy(pseudo, Eigen::VectorXd::Zero(pseudo.num_states()));
   PolicyIterationResult pi = PolicyIteration(pseudo, options, initial);

@@ -54,7 +54,8 @@ struct PlanSummary {
 };
 
 struct PlanResult {
-  std::unique_ptr<PseudoMdpGreedyPolicy> policy;
+  std::unique_ptr<PseudoMdpGreedyPolicy> policy;  // null when no plan could be made:
+  std::string error;                              // then why, in one line
   PlanSummary summary;
 };
 

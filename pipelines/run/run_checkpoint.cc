@@ -1,5 +1,6 @@
 #include "pipelines/run/run_checkpoint.h"
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <sstream>
@@ -64,6 +65,7 @@ class Reader {
     return !is.fail();
   }
   bool AtEnd() const { return at_ == bytes_.size(); }
+  std::size_t remaining() const { return bytes_.size() - at_; }
 
  private:
   std::string bytes_;
@@ -106,14 +108,16 @@ CheckpointLoad LoadRunCheckpoint(const std::string& path, const std::string& key
   std::string magic;
   if (!r.Text(&magic) || magic != kMagic || !r.Text(&c->key)) return unreadable();
   if (c->key != key) return CheckpointLoad::kOtherKey;
+  // Counts are checked against the bytes left before anything is allocated for them.
   std::uint64_t k = 0;
-  if (!r.Pod(&k) || k > 1'000'000) return unreadable();
+  if (!r.Pod(&k) || k > r.remaining() / sizeof(IterationRecord)) return unreadable();
   c->iterations.assign(k, IterationRecord{});
   c->engines_before_update.assign(k, Rng{});
   for (std::uint64_t j = 0; j < k; ++j)
     if (!r.Pod(&c->iterations[j]) || !r.Engine(&c->engines_before_update[j])) return unreadable();
   std::int32_t dim = 0, n = 0;
-  if (!r.Engine(&c->engine_after) || !r.Pod(&dim) || !r.Pod(&n) || dim <= 0 || n < 0)
+  if (!r.Engine(&c->engine_after) || !r.Pod(&dim) || !r.Pod(&n) || dim <= 0 || n < 0 ||
+      static_cast<std::uint64_t>(n) * (2 * static_cast<std::uint64_t>(dim) + 1) * 8 > r.remaining())
     return unreadable();
   c->data = Dataset(dim);
   State s(dim), next(dim);
@@ -125,9 +129,16 @@ CheckpointLoad LoadRunCheckpoint(const std::string& path, const std::string& key
     if (!r.Pod(&a) || !r.Pod(&reward)) return unreadable();
     for (int j = 0; j < dim; ++j)
       if (!r.Pod(&next[j])) return unreadable();
+    if (a < 0 || !std::isfinite(reward) || !s.allFinite() || !next.allFinite()) return unreadable();
     c->data.Append(s, a, reward, next);
   }
   if (!r.AtEnd()) return unreadable();
+  // The resume replays each iteration's update on the first `samples` transitions.
+  int previous = 0;
+  for (const auto& it : c->iterations) {
+    if (it.samples < previous || it.samples > n) return unreadable();
+    previous = it.samples;
+  }
   return CheckpointLoad::kLoaded;
 }
 

@@ -86,5 +86,13 @@ TEST(Dataset, LoadMissingFileFails) {
   EXPECT_NE(error.find("cannot read dataset"), std::string::npos);
 }
 
+// A device would be read without end (one line that never finishes): refused before reading.
+TEST(Dataset, LoadRefusesWhatIsNotARegularFile) {
+  Dataset d;
+  std::string error;
+  EXPECT_FALSE(Dataset::Load("/dev/zero", 3, &d, &error));
+  EXPECT_NE(error.find("not a regular file"), std::string::npos) << error;
+}
+
 }  // namespace
 }  // namespace cmerl

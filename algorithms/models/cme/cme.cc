@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "algorithms/common/bandwidth_check.h"
+#include "algorithms/common/kernel_setting_checks.h"
 #include "backends/base/backend_names.h"
 #include "backends/base/stopwatch.h"
 #include "backends/column_major_gram.h"
@@ -106,7 +106,8 @@ bool CmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::stri
       bandwidth_ = options_.bandwidth;
       lambda_ = options_.regulariser;
       if (!CheckBandwidthResolvesData(X, {options_.kernel.state_action_scaling, bandwidth_},
-                                      "model.bandwidth", error))
+                                      "model.bandwidth", error) ||
+          !CheckRegulariserLeavesKernel(n, lambda_, "model.regulariser", error))
         return false;
     } else {
       Stopwatch start;

@@ -268,5 +268,25 @@ TEST(FiniteMdp, OptionsValidation) {
   EXPECT_FALSE(FromString("exact", &mode));
 }
 
+// The floor is ε·max|R|/(1 − γ): here max|R| = 1 and γ = 0.99, so 2.2e-14.
+TEST(FiniteMdp, AToleranceBelowTheRoundingFloorIsOneLine) {
+  FiniteMdp m = RandomMdp(6, 2, 0.99, 3, false);
+  m.rewards.setConstant(0.5);
+  m.rewards(2, 1) = -1.0;
+  EvaluationOptions o;
+  o.mode = EvaluationMode::kTolerance;
+  std::string error;
+  o.tolerance = 1e-6;
+  EXPECT_TRUE(CheckToleranceIsReachable(m, o, &error));
+  o.tolerance = 1e-15;
+  EXPECT_FALSE(CheckToleranceIsReachable(m, o, &error));
+  EXPECT_NE(error.find("planner.tolerance=1e-15 is below the rounding floor 2.22e-14"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(error.find('\n'), std::string::npos);
+  o.mode = EvaluationMode::kSweeps;  // a fixed number of sweeps has no tolerance to meet
+  EXPECT_TRUE(CheckToleranceIsReachable(m, o, &error));
+}
+
 }  // namespace
 }  // namespace cmerl

@@ -320,6 +320,17 @@ TEST_F(Cli, RunBadInputIsOneLineAndNoResults) {
                      " --set algorithm=cme_schur --set model.bandwidth=1e-300"
                      " --set model.regulariser=0.01",
                  "model.bandwidth=1e-300: every off-diagonal kernel value of the data underflows");
+  // A regulariser that swamps the kernel: n*lambda far above the Gram matrix's largest
+  // eigenvalue (at most n), so every weight is shrunk to nothing.
+  ExpectBadInput("run --config " + WriteConfig("cmeridge.yaml", ok) +
+                     " --set algorithm=cme_schur --set model.bandwidth=0.3"
+                     " --set model.regulariser=1e9",
+                 "model.regulariser=1e+09: the ridge n*lambda = ");
+  // A planner tolerance below the rounding floor of the values: no evaluation could meet it.
+  ExpectBadInput("run --config " + WriteConfig("tol.yaml", ok) +
+                     " --set algorithm=cme_schur --set planner.evaluation=tolerance"
+                     " --set planner.tolerance=1e-300",
+                 "planner.tolerance=1e-300 is below the rounding floor");
   // Within its bound (>= 0) but meaningless: a kernel that sees no state coordinate.
   ExpectBadInput("run --config " + WriteConfig("scale0.yaml", ok) +
                      " --set kernel.state_scaling=[0,0]",

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -80,6 +81,42 @@ TEST(RunCheckpoint, AbsentOtherKeyAndDamagedAreToldApart) {
   }
   std::ofstream(path, std::ios::binary) << "not a checkpoint at all";
   EXPECT_EQ(LoadRunCheckpoint(path, c.key, &back, &error), CheckpointLoad::kUnreadable);
+  std::filesystem::remove(path);
+}
+
+// A file whose counts promise more than it holds, or whose contents the resume could not use
+// (an iteration's samples beyond the transitions, a non-finite number, a negative action), is
+// unreadable before anything is allocated or replayed.
+TEST(RunCheckpoint, InconsistentContentsAreUnreadable) {
+  const std::string path = PathFor("checkpoint_inconsistent.bin");
+  std::string error;
+  const auto unreadable = [&](const RunCheckpoint& c) {
+    EXPECT_TRUE(SaveRunCheckpoint(path, c, &error)) << error;
+    RunCheckpoint back;
+    return LoadRunCheckpoint(path, c.key, &back, &error) == CheckpointLoad::kUnreadable;
+  };
+  RunCheckpoint c = Example();
+  c.iterations[2].samples = 13;  // 12 transitions
+  EXPECT_TRUE(unreadable(c));
+  c = Example();
+  c.iterations[1].samples = 2;  // fewer than the iteration before
+  EXPECT_TRUE(unreadable(c));
+  c = Example();
+  State s = State::Zero(2);
+  c.data.Append(s, 0, std::nan(""), s);
+  EXPECT_TRUE(unreadable(c));
+  c = Example();
+  c.data.Append(s, -1, 0.0, s);
+  EXPECT_TRUE(unreadable(c));
+  // The iteration count overwritten with 2^40: refused, not allocated.
+  ASSERT_TRUE(SaveRunCheckpoint(path, Example(), &error)) << error;
+  std::string bytes = ReadFileText(path);
+  const std::uint64_t huge = std::uint64_t{1} << 40;
+  const std::size_t at = 8 + std::strlen("cmerl-checkpoint 1\n") + 8 + Example().key.size();
+  std::memcpy(bytes.data() + at, &huge, sizeof huge);
+  std::ofstream(path, std::ios::binary) << bytes;
+  RunCheckpoint back;
+  EXPECT_EQ(LoadRunCheckpoint(path, Example().key, &back, &error), CheckpointLoad::kUnreadable);
   std::filesystem::remove(path);
 }
 

@@ -60,17 +60,19 @@ TEST(DqnTest, FirstUpdateIsOneAdamStepOnTheTdError) {
   // The reference takes the step the test expects: dℓ/dQ = td on action a only (the network's
   // backward pass is checked against finite differences in neural_network_test.cc), one Adam
   // step; the learner's Q must then be the reference's.
+  const RowMatrix probe = (RowMatrix(3, 2) << -0.5, 0.01, -1.0, 0.0, 0.2, -0.03).finished();
+  RowMatrix q_before;  // the reference's Q on the probe before its step
+  reference->Predict(box.Apply(probe), &q_before);
   RowMatrix out, seed_gradient = RowMatrix::Zero(1, 3);
   reference->Forward(x, &out);
   seed_gradient(0, 2) = td;
   reference->Backward(seed_gradient);
   reference->Step();
-  const RowMatrix probe = (RowMatrix(3, 2) << -0.5, 0.01, -1.0, 0.0, 0.2, -0.03).finished();
   RowMatrix q_expected;
   reference->Predict(box.Apply(probe), &q_expected);
   const Eigen::MatrixXd q_learnt = learner->ActionValues(probe);
   EXPECT_LT((q_learnt - q_expected).lpNorm<Eigen::Infinity>(), 1e-6);
-  EXPECT_GT((q_learnt - q).lpNorm<Eigen::Infinity>(), 0.0);
+  EXPECT_GT((q_learnt - q_before).lpNorm<Eigen::Infinity>(), 1e-6);  // the step moved Q
 }
 
 TEST(DqnTest, MakesItsUpdatesAfterEachTransition) {

@@ -1,9 +1,8 @@
-#include "algorithms/common/bandwidth_check.h"
+#include "algorithms/common/kernel_setting_checks.h"
 
 #include <cmath>
 #include <cstdio>
 #include <limits>
-
 
 namespace cmerl {
 
@@ -27,6 +26,21 @@ bool CheckBandwidthResolvesData(const RowMatrix& points, const GaussianKernel& k
                 "closest pair is %.4g apart in the scaled coordinates), so each point sees only "
                 "itself: use a bandwidth near that distance, or leave it out to cross-validate",
                 knob.c_str(), kernel.bandwidth, std::sqrt(nearest));
+  *error = text;
+  return false;
+}
+
+bool CheckRegulariserLeavesKernel(int n, double regulariser, const std::string& knob,
+                                  std::string* error) {
+  const double shrinkage = 1.0 / (1.0 + regulariser);  // n/(n + nλ), the bound above
+  if (!(shrinkage < 1e-6)) return true;
+  char text[360];
+  std::snprintf(text, sizeof text,
+                "%s=%.4g: the ridge n*lambda = %.4g swamps the Gram matrix of the n = %d points "
+                "(its largest eigenvalue is at most n), so every weight (K + n lambda I)^-1 k "
+                "shrinks to below %.2g of the kernel's: use a regulariser well below 1, or leave "
+                "it out to cross-validate",
+                knob.c_str(), regulariser, n * regulariser, n, shrinkage);
   *error = text;
   return false;
 }

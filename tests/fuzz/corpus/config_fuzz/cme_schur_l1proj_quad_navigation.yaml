@@ -1,0 +1,53 @@
+mdp:
+  name: quad_navigation
+  noise: true
+kernel:
+  state_scaling:
+    - 0.2
+    - 0.2
+    - 0.2
+    - 0.01
+    - 0.01
+    - 0.01
+    - 1
+    - 1
+    - 1
+    - 0.01
+    - 0.01
+    - 0.01
+    - 0
+  state_action_scaling:
+    - 0.2
+    - 0.2
+    - 0.2
+    - 0.01
+    - 0.01
+    - 0.01
+    - 1
+    - 1
+    - 1
+    - 0.01
+    - 0.01
+    - 0.01
+    - 0
+    - 0.01
+    - 0.01
+    - 0.01
+  state_bandwidth: 1.0
+loop:
+  horizon: 100
+  gamma: 0.99
+  epsilon: 0.0
+  eval_episodes: 20
+planner:
+  evaluation: auto
+  tolerance: 1.0e-06
+  improvements: 10
+algorithm: cme_schur_l1proj
+experiment: fig3_3_quad_nav
+seed: 1
+iterations: 4
+
+%%
+seed=3
+iterations=2

@@ -1,0 +1,13 @@
+# One run of KS on mountain car: `cmerl run --config THIS --out out/ks_mc`.
+experiment: example
+algorithm: ks
+seed: 1
+iterations: 10
+mdp: {name: mountain_car, noise: true, action_repeat: 5, start_sigma: [0.01, 0.001]}
+kernel:
+  state_scaling: [1, 100]
+  state_action_scaling: [1, 100, 0.04]
+  state_bandwidth: 0.5
+model: {}          # e.g. {bandwidth: 0.2} fixes σ_SA and skips cross-validation
+loop: {horizon: 100, gamma: 0.99, epsilon: 0.3, eval_episodes: 20}
+planner: {evaluation: auto, tolerance: 1.0e-6, improvements: 10}
