@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "backends/base/one_line.h"
 #include "backends/base/text_hash.h"
 #include "data/atomic_file.h"
 #include "reports/csv_table.h"
@@ -128,7 +129,7 @@ bool ParseClaim(const YAML::Node& n, const std::string& path, ClaimSpec* c, std:
     for (const auto& [a, b] : c->pairs)
       if (!CheckRunName(where, a, error) || !CheckRunName(where, b, error)) return false;
   } catch (const YAML::Exception& e) {
-    return Fail(where, std::string("malformed: ") + e.what(), error);
+    return Fail(where, std::string("malformed: ") + OneLine(e.what()), error);
   }
   return true;
 }
@@ -141,7 +142,7 @@ bool LoadClaimRegistry(const std::string& path, std::vector<ClaimSpec>* claims,
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
-    return Fail(path, std::string("cannot read: ") + e.what(), error);
+    return Fail(path, std::string("cannot read: ") + OneLine(e.what()), error);
   }
   if (!root.IsMap() || !root["claims"] || !root["claims"].IsSequence())
     return Fail(path, "needs a top-level list 'claims'", error);
@@ -199,7 +200,7 @@ bool LoadHeadline(const std::string& path, Headline* out, std::string* error) {
       out->rows.push_back({r["run"].as<std::string>(), r["label"].as<std::string>()});
     }
   } catch (const YAML::Exception& e) {
-    return Fail(path, std::string("headline: malformed: ") + e.what(), error);
+    return Fail(path, std::string("headline: malformed: ") + OneLine(e.what()), error);
   }
   return true;
 }
@@ -249,7 +250,7 @@ bool SeedStatistic(const ClaimSpec& c, const CsvTable& results, const CsvTable* 
   const int k = c.BudgetIteration();
   auto row_of = [k](const CsvTable& t) {
     for (int r = 0; r < t.rows(); ++r)
-      if (static_cast<int>(t.Number("iteration", r)) == k) return r;
+      if (t.Count("iteration", r) == k) return r;
     return -1;
   };
   const int at = row_of(results);

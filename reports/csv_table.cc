@@ -1,6 +1,7 @@
 #include "reports/csv_table.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "data/atomic_file.h"
@@ -62,6 +63,13 @@ double CsvTable::Number(const std::string& column, int row) const {
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
   return (end == s.c_str() || *end != '\0') ? NAN : v;
+}
+
+int CsvTable::Count(const std::string& column, int row) const {
+  const double v = Number(column, row);
+  return v >= 0.0 && v <= std::numeric_limits<int>::max() && v == std::floor(v)
+             ? static_cast<int>(v)
+             : -1;
 }
 
 }  // namespace cmerl

@@ -17,6 +17,9 @@ class CsvTable {
   bool Has(const std::string& column) const { return columns_.count(column) > 0; }
   const std::string& Text(const std::string& column, int row) const;
   double Number(const std::string& column, int row) const;  // NaN when not a number
+  // A whole number in [0, INT_MAX] (an iteration, a count of samples or seeds), else -1: a
+  // damaged cell never reaches an int conversion, which is undefined beyond int's range.
+  int Count(const std::string& column, int row) const;
 
  private:
   std::map<std::string, std::vector<std::string>> columns_;

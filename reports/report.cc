@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "backends/base/one_line.h"
 #include "data/atomic_file.h"
 #include "reports/claims.h"
 #include "reports/claims_page.h"
@@ -36,7 +37,7 @@ bool ReadJson(const fs::path& path, nlohmann::json* out, std::string* error) {
     }
     *out = nlohmann::json::parse(in);
   } catch (const std::exception& e) {
-    *error = path.string() + ": " + e.what();
+    *error = path.string() + ": " + OneLine(e.what());
     return false;
   }
   return true;
@@ -86,13 +87,15 @@ bool AggregateRun(const std::string& run_dir, int seeds_wanted, std::vector<Seri
         !CsvTable::Read((dir / "timings.csv").string(), &timings, error))
       return false;
     for (int r = 0; r < results.rows(); ++r) {
-      const int k = static_cast<int>(results.Number("iteration", r));
+      const int k = results.Count("iteration", r);
+      if (k < 0) continue;
       returns[k].push_back(results.Number("return", r));
       samples[k].push_back(results.Number("samples", r));
       if (results.Has("support_size")) support[k].push_back(results.Number("support_size", r));
     }
     for (int r = 0; r < timings.rows(); ++r) {
-      const int k = static_cast<int>(timings.Number("iteration", r));
+      const int k = timings.Count("iteration", r);
+      if (k < 0) continue;
       it_s[k].push_back(timings.Number("iteration_seconds", r));
       model_s[k].push_back(timings.Number("model_seconds", r));
       plan_s[k].push_back(timings.Number("planning_seconds", r));
@@ -145,7 +148,8 @@ bool WriteSeedReturns(const std::string& run_dir, int seeds_wanted, const std::s
     if (!CsvTable::Read((dir / "results.csv").string(), &results, error)) return false;
     o << "," << dir.filename().string();
     for (int r = 0; r < results.rows(); ++r)
-      table[static_cast<int>(results.Number("iteration", r))][column] = results.Text("return", r);
+      if (results.Count("iteration", r) >= 0)
+        table[results.Count("iteration", r)][column] = results.Text("return", r);
     ++column;
   }
   o << "\n";
@@ -361,7 +365,7 @@ bool WriteFigure(const std::string& experiment_dir, const std::string& reports_d
     CsvTable t;
     std::string ignored;
     if (fs::exists(csv) && CsvTable::Read(csv, &t, &ignored) && t.rows() > 0)
-      curves.push_back({run.at("label"), csv, static_cast<int>(t.Number("seeds", t.rows() - 1))});
+      curves.push_back({run.at("label"), csv, std::max(0, t.Count("seeds", t.rows() - 1))});
   }
   if (curves.empty()) {
     *error = "no aggregated runs for " + id;

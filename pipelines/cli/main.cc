@@ -3,13 +3,14 @@
 #include <exception>
 
 #include "backends/base/heap_reuse.h"
+#include "backends/base/one_line.h"
 #include "pipelines/cli/command.h"
 #include "pipelines/run/run_output.h"
 
 namespace cmerl::cli {
 
 int Fail(const std::string& message) {
-  std::fprintf(stderr, "cmerl: error: %s\n", message.c_str());
+  std::fprintf(stderr, "cmerl: error: %s\n", OneLine(message).c_str());
   return 2;
 }
 

@@ -11,6 +11,7 @@
 #include <map>
 #include <sstream>
 
+#include "backends/base/one_line.h"
 #include "data/atomic_file.h"
 #include "pipelines/run/data_root.h"
 #include "pipelines/run/run_loop.h"
@@ -68,7 +69,7 @@ bool LoadGoldenSpec(const std::string& dir, GoldenSpec* spec, std::string* error
       return false;
     }
   } catch (const YAML::Exception& e) {
-    *error = file.string() + ": " + e.what();
+    *error = file.string() + ": " + OneLine(e.what());
     return false;
   }
   if (spec->groups.empty() || spec->band_statistics.empty()) {

@@ -226,7 +226,7 @@ std::string PlanReport(const std::vector<std::string>& dirs, const std::vector<P
     if (FitCostModel(dirs, best_dir, &without, error) &&
         CsvTable::Read(best_dir + "/timings.csv", &t, &ignored) &&
         PredictRunSeconds(without, best_key.substr(0, space), best_key.substr(space + 1),
-                          t.rows(), static_cast<int>(t.Number("samples", 0)), &predicted))
+                          t.rows(), t.Count("samples", 0), &predicted))
       o << "validation: " << best_dir << " measured " << Fixed(best_measured, 0)
         << " s; fitted without it, the model predicts " << Fixed(predicted, 0) << " s ("
         << Fixed(predicted / best_measured) << "×)\n";

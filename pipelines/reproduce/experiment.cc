@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <set>
 
+#include "backends/base/one_line.h"
 #include "data/atomic_file.h"
 #include "pipelines/run/data_root.h"
 
@@ -98,7 +99,7 @@ bool ParseExperiment(const fs::path& path, Experiment* e, std::string* error) {
       e->profiles[p.first.as<std::string>()] = {p.second["seeds"].as<int>(),
                                                 p.second["iterations"].as<int>()};
   } catch (const YAML::Exception& ex) {
-    *error = path.string() + ": " + ex.what();
+    *error = path.string() + ": " + OneLine(ex.what());
     return false;
   }
   if (e->runs.empty()) {

@@ -5,6 +5,8 @@
 #include <set>
 #include <sstream>
 
+#include "backends/base/one_line.h"
+
 namespace cmerl {
 
 bool LoopOptions::IsValid(std::string* error) const {
@@ -286,7 +288,7 @@ bool LoadRunConfig(const std::string& path, const std::vector<std::string>& over
     *error = "cannot read config " + path;
     return false;
   } catch (const YAML::Exception& e) {
-    *error = path + ": malformed YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg;
+    *error = path + ": malformed YAML at line " + std::to_string(e.mark.line + 1) + ": " + OneLine(e.msg);
     return false;
   }
   for (const auto& o : overrides)
