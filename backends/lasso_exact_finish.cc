@@ -59,14 +59,14 @@ int WorstViolator(const Eigen::MatrixXd& G, const Eigen::VectorXd& c, const Sign
 bool SupportByHomotopy(const Eigen::MatrixXd& G, const Eigen::VectorXd& c, double radius,
                        SignedSupport* S) {
   const Eigen::Index m = c.size();
-  Eigen::VectorXd b = Eigen::VectorXd::Zero(m);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(m), g = c;  // g = c − Gb, kept in step
   Eigen::Index first;
   double lambda = c.cwiseAbs().maxCoeff(&first);
   *S = {{static_cast<int>(first)}, {c[first] > 0 ? 1.0 : -1.0}};
   for (Eigen::Index step = 0; step < 4 * m + 10; ++step) {
     const Eigen::LDLT<Eigen::MatrixXd> ldlt(G(S->atoms, S->atoms));
     const Eigen::VectorXd d = ldlt.solve(S->SignVector());
-    const Eigen::VectorXd a = G(Eigen::all, S->atoms) * d, g = c - G * b;
+    const Eigen::VectorXd a = G(Eigen::all, S->atoms) * d;
     const double slope = S->SignVector().dot(d);
     if (!(slope > 0.0) || !d.allFinite()) return false;
     double t = (radius - b.lpNorm<1>()) / slope;
@@ -88,11 +88,12 @@ bool SupportByHomotopy(const Eigen::MatrixXd& G, const Eigen::VectorXd& c, doubl
     }
     if (t > lambda) return false;  // λ would reach 0 first: the constraint does not bind
     for (size_t k = 0; k < S->atoms.size(); ++k) b[S->atoms[k]] += t * d[k];
+    g -= t * a;
     lambda -= t;
     if (join < 0 && leave < 0) return true;
     if (join >= 0) {
       S->atoms.push_back(join);
-      S->signs.push_back(g[join] - t * a[join] > 0 ? 1.0 : -1.0);
+      S->signs.push_back(g[join] > 0 ? 1.0 : -1.0);
     } else {
       b[S->atoms[leave]] = 0.0;
       S->atoms.erase(S->atoms.begin() + leave);
