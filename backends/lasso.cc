@@ -42,6 +42,20 @@ bool LassoOptions::IsValid(std::string* error) const {
   return true;
 }
 
+namespace {
+
+// Both kinds of lasso finish on the support they found (backends/lasso_exact_finish.h).
+ParamSpec ExactFinishSpec() {
+  return {.name = "exact_finish",
+          .kind = ParamKind::kFlag,
+          .fallback = {double(LassoOptions().exact_finish)},
+          .lower = 0,
+          .upper = 1,
+          .doc = "finish with the KKT solve on the support and signs found, kept when it is optimal"};
+}
+
+}  // namespace
+
 ParamSpecs LassoParamSpecs(LassoType type) {
   const LassoOptions d;
   if (type == LassoType::kCoordinateDescent)
@@ -75,12 +89,7 @@ ParamSpecs LassoParamSpecs(LassoType type) {
              .upper = 1,
              .upper_open = true,
              .doc = "the path ends at lambda_max * this (the constraint does not bind there)"},
-            {.name = "exact_finish",
-             .kind = ParamKind::kFlag,
-             .fallback = {double(d.exact_finish)},
-             .lower = 0,
-             .upper = 1,
-             .doc = "finish with the KKT solve on the support and signs found, kept when it is optimal"}};
+            ExactFinishSpec()};
   return {{.name = "tolerance",
            .kind = ParamKind::kNumber,
            .fallback = {1e-6},
@@ -100,12 +109,7 @@ ParamSpecs LassoParamSpecs(LassoType type) {
            .lower = 0,
            .lower_open = true,
            .doc = "ADMM penalty, in units of the mean squared column norm of X"},
-          {.name = "exact_finish",
-           .kind = ParamKind::kFlag,
-           .fallback = {double(d.exact_finish)},
-           .lower = 0,
-           .upper = 1,
-           .doc = "finish with the KKT solve on the support and signs found, kept when it is optimal"}};
+          ExactFinishSpec()};
 }
 
 bool ReadLassoOptions(const Params& p, LassoOptions* o, std::string* error) {
