@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "backends/base/one_line.h"
+
 namespace cmerl {
 
 void Dataset::Append(const State& s, int a, double r, const State& next) {
@@ -124,11 +126,11 @@ bool Dataset::Load(const std::string& path, int num_actions, Dataset* out, std::
       char* end = nullptr;
       const double x = std::strtod(cell.c_str(), &end);
       if (end == cell.c_str() || *end != '\0') {
-        *error = path + ":" + std::to_string(line_no) + ": not a number '" + cell + "'";
+        *error = path + ":" + std::to_string(line_no) + ": not a number '" + OneLine(cell) + "'";
         return false;
       }
       if (!std::isfinite(x)) {
-        *error = path + ":" + std::to_string(line_no) + ": non-finite value (" + cell + ")";
+        *error = path + ":" + std::to_string(line_no) + ": non-finite value (" + OneLine(cell) + ")";
         return false;
       }
       v.push_back(x);

@@ -154,14 +154,19 @@ bool LoadExperiments(const std::string& dir, std::vector<Experiment>* out, std::
   std::set<std::string> ids;
   for (const auto& f : files) {
     Experiment e;
-    if (!ParseExperiment(f, &e, error)) return false;
+    if (!ParseExperiment(f, &e, error)) {
+      *error = OneLine(*error);  // messages quote keys and values of the file
+      return false;
+    }
     if (!ids.insert(e.id).second) {
-      *error = f.string() + ": experiment id '" + e.id + "' is defined twice";
+      *error = OneLine(f.string() + ": experiment id '" + e.id + "' is defined twice");
       return false;
     }
     out->push_back(std::move(e));
   }
-  return ResolveSameAs(out, error);
+  if (ResolveSameAs(out, error)) return true;
+  *error = OneLine(*error);
+  return false;
 }
 
 const ExperimentRun* FindRun(const std::vector<Experiment>& experiments, const std::string& id,

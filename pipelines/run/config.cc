@@ -269,8 +269,10 @@ bool ParseRunConfig(const YAML::Node& root, RunConfig* out, std::string* error) 
   RunConfig c;
   if (!ParseTopLevel(root, &c, error) || !ParseMdpSection(root, &c, error) ||
       !ParseLearnerSections(root, &c, error) || !ParseLoopSection(root, &c, error) ||
-      !ParsePlannerSection(root, &c, error))
+      !ParsePlannerSection(root, &c, error)) {
+    *error = OneLine(*error);  // messages quote keys and values of the input
     return false;
+  }
   YAML::Emitter emitter;
   emitter << root;
   c.canonical_yaml = std::string(emitter.c_str()) + "\n";
@@ -288,18 +290,22 @@ bool LoadRunConfig(const std::string& path, const std::vector<std::string>& over
     *error = "cannot read config " + path;
     return false;
   } catch (const YAML::Exception& e) {
-    *error = path + ": malformed YAML at line " + std::to_string(e.mark.line + 1) + ": " + OneLine(e.msg);
+    *error = path + ": malformed YAML at line " + std::to_string(e.mark.line + 1) + ": " +
+             OneLine(e.msg);
     return false;
   }
   for (const auto& o : overrides)
-    if (!ApplyOverride(o, &root, error)) return false;
+    if (!ApplyOverride(o, &root, error)) {
+      *error = OneLine(*error);
+      return false;
+    }
   try {
     if (!ParseRunConfig(root, out, error)) {
       *error = path + ": " + *error;
       return false;
     }
   } catch (const YAML::Exception& e) {
-    *error = path + ": " + e.msg;
+    *error = path + ": " + OneLine(e.msg);
     return false;
   }
   return true;

@@ -120,7 +120,8 @@ CheckpointLoad LoadRunCheckpoint(const std::string& path, const std::string& key
       static_cast<std::uint64_t>(n) * (2 * static_cast<std::uint64_t>(dim) + 1) * 8 > r.remaining())
     return unreadable();
   c->data = Dataset(dim);
-  State s(dim), next(dim);
+  // Sized only when there are transitions, whose bytes then bound the dimension.
+  State s(n > 0 ? dim : 0), next(n > 0 ? dim : 0);
   for (std::int32_t i = 0; i < n; ++i) {
     std::int32_t a = 0;
     double reward = 0.0;

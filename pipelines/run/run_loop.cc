@@ -1,5 +1,6 @@
 #include "pipelines/run/run_loop.h"
 
+#include "backends/base/one_line.h"
 #include "backends/base/stopwatch.h"
 #include "data/mdps/registry.h"
 #include "data/rollout.h"
@@ -55,7 +56,9 @@ LearnerSettings LearnerSettingsOf(const RunConfig& config) {
 
 bool ValidateRunConfig(const RunConfig& config, std::string* error) {
   Parts parts;
-  return Build(config, &parts, error);
+  if (Build(config, &parts, error)) return true;
+  *error = OneLine(*error);  // messages quote the config's names
+  return false;
 }
 
 bool RunExplorativePseudoPi(const RunConfig& config, const ProgressFn& progress, RunResult* result,
@@ -80,6 +83,12 @@ bool ResumeFromCheckpoint(const Checkpointing& checkpointing, int iterations, Le
   // Absent, or another config's or build's: start afresh. Unreadable: `error` says so.
   if (LoadRunCheckpoint(checkpointing.path, checkpointing.key, &c, error) != CheckpointLoad::kLoaded)
     return false;
+  if (c.data.state_dim() != data->state_dim()) {
+    *error = checkpointing.path + ": its states have " + std::to_string(c.data.state_dim()) +
+             " dimensions, the MDP's " + std::to_string(data->state_dim()) +
+             "; delete it to start the run afresh";
+    return false;
+  }
   const int k = static_cast<int>(c.iterations.size());
   if (k == 0 || k > iterations) return false;
   if (checkpointing.on_resume) checkpointing.on_resume(k);
