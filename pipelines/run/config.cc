@@ -170,8 +170,10 @@ bool ParseTopLevel(const YAML::Node& root, RunConfig* c, std::string* error) {
   double seed = 1.0;
   if (!top.Get("seed", &seed, error) || !top.Get("iterations", &c->loop.iterations, error))
     return false;
-  if (seed < 0 || seed != std::floor(seed)) {
-    *error = "seed must be a non-negative integer";
+  // Up to 2^53, where doubles stop holding every integer (and far below the uint64 range, whose
+  // overflow in the conversion would be undefined).
+  if (!(seed >= 0 && seed <= 9007199254740992.0) || seed != std::floor(seed)) {
+    *error = "seed must be a non-negative integer up to 2^53, got " + FormatNumber(seed);
     return false;
   }
   c->seed = static_cast<std::uint64_t>(seed);

@@ -313,6 +313,9 @@ TEST_F(Cli, RunBadInputIsOneLineAndNoResults) {
   ExpectBadInput("run --config " + WriteConfig("nan.yaml", ok) + " --set model.bandwidth=.nan",
                  "expected a number");
   ExpectBadInput("run --config /nonexistent.yaml", "cannot read config");
+  // Found by fuzzing: a seed beyond uint64's range was converted (undefined behaviour).
+  ExpectBadInput("run --config " + WriteConfig("seedbig.yaml", ok) + " --set seed=3.5e116",
+                 "seed must be a non-negative integer up to 2^53, got 3.5e+116");
   // Within its bound but meaningless on the data: every kernel value between two points is 0,
   // so the CME's weights vanish between them; caught where the data meet the setting. (For KS
   // such a σ is the nearest-neighbour limit: value_error_test uses it.)
