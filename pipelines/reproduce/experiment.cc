@@ -32,6 +32,20 @@ YAML::Node Merge(const YAML::Node& a, const YAML::Node& b) {
   return out;
 }
 
+// One entry `name: {seeds, iterations}` of a profiles map; both at least 1.
+bool ReadProfile(const std::pair<YAML::Node, YAML::Node>& entry, const std::string& where,
+                 std::map<std::string, Profile>* profiles, std::string* error) {
+  const std::string name = entry.first.as<std::string>();
+  const Profile p{entry.second["seeds"].as<int>(), entry.second["iterations"].as<int>()};
+  if (p.seeds < 1 || p.iterations < 1) {
+    *error = where + ": profile " + name + " needs seeds >= 1 and iterations >= 1, got " +
+             std::to_string(p.seeds) + " and " + std::to_string(p.iterations);
+    return false;
+  }
+  (*profiles)[name] = p;
+  return true;
+}
+
 bool ParseExperiment(const fs::path& path, Experiment* e, std::string* error) {
   YAML::Node root;
   try {
@@ -91,13 +105,12 @@ bool ParseExperiment(const fs::path& path, Experiment* e, std::string* error) {
         return false;
       }
       for (const auto& p : r["profiles"])
-        run.profiles[p.first.as<std::string>()] = {p.second["seeds"].as<int>(),
-                                                   p.second["iterations"].as<int>()};
+        if (!ReadProfile(p, path.string() + ": run " + run.name, &run.profiles, error))
+          return false;
       e->runs.push_back(run);
     }
     for (const auto& p : root["profiles"])
-      e->profiles[p.first.as<std::string>()] = {p.second["seeds"].as<int>(),
-                                                p.second["iterations"].as<int>()};
+      if (!ReadProfile(p, path.string(), &e->profiles, error)) return false;
   } catch (const YAML::Exception& ex) {
     *error = path.string() + ": " + OneLine(ex.what());
     return false;
