@@ -67,9 +67,8 @@ configure_file(${CMAKE_SOURCE_DIR}/pipelines/run/version.h.in ${CMAKE_BINARY_DIR
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter
                     $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
-# GCC fuses a multiply and an add into an FMA across statements by default; clang only within
-# one. The tests that two code paths give the same bits (all actions at once and each action)
-# rely on both paths being fused alike, so clang builds fuse as GCC does.
+# GCC fuses a multiply and an add into an FMA across statements by default, clang only within
+# one: clang builds (make check-sanitize) fuse as GCC does, nearer the bits of the GCC build.
 add_compile_options($<$<CXX_COMPILER_ID:Clang>:-ffp-contract=fast>)
 if(CMERL_SANITIZE)
   # Undefined behaviour stops the process (no recovery), so that a test fails on it.

@@ -15,7 +15,11 @@ export OMP_NUM_THREADS=1
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1
 export LSAN_OPTIONS=suppressions=$root/tests/fuzz/lsan.supp
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-filter='-GoldenRegression*:*/GoldenRegression*:RegressionDemo*'
+# Also out: the two tests that kernel smoothing's fused all-actions path gives the per-action
+# path's bits. Under clang they differ in the last bit (its vectoriser orders the fused sums
+# otherwise, -ffp-contract=fast notwithstanding); the identity is the GCC build's, which
+# `make test` checks.
+filter='-GoldenRegression*:*/GoldenRegression*:RegressionDemo*:KernelSmoothing*.AllActionsAtOnceGiveTheSameBitsAsEachAction'
 logs=$build/sanitize
 rm -rf "$logs" && mkdir -p "$logs"
 start=$(date +%s)
