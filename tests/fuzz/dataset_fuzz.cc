@@ -28,7 +28,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!d.Save((dir / "again.csv").string(), &error) ||
       !Dataset::Load((dir / "again.csv").string(), num_actions, &again, &error))
     fuzz::Crash("a loaded dataset does not save and load: " + error);
-  std::string saved_again;
   if (!again.Save((dir / "again2.csv").string(), &error)) fuzz::Crash(error);
   if (ReadFileText((dir / "again.csv").string()) != ReadFileText((dir / "again2.csv").string()))
     fuzz::Crash("save, load, save gives other bytes");
