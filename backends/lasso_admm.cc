@@ -31,7 +31,7 @@ class AdmmLasso final : public ConstrainedLasso {
     X_ = X;
     const double mean_sq = X.cols() > 0 ? X.squaredNorm() / X.cols() : 1.0;
     rho_ = options_.admm_rho * (mean_sq > 0.0 ? mean_sq : 1.0);
-    gram_ = X.transpose() * X;
+    if (options_.exact_finish) gram_ = X.transpose() * X;  // only the finish reads it
     return ls_->Setup(X.transpose(), rho_, error);
   }
 
