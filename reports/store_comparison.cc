@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "backends/base/text_hash.h"
 #include "data/atomic_file.h"
 #include "reports/html_text.h"
 #include "reports/report.h"
@@ -12,6 +13,15 @@
 namespace cmerl {
 
 namespace fs = std::filesystem;
+
+std::string SeedIdentity(const std::string& config_hash, int seed,
+                         const std::string& parameters_json) {
+  // Parsed and printed again, so that the key order and number format are nlohmann's own,
+  // whichever writer made the text.
+  const auto parsed = nlohmann::json::parse(parameters_json, nullptr, false);
+  return config_hash + " " + std::to_string(seed) + " " +
+         Fnv1aHex(parsed.is_discarded() ? std::string() : parsed.dump());
+}
 
 bool IndexFinishedSeeds(const std::string& root, std::multimap<std::string, FinishedSeed>* out,
                         std::string* error) {
@@ -27,7 +37,8 @@ bool IndexFinishedSeeds(const std::string& root, std::multimap<std::string, Fini
       continue;
     nlohmann::json m;
     if (!ReadJson(it->path(), &m, error)) return false;
-    const std::string key = m.value("config_hash", "") + " " + std::to_string(m.value("seed", 0));
+    const std::string key = SeedIdentity(m.value("config_hash", ""), m.value("seed", 0),
+                                         m.value("parameters", nlohmann::json()).dump());
     out->insert({key, {m.value("build_fingerprint", ""), dir}});
   }
   return true;
@@ -68,7 +79,7 @@ bool CompareWithStore(const std::string& results_dir, const std::string& store_d
 std::string StoreComparisonHtml(const StoreComparison& c, const std::string& store_dir) {
   std::ostringstream o;
   o << "<h2 id='store'>Compared with the evidence store</h2><p>Each finished seed here whose "
-       "config and seed are also in <code>"
+       "config, seed and parameters are also in <code>"
     << Html(store_dir) << "</code>, made by the same build (compiler, ISA, Eigen, libtorch, "
        "CPU, threads), must give the same results.csv bytes: <b>"
     << c.identical << " identical</b>, <b class='" << (c.differ.empty() ? "met" : "notmet")

@@ -2,16 +2,22 @@
 # finished seed into the evidence store and committing it with the claims page it changes.
 # Expects $profile, $describer and $store to be set.
 
+# seed_identity MANIFEST: its config hash and "parameters" block (every section's parameters,
+# defaults filled in), what `cmerl reproduce` identifies a seed by (SeedIdentity).
+seed_identity() {
+  grep -o '"config_hash": "[0-9a-f]*"' "$1"
+  sed -n '/^  "parameters": {/,/^  },*$/p' "$1"
+}
+
 # store_seed SEED_DIR REL: copies SEED_DIR's results.csv, timings.csv and manifest.json to
-# $store/REL; false (nothing copied) when the store has that seed for the same config already.
-# A stored seed of another config (a profile's seed copied from another's with other
-# iterations) is replaced.
+# $store/REL; false (nothing copied) when the store has that seed with the same identity
+# already. A stored seed of another identity (a profile's seed copied from another's with other
+# iterations, or one run before a default changed) is replaced.
 store_seed() {
   local src=$1 dst=$store/$2
   [ -f "$src/manifest.json" ] || return 1
   if [ -f "$dst/manifest.json" ] &&
-     [ "$(grep -o '"config_hash": "[0-9a-f]*"' "$src/manifest.json")" = \
-       "$(grep -o '"config_hash": "[0-9a-f]*"' "$dst/manifest.json")" ]; then
+     [ "$(seed_identity "$src/manifest.json")" = "$(seed_identity "$dst/manifest.json")" ]; then
     return 1
   fi
   mkdir -p "$dst"

@@ -35,8 +35,8 @@ void AddReproduceCommand(CLI::App& app, Commands* commands) {
                 "print every run (experiment, run, seed), cached or pending, and its directory; "
                 "build nothing");
   rep->add_flag("--reuse-store", o->options.reuse_store,
-                "take a run the store already has (same config and seed, made by any code "
-                "version) from it instead of running it again; such a seed is never compared "
+                "take a run the store already has (same config, seed and parameters with "
+                "their defaults, made by any code version) from it instead of running it again; such a seed is never compared "
                 "with the store");
   rep->add_flag("--describe", o->options.describe,
                 "write only each experiment's experiment.json (runs, labels, lines, the grid-DP "

@@ -101,7 +101,7 @@ struct DagBuilder {
   // The paper profile: "experiment/run" → the seeds its claims' verdicts call for and the
   // iterations of their largest budget (ClaimsPlan); empty for other profiles.
   std::map<std::string, Profile> claims_plan;
-  std::vector<std::string> run_identities;  // "config-hash seed", one per run node, in order
+  std::vector<std::string> run_identities;  // SeedIdentity, one per run node, in order
 
   int Add(DagNode node) {
     dag.push_back(std::move(node));
@@ -129,8 +129,9 @@ struct DagBuilder {
   bool AddRun(const Experiment& e, const ExperimentRun& run, int seed, int iterations,
               int* index, std::string* error) {
     auto config = std::make_shared<RunConfig>();
+    EffectiveParameters parameters;
     if (!ParseRunConfig(RunConfigNode(e, run, seed, iterations), config.get(), error) ||
-        !ValidateRunConfig(*config, error)) {
+        !ValidateRunConfig(*config, error, &parameters)) {
       *error = e.id + "/" + run.name + ": " + *error;
       return false;
     }
@@ -173,7 +174,7 @@ struct DagBuilder {
     run_nodes[dag[*index].stamp] = *index;
     planned.push_back({e.id, run.name + " seed " + std::to_string(seed), config->algorithm,
                        config->mdp, config->loop.iterations, 2 * config->loop.horizon, false});
-    run_identities.push_back(config->hash + " " + std::to_string(seed));
+    run_identities.push_back(SeedIdentity(config->hash, seed, ParametersJson(parameters)));
     return true;
   }
 
@@ -328,10 +329,10 @@ bool ClaimsPlan(const ReproduceOptions& options, const std::vector<Experiment>& 
   return true;
 }
 
-// --reuse-store: a pending run whose config and seed the store already has (made by any code
-// version) is taken from it instead of run again: results.csv, timings.csv and manifest.json
-// copied into its directory with a `reused_from` file naming the source, and its stamp written,
-// so it counts as done. The report never compares such a seed with the store (it is a copy).
+// --reuse-store: a pending run whose identity (config, seed and the parameters its defaults
+// give: SeedIdentity) the store already has, made by any code version, is taken from it
+// instead of run again: results.csv, timings.csv and manifest.json copied into its directory
+// with a `reused_from` file naming the source, and its stamp written, so it counts as done. The report never compares such a seed with the store (it is a copy).
 int ReuseStoredSeeds(const std::string& store, const std::vector<std::string>& identities,
                      std::vector<DagNode>* dag) {
   std::multimap<std::string, FinishedSeed> stored;

@@ -33,8 +33,8 @@ struct ReproduceOptions {
   // evidence store its seeds are compared with byte for byte (empty: no comparison).
   std::string claims_registry = "data/reference/claims.yaml";
   std::string store = "data/results";
-  // Take a pending run the store already has (same config and seed, any code version) from it
-  // instead of running it again: what the paper profile's next batch wants on a fresh clone.
+  // Take a pending run the store already has (same config, seed and effective parameters, any
+  // code version) from it instead of running it again: what the paper profile's next batch wants on a fresh clone.
   bool reuse_store = false;
   bool list_runs = false;  // print every run node and whether it is cached; build nothing
   // Build only the experiments' descriptions (<experiment>/experiment.json: runs, labels,

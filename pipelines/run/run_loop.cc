@@ -54,9 +54,13 @@ LearnerSettings LearnerSettingsOf(const RunConfig& config) {
   return settings;
 }
 
-bool ValidateRunConfig(const RunConfig& config, std::string* error) {
+bool ValidateRunConfig(const RunConfig& config, std::string* error,
+                       EffectiveParameters* parameters) {
   Parts parts;
-  if (Build(config, &parts, error)) return true;
+  if (Build(config, &parts, error)) {
+    if (parameters) *parameters = parts.parameters;
+    return true;
+  }
   *error = OneLine(*error);  // messages quote the config's names
   return false;
 }

@@ -62,6 +62,8 @@ bool RunLearnerLoop(const Mdp& mdp, Learner& learner, const LoopOptions& loop, D
 LearnerSettings LearnerSettingsOf(const RunConfig& config);
 
 // Checks everything a run needs (names, parameters, data files) without running it.
-bool ValidateRunConfig(const RunConfig& config, std::string* error);
+// `parameters` (optional) receives the parameters the run would use, defaults filled in.
+bool ValidateRunConfig(const RunConfig& config, std::string* error,
+                       EffectiveParameters* parameters = nullptr);
 
 }  // namespace cmerl

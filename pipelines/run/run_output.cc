@@ -115,6 +115,12 @@ std::string CpuModel() {
   return "unknown";
 }
 
+nlohmann::ordered_json ParametersBlock(const EffectiveParameters& p) {
+  return {{"kernel", ParamsJson(p.kernel)},
+          {"model", ParamsJson(p.model)},
+          {"backend", {{"name", p.backend}, {"options", ParamsJson(p.backend_options)}}}};
+}
+
 std::string Manifest(const RunConfig& c, const RunResult& r) {
   char host[256] = "unknown";
   gethostname(host, sizeof host - 1);
@@ -123,12 +129,7 @@ std::string Manifest(const RunConfig& c, const RunResult& r) {
       {"seed", c.seed},             {"backend", r.backend},     {"config_hash", c.hash},
       {"config_yaml", c.canonical_yaml},
       // Every section's parameters as the run used them, declared defaults filled in.
-      {"parameters",
-       {{"kernel", ParamsJson(r.parameters.kernel)},
-        {"model", ParamsJson(r.parameters.model)},
-        {"backend",
-         {{"name", r.parameters.backend},
-          {"options", ParamsJson(r.parameters.backend_options)}}}}},
+      {"parameters", ParametersBlock(r.parameters)},
       {"code_version", CodeVersion()},
       {"source_key", SourceKey()}};
   m["build"] = {{"compiler", __VERSION__},
@@ -163,6 +164,10 @@ std::string Manifest(const RunConfig& c, const RunResult& r) {
 }
 
 }  // namespace
+
+std::string ParametersJson(const EffectiveParameters& parameters) {
+  return ParametersBlock(parameters).dump();
+}
 
 bool WriteRunOutputs(const std::string& dir, const RunConfig& config, const RunResult& result,
                      std::string* error) {

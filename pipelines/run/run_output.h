@@ -24,6 +24,10 @@ std::string ResultsCsv(const RunConfig& config, const RunResult& result);
 // timings.csv's text: the same rows' seconds per stage.
 std::string TimingsCsv(const RunConfig& config, const RunResult& result);
 
+// The manifest's "parameters" block as JSON text: every section's parameters as a run uses
+// them, declared defaults filled in (what the store's seed identity covers beyond the config).
+std::string ParametersJson(const EffectiveParameters& parameters);
+
 // The manifest's description of this build and machine.
 std::string CodeVersion();
 // The hash of the sources that make results (CMakeLists.txt): the code part of cache keys.
