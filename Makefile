@@ -92,13 +92,15 @@ bench: deps
 	$(BENCH_BUILD)/cmerl_bench_report out/bench/bench.json out/bench
 
 # cmerl against a NumPy/SciPy prototype of the same loop (bench/peer/), one thread each, one
-# after the other: seconds per iteration and stage, ratios, and both runs' returns.
+# after the other: seconds per iteration and stage, ratios, and both runs' returns; and cmerl
+# against its floor, the run's arithmetic at one core's peaks measured first (floor.py).
 # PEER_ITERATIONS=35 reaches n = 7000 (the peer then takes hours).
 PEER_ITERATIONS ?= 14
 # Seeds 1..PEER_SEEDS on both sides: their random streams differ, so returns are compared as seed means.
 PEER_SEEDS ?= 3
 bench-peer: build
 	@rm -rf out/bench-peer && mkdir -p out/bench-peer
+	@OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 /usr/bin/python3 bench/peer/floor.py out/bench-peer/floor.json
 	@for seed in $$(seq 1 $(PEER_SEEDS)); do \
 	  OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 $(BUILD)/cmerl run --config bench/peer/cart_pole_cme_schur.yaml --set iterations=$(PEER_ITERATIONS) --set seed=$$seed --out out/bench-peer/cmerl_seed$$seed || exit 1; \
 	  OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 PYTHONPATH=$(BUILD)/python /usr/bin/python3 bench/peer/cme_schur_peer.py bench/peer/cart_pole_cme_schur.yaml --iterations $(PEER_ITERATIONS) --seed $$seed --out out/bench-peer/peer_seed$$seed.csv || exit 1; \

@@ -6,17 +6,72 @@ the greedy argmax's ties differently), so one seed's trajectories are different 
 seed means are what should agree if the work is the same.
 
     python3 bench/peer/compare.py DIR    (DIR/cmerl_seedS/ and DIR/peer_seedS.csv, S = 1, 2, ...)
+
+With DIR/floor.json (floor.py's single-thread peaks, measured in the same `make bench-peer`), it
+also prints the floor of each seed's run and cmerl's time against it.
 """
 import csv
 import glob
+import json
 import math
 import os
 import re
 import statistics
 import sys
 
+import yaml
+
 T975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306,
         9: 2.262}  # Student's t quantiles by degrees of freedom
+
+
+ACTIONS = 3  # cart-pole's
+TARGET = 1.25  # cmerl's whole run against its floor
+
+
+def floor_work(samples, horizon, eval_episodes):
+    """The flop and bytes no implementation of the factored CME-Schur-L1ProjSparse loop can do
+    without, summed over iterations at support sizes n = `samples` (m = the rows each adds):
+    - evaluation: horizon steps × eval_episodes states × 2n² (one product with the factor);
+    - the support weights' block update: 2n²m(|A| + 2);
+    - the inverse's append (A⁻¹B and its rank-m update): 4n²m;
+    - collection: two episodes, whose horizon steps each read A⁻¹ of the previous iteration
+      once (8n² bytes), bound by memory rather than flop."""
+    flop = bytes_read = 0.0
+    previous = 0
+    for n in samples:
+        m = n - previous
+        flop += horizon * eval_episodes * 2.0 * n * n + 2.0 * n * n * m * (ACTIONS + 2) \
+            + 4.0 * n * n * m
+        bytes_read += horizon * 8.0 * previous * previous
+        previous = n
+    return flop, bytes_read
+
+
+def print_floor(root, runs, iterations):
+    path = os.path.join(root, "floor.json")
+    if not os.path.exists(path):
+        return
+    with open(path) as f:
+        peaks = json.load(f)
+    seed = next(iter(runs))
+    with open(os.path.join(root, f"cmerl_seed{seed}", "manifest.json")) as f:
+        config = json.load(f)["config_yaml"]
+    loop = yaml.safe_load(config)["loop"]
+    gemm, reads = peaks["gemm_flop_per_second"], peaks["gemv_bytes_per_second"]
+    ratios = []
+    for s, (t, _, _) in runs.items():
+        flop, bytes_read = floor_work([int(t[k]["samples"]) for k in iterations],
+                                      loop["horizon"], loop["eval_episodes"])
+        floor = flop / gemm + bytes_read / reads
+        ours = sum(float(t[k]["iteration_seconds"]) for k in iterations)
+        ratios.append(ours / floor)
+        print(f"  seed {s}: floor {flop:.3g} flop + {bytes_read:.3g} bytes = {floor:.2f} s; "
+              f"cmerl {ours:.2f} s, {ours / floor:.2f}× its floor")
+    print(f"floor: one thread, measured in this run: GEMM {gemm / 1e9:.1f} GFLOP/s, "
+          f"matrix-vector reads {reads / 1e9:.1f} GB/s; cmerl's whole run is "
+          f"{statistics.fmean(ratios):.2f}× its floor (target ≤ {TARGET}×: "
+          f"{'met' if max(ratios) <= TARGET else 'not met'})")
 
 
 def read(path):
@@ -68,6 +123,7 @@ def main():
         a = sum(float(t[k]["iteration_seconds"]) for k in iterations)
         b = sum(float(p[k]["iteration_seconds"]) for k in iterations)
         print(f"  seed {s}: {a:.1f} s against {b:.1f} s ({b / a:.1f}×)")
+    print_floor(root, runs, iterations)
     last = iterations[-1]
     for label, pick in (("final return", lambda rows: float(rows[last]["return"])),
                         ("mean return over iterations",
