@@ -312,6 +312,10 @@ bool RunStatistic(const std::vector<std::string>& profile_dirs, const ClaimSpec&
                   std::vector<std::string>* versions, std::string* error) {
   const bool needs_timings =
       claim.statistic == "seconds_per_iteration" || claim.statistic == "exponent";
+  // The seeds pooled must be one computation: the same parameters, defaults filled in (their
+  // manifests' block; the config hash does not cover a changed default).
+  std::string parameters;
+  fs::path first;
   for (const auto& profile : profile_dirs) {
     const fs::path run_dir = RunDirIn(profile, run);
     std::error_code ec;
@@ -334,9 +338,19 @@ bool RunStatistic(const std::vector<std::string>& profile_dirs, const ClaimSpec&
       (*values)[seed] = v;
       nlohmann::json manifest;
       std::string unreadable;  // a manifest that cannot be read labels its seed "unknown"
-      versions->push_back(ReadJson(dir / "manifest.json", &manifest, &unreadable)
-                              ? manifest.value("code_version", "unknown")
-                              : "unknown");
+      const bool readable = ReadJson(dir / "manifest.json", &manifest, &unreadable);
+      versions->push_back(readable ? manifest.value("code_version", "unknown") : "unknown");
+      if (!readable || !manifest.contains("parameters")) continue;
+      const std::string these = manifest["parameters"].dump();
+      if (first.empty()) {
+        parameters = these;
+        first = dir;
+      } else if (these != parameters) {
+        *error = run + ": " + first.string() + " and " + dir.string() +
+                 " ran with different parameters (a default changed between them): remove " +
+                 "the older seeds and run them again";
+        return false;
+      }
     }
   }
   return true;

@@ -139,6 +139,8 @@ bool HeadlineMarkdown(const Headline& h, const std::vector<std::string>& profile
 
 // Per-seed values of a run's statistic, keyed by seed, from the first profile directory that
 // has the seed finished and at the budget; `versions` gains the manifests' code versions.
+// False, with one line, when two of the seeds read ran with different parameters (manifests'
+// "parameters" blocks): a store must not pool two computations as one run.
 bool RunStatistic(const std::vector<std::string>& profile_dirs, const ClaimSpec& claim,
                   const std::string& run, std::map<int, double>* values,
                   std::vector<std::string>* versions, std::string* error);

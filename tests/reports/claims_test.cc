@@ -297,6 +297,42 @@ TEST(RunStatistic, ReadsEachStatisticAtTheBudget) {
   EXPECT_DOUBLE_EQ(v.at(1), 1200.0);
 }
 
+// Seeds whose manifests' parameters differ (a default changed between them) are not pooled:
+// one line naming both, and no statistic.
+TEST(RunStatistic, RefusesSeedsRunWithDifferentParameters) {
+  const fs::path root = fs::temp_directory_path() / "cmerl_claims_parameters_test";
+  fs::remove_all(root);
+  const std::vector<double> returns = {10, 20, 41, 39, 45}, seconds = {1, 1, 1, 1, 1};
+  for (int s = 1; s <= 3; ++s) {
+    const fs::path dir = root / "paper" / "figX" / "ccme" / ("seed_" + std::to_string(s));
+    WriteSeed(dir, returns, seconds);
+    const std::string finish = s == 3 ? R"(, "exact_finish": 1.0)" : "";
+    std::ofstream(dir / "manifest.json")
+        << R"({"code_version": "0.1.0+test", "parameters": {"backend": {"options": {"tolerance": 1e-08)"
+        << finish << "}}}}";
+  }
+  std::ofstream(root / "paper" / "figX" / "experiment.json") << R"({"runs": []})";
+  ClaimSpec c = Threshold("at_least", 0);
+  c.statistic = "final_return";
+  c.budget = 1000;
+  c.line = 40;
+  std::map<int, double> v;
+  std::vector<std::string> versions;
+  std::string error;
+  EXPECT_FALSE(RunStatistic(ProfileDirs(root.string()), c, "figX/ccme", &v, &versions, &error));
+  EXPECT_NE(error.find("seed_1 and "), std::string::npos) << error;
+  EXPECT_NE(error.find("seed_3 ran with different parameters"), std::string::npos) << error;
+  EXPECT_EQ(error.find('\n'), std::string::npos);
+  // With the stale seeds gone, the rest is read.
+  fs::remove_all(root / "paper" / "figX" / "ccme" / "seed_1");
+  fs::remove_all(root / "paper" / "figX" / "ccme" / "seed_2");
+  v.clear();
+  versions.clear();
+  EXPECT_TRUE(RunStatistic(ProfileDirs(root.string()), c, "figX/ccme", &v, &versions, &error))
+      << error;
+  EXPECT_EQ(v.size(), 1u);
+}
+
 TEST(ClaimRegistry, RejectsABadEntryWithOneLine) {
   const fs::path path = fs::temp_directory_path() / "cmerl_claims_registry.yaml";
   auto load = [&](const std::string& text) {
