@@ -503,7 +503,7 @@ TEST_F(Cli, PaperProfileSeedsFollowTheClaims) {
 
 // --reuse-store: a run the store already has (same config, seed and parameters) is taken from
 // it, marked, and not compared with the store; without the flag it runs again and is compared
-// byte for byte.
+// byte for byte; with other parameters in its manifest the stored seed is not taken.
 TEST_F(Cli, ReuseStoreTakesAStoredSeedInsteadOfRunningIt) {
   const fs::path exps = TinyExperiments("[{name: ks, config: {algorithm: ks}}]",
                                         "{quick: {seeds: 1, iterations: 2}}",
@@ -533,28 +533,15 @@ TEST_F(Cli, ReuseStoreTakesAStoredSeedInsteadOfRunningIt) {
   ASSERT_EQ(o.exit_code, 0) << o.err;
   EXPECT_NE(cmerl::ReadFileText((dir_ / "fresh_rep" / "index.html").string())
                 .find("1 seeds identical, 0 differ"), std::string::npos);
-}
-
-// A stored seed whose parameters differ from what this build's defaults give (as after a
-// default changed, which the config hash does not cover) is another run: not reused.
-TEST_F(Cli, ReuseStoreLeavesASeedRunWithOtherDefaults) {
-  const fs::path exps = TinyExperiments("[{name: ks, config: {algorithm: ks}}]",
-                                        "{quick: {seeds: 1, iterations: 2}}",
-                                        ", loop: {eval_episodes: 2}");
-  const std::string env = "OMP_NUM_THREADS=1 CMERL_EXPERIMENTS=" + exps.string();
-  auto args = [&](const std::string& results, const std::string& store) {
-    return "reproduce --only tiny --results " + (dir_ / results).string() + " --reports " +
-           (dir_ / (results + "_rep")).string() + " --store " + (dir_ / store).string();
-  };
-  Output o = Run(args("store", "none"), env);
-  ASSERT_EQ(o.exit_code, 0) << o.err;
+  // A stored seed whose parameters differ from what this build's defaults give (as after a
+  // default changed, which the config hash does not cover) is another run: not reused.
   const fs::path manifest = dir_ / "store" / "quick" / "tiny" / "ks" / "seed_1" / "manifest.json";
   std::string text = cmerl::ReadFileText(manifest.string());
   const std::string block = "\"parameters\": {";
   ASSERT_NE(text.find(block), std::string::npos) << text;
   text.replace(text.find(block), block.size(), block + "\n    \"a_default_since_changed\": 1,");
   std::ofstream(manifest) << text;
-  o = Run(args("again", "store") + " --list-runs --reuse-store", env);
+  o = Run(args("later", "store") + " --list-runs --reuse-store", env);
   ASSERT_EQ(o.exit_code, 0) << o.err;
   EXPECT_NE(o.out.find("0 seeds reused from the store"), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("pending tiny ks seed 1"), std::string::npos) << o.out;
