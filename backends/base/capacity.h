@@ -5,6 +5,8 @@
 #include <Eigen/Dense>
 #include <algorithm>
 
+#include "backends/base/heap_reuse.h"
+
 namespace cmerl {
 
 // Grows *m to at least rows × cols (by at least 1.25× in a dimension that must grow), keeping
@@ -15,6 +17,7 @@ inline void ReserveTopLeft(Eigen::MatrixXd* m, Eigen::Index rows, Eigen::Index c
     return have >= need ? have : std::max(need, have + have / 4);
   };
   Eigen::MatrixXd bigger(grow(m->rows(), rows), grow(m->cols(), cols));
+  AdviseHugePages(bigger.data(), sizeof(double) * bigger.size());  // before the copy touches it
   const Eigen::Index r = std::min(m->rows(), rows), c = std::min(m->cols(), cols);
   bigger.topLeftCorner(r, c) = m->topLeftCorner(r, c);
   m->swap(bigger);

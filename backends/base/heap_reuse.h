@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 
 namespace cmerl {
 
@@ -9,5 +10,11 @@ namespace cmerl {
 // largest mmap threshold) then come from the heap, and the heap is never trimmed, so the resident
 // size stays at the run's peak. Addresses change, not arithmetic: Eigen aligns its own buffers.
 void KeepFreedMemoryForReuse();
+
+// Asks the kernel to back the whole 2 MiB pages inside [data, data + bytes) with transparent huge
+// pages before their first touch. These machines run THP in `madvise` mode, so a large matrix
+// otherwise faults in 4 KiB at a time (215 k minor faults in one seed of `make bench-peer`) and
+// its TLB reach is 512× smaller. A hint only: nothing changes where THP is off or `always`.
+void AdviseHugePages(void* data, std::size_t bytes);
 
 }  // namespace cmerl
