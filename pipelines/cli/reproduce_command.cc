@@ -36,8 +36,8 @@ void AddReproduceCommand(CLI::App& app, Commands* commands) {
                 "build nothing");
   rep->add_flag("--reuse-store", o->options.reuse_store,
                 "take a run the store already has (same config, seed and parameters with "
-                "their defaults, made by any code version) from it instead of running it again; such a seed is never compared "
-                "with the store");
+                "their defaults, made by any code version) from it instead of running it "
+                "again; such a seed is never compared with the store");
   rep->add_flag("--describe", o->options.describe,
                 "write only each experiment's experiment.json (runs, labels, lines, the grid-DP "
                 "optimum) and run nothing: what a store of runs made by --shard needs to be drawn");

@@ -332,7 +332,8 @@ bool ClaimsPlan(const ReproduceOptions& options, const std::vector<Experiment>& 
 // --reuse-store: a pending run whose identity (config, seed and the parameters its defaults
 // give: SeedIdentity) the store already has, made by any code version, is taken from it
 // instead of run again: results.csv, timings.csv and manifest.json copied into its directory
-// with a `reused_from` file naming the source, and its stamp written, so it counts as done. The report never compares such a seed with the store (it is a copy).
+// with a `reused_from` file naming the source, and its stamp written, so it counts as done.
+// The report never compares such a seed with the store (it is a copy).
 int ReuseStoredSeeds(const std::string& store, const std::vector<std::string>& identities,
                      std::vector<DagNode>* dag) {
   std::multimap<std::string, FinishedSeed> stored;

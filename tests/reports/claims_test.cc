@@ -308,8 +308,8 @@ TEST(RunStatistic, RefusesSeedsRunWithDifferentParameters) {
     WriteSeed(dir, returns, seconds);
     const std::string finish = s == 3 ? R"(, "exact_finish": 1.0)" : "";
     std::ofstream(dir / "manifest.json")
-        << R"({"code_version": "0.1.0+test", "parameters": {"backend": {"options": {"tolerance": 1e-08)"
-        << finish << "}}}}";
+        << R"({"code_version": "0.1.0+test", "parameters": {"backend": {"options": )"
+        << R"({"tolerance": 1e-08)" << finish << "}}}}";
   }
   std::ofstream(root / "paper" / "figX" / "experiment.json") << R"({"runs": []})";
   ClaimSpec c = Threshold("at_least", 0);
