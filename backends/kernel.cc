@@ -70,7 +70,7 @@ void Blocks(const Eigen::VectorXd& scaling, double c, const RowMatrix& X, const 
   const Eigen::Index n = X.rows(), m = Y.rows();
   if (out->rows() != n || out->cols() != m) out->resize(n, m);
   const Eigen::Index tiles_i = (n + kTile - 1) / kTile, tiles_j = (m + kTile - 1) / kTile;
-#pragma omp parallel for schedule(dynamic)
+#pragma omp parallel for schedule(dynamic) if (tiles_i * tiles_j > 1)
   for (Eigen::Index t = 0; t < tiles_i * tiles_j; ++t) {
     const Eigen::Index bi = t / tiles_j, bj = t % tiles_j;
     if (symmetric && bj > bi) continue;
@@ -80,7 +80,7 @@ void Blocks(const Eigen::VectorXd& scaling, double c, const RowMatrix& X, const 
   }
   if (!symmetric) return;
   // Mirror the lower triangle, tile by tile so both sides stay in cache.
-#pragma omp parallel for schedule(dynamic)
+#pragma omp parallel for schedule(dynamic) if (tiles_i > 1)
   for (Eigen::Index t = 0; t < tiles_i * tiles_i; ++t) {
     const Eigen::Index bi = t / tiles_i, bj = t % tiles_i;
     if (bj < bi) continue;

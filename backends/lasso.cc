@@ -10,6 +10,7 @@ std::unique_ptr<ConstrainedLasso> MakeAdmmLasso(const LassoOptions& options, std
 std::string ToString(LassoType type) {
   switch (type) {
     case LassoType::kCoordinateDescent: return "coordinate_descent";
+    case LassoType::kHomotopy: return "homotopy";
     case LassoType::kAdmm: return "admm";
     case LassoType::kAdmmCeres: return "admm_ceres";
   }
@@ -17,7 +18,8 @@ std::string ToString(LassoType type) {
 }
 
 bool FromString(const std::string& name, LassoType* type) {
-  for (LassoType t : {LassoType::kCoordinateDescent, LassoType::kAdmm, LassoType::kAdmmCeres})
+  for (LassoType t : {LassoType::kCoordinateDescent, LassoType::kHomotopy, LassoType::kAdmm,
+                     LassoType::kAdmmCeres})
     if (name == ToString(t)) {
       *type = t;
       return true;
@@ -26,7 +28,7 @@ bool FromString(const std::string& name, LassoType* type) {
 }
 
 std::vector<std::string> LassoNames() {
-  std::vector<std::string> names = {"coordinate_descent", "admm"};
+  std::vector<std::string> names = {"coordinate_descent", "homotopy", "admm"};
   for (const auto& ls : LeastSquaresNames())
     if (ls == "ceres") names.push_back("admm_ceres");
   return names;
@@ -58,7 +60,7 @@ ParamSpec ExactFinishSpec() {
 
 ParamSpecs LassoParamSpecs(LassoType type) {
   const LassoOptions d;
-  if (type == LassoType::kCoordinateDescent)
+  if (type == LassoType::kCoordinateDescent || type == LassoType::kHomotopy)  // its fallback's
     return {{.name = "tolerance",
              .kind = ParamKind::kNumber,
              .fallback = {d.tolerance},
@@ -125,7 +127,8 @@ bool ReadLassoOptions(const Params& p, LassoOptions* o, std::string* error) {
 std::unique_ptr<ConstrainedLasso> CreateConstrainedLasso(const LassoOptions& options,
                                                          std::string* error) {
   if (!options.IsValid(error)) return nullptr;
-  if (options.type == LassoType::kCoordinateDescent) return MakeCoordinateDescentLasso(options);
+  if (options.type == LassoType::kCoordinateDescent || options.type == LassoType::kHomotopy)
+    return MakeCoordinateDescentLasso(options);
   return MakeAdmmLasso(options, error);
 }
 

@@ -10,6 +10,14 @@
 //                       ½‖Xb − y‖² + λ‖b‖₁ by cyclic coordinate descent with warm starts and
 //                       active-set sweeps, down a geometric λ path from λ_max = ‖Xᵀy‖∞ until
 //                       ‖b(λ)‖₁ crosses the radius, then regula falsi on λ to meet it;
+//   homotopy            the lasso path from λ_max by homotopy (LARS with the lasso modification;
+//                       Osborne, Presnell & Turlach 2000), exact: one |S| × |S| solve per event
+//                       on the path, until ‖b‖₁ meets the radius, then the KKT solve below on
+//                       the support it reached. Columns where the path certifies no optimum
+//                       (the constraint does not bind, dependent atoms) fall back to
+//                       coordinate descent, whose options it takes. On CCME's LassoSparse
+//                       problems (|S| ≈ 12 of |C| ≈ 100–250) it is about 10x faster, and gives
+//                       coordinate descent's bits wherever both find the same support;
 //   admm                the constrained form by ADMM (Boyd et al. 2011, §6.4 with the ℓ1-ball
 //                       indicator): its b-step is a ridge least squares solved by the
 //                       least-squares backend (backends/least_squares.h, `eigen`: one Cholesky
@@ -17,9 +25,10 @@
 //                       (backends/l1_projection.h);
 //   admm_ceres          the same ADMM with the b-step solved by Ceres (`ceres`: DENSE_QR per
 //                       column and iteration; slow, there to compare a library solver).
-// Both return feasible b (‖b‖₁ ≤ radius(1 + 1e-12)). Both then finish exactly by default: where
-// the constraint binds, the support and signs they found give the optimum by a KKT solve of size
-// |S| + 1, kept when it satisfies every optimality condition (backends/lasso_exact_finish.h).
+// All return feasible b (‖b‖₁ ≤ radius(1 + 1e-12)). Coordinate descent and ADMM then finish
+// exactly by default: where the constraint binds, the support and signs they found give the
+// optimum by a KKT solve of size |S| + 1, kept when it satisfies every optimality condition
+// (backends/lasso_exact_finish.h).
 #include <Eigen/Dense>
 #include <memory>
 #include <string>
@@ -30,7 +39,7 @@
 
 namespace cmerl {
 
-enum class LassoType { kCoordinateDescent, kAdmm, kAdmmCeres };
+enum class LassoType { kCoordinateDescent, kHomotopy, kAdmm, kAdmmCeres };
 std::string ToString(LassoType type);
 bool FromString(const std::string& name, LassoType* type);
 std::vector<std::string> LassoNames();  // what is compiled in

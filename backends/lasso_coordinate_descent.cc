@@ -6,6 +6,9 @@
 // in λ and piecewise linear, so walking λ down from λ_max brackets the radius, regula falsi
 // narrows the bracket until both ends share a support and signs, and there b(λ) is exactly
 // linear in λ: the solution is the interpolation meeting ‖b‖₁ = radius.
+// The same class is the `homotopy` lasso: each column by the lasso path first
+// (SolveLassoByHomotopy), and by the coordinate-descent path only where the homotopy does not
+// certify an optimum (a constraint that does not bind, dependent atoms on the path).
 #include <algorithm>
 #include <cmath>
 
@@ -69,7 +72,7 @@ bool SameSigns(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 class CoordinateDescentLasso final : public ConstrainedLasso {
  public:
   explicit CoordinateDescentLasso(const LassoOptions& options) : options_(options) {}
-  LassoType type() const override { return LassoType::kCoordinateDescent; }
+  LassoType type() const override { return options_.type; }
 
   bool Setup(const Eigen::MatrixXd& X, std::string* error) override {
     if (!X.allFinite()) {
@@ -94,9 +97,17 @@ class CoordinateDescentLasso final : public ConstrainedLasso {
     const Eigen::MatrixXd C = X_.transpose() * Y;
     long long iterations = 0;
     int not_converged = 0, not_exact = 0;
-#pragma omp parallel for schedule(dynamic) reduction(+ : iterations, not_converged, not_exact)
+    // One column (a rollout's state-action) runs on the calling thread: a team would only add
+    // the wait for the other thread's time slice, milliseconds when the other core is busy.
+#pragma omp parallel for schedule(dynamic) if (Y.cols() > 1) \
+    reduction(+ : iterations, not_converged, not_exact)
     for (Eigen::Index i = 0; i < Y.cols(); ++i) {
-      Eigen::VectorXd b(X_.cols());
+      Eigen::VectorXd b = Eigen::VectorXd::Zero(X_.cols());
+      if (options_.type == LassoType::kHomotopy &&
+          SolveLassoByHomotopy(gram_, C.col(i), radius, &b)) {
+        B->col(i) = b;
+        continue;
+      }
       bool binds = false;
       const int sweeps = SolveOne(C.col(i), Y.col(i).squaredNorm(), radius, &b, &binds);
       iterations += std::abs(sweeps);

@@ -103,6 +103,21 @@ bool SupportByHomotopy(const Eigen::MatrixXd& G, const Eigen::VectorXd& c, doubl
   return false;
 }
 
+// b = the optimum on `support` when it satisfies every condition above (to `slack`, relative to
+// the problem's own scale); *b untouched otherwise.
+bool AcceptSupport(const Eigen::MatrixXd& G, const Eigen::VectorXd& c, double radius,
+                   const SignedSupport& support, Eigen::VectorXd* b) {
+  const double slack = 1e-10 * std::max(1.0, c.cwiseAbs().maxCoeff());
+  Eigen::VectorXd b_support;
+  double lambda = 0.0;
+  if (support.atoms.empty() || !SolveOnSupport(G, c, radius, support, &b_support, &lambda) ||
+      WorstViolator(G, c, support, b_support, lambda, slack) != -1)
+    return false;
+  b->setZero();
+  (*b)(support.atoms) = b_support;
+  return true;
+}
+
 }  // namespace
 
 bool FinishLassoExactly(const Eigen::MatrixXd& G, const Eigen::VectorXd& c, double radius,
@@ -112,21 +127,23 @@ bool FinishLassoExactly(const Eigen::MatrixXd& G, const Eigen::VectorXd& c, doub
   SignedSupport S;
   for (Eigen::Index j = 0; j < m; ++j)
     if ((*b)[j] != 0.0) S.atoms.push_back(static_cast<int>(j)), S.signs.push_back((*b)[j] > 0 ? 1 : -1);
-  // Slack for rounding in the conditions, relative to the problem's own scale.
-  const double slack = 1e-10 * std::max(1.0, c.cwiseAbs().maxCoeff());
-  const auto accept = [&](const SignedSupport& support) {
-    Eigen::VectorXd b_support;
-    double lambda = 0.0;
-    if (support.atoms.empty() || !SolveOnSupport(G, c, radius, support, &b_support, &lambda) ||
-        WorstViolator(G, c, support, b_support, lambda, slack) != -1)
-      return false;
-    b->setZero();
-    (*b)(support.atoms) = b_support;
-    return true;
-  };
   // Near the optimum the iterative solution has its support and signs; else the path finds them.
-  if (accept(S)) return true;
-  return SupportByHomotopy(G, c, radius, &S) && accept(S);
+  if (AcceptSupport(G, c, radius, S, b)) return true;
+  return SupportByHomotopy(G, c, radius, &S) && AcceptSupport(G, c, radius, S, b);
+}
+
+bool SolveLassoByHomotopy(const Eigen::MatrixXd& G, const Eigen::VectorXd& c, double radius,
+                          Eigen::VectorXd* b) {
+  SignedSupport path;
+  if (!(radius > 0.0) || c.size() == 0 || !SupportByHomotopy(G, c, radius, &path)) return false;
+  // In the atoms' order, as FinishLassoExactly reads an iterative solution's support: the same
+  // support gives the same KKT solve, bit for bit.
+  std::vector<int> order(path.atoms.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  std::sort(order.begin(), order.end(), [&](int x, int y) { return path.atoms[x] < path.atoms[y]; });
+  SignedSupport sorted;
+  for (int k : order) sorted.atoms.push_back(path.atoms[k]), sorted.signs.push_back(path.signs[k]);
+  return AcceptSupport(G, c, radius, sorted, b);
 }
 
 }  // namespace cmerl

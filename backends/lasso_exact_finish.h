@@ -19,4 +19,11 @@ namespace cmerl {
 bool FinishLassoExactly(const Eigen::MatrixXd& G, const Eigen::VectorXd& c, double radius,
                         Eigen::VectorXd* b);
 
+// The optimum by the homotopy alone, from b = 0 (the `homotopy` lasso, backends/lasso.h): true,
+// with *b, when the path reaches the radius on linearly independent atoms and its support meets
+// the conditions above; false, *b untouched, otherwise. When it finds the support an iterative
+// solution has, *b equals FinishLassoExactly's bit for bit.
+bool SolveLassoByHomotopy(const Eigen::MatrixXd& G, const Eigen::VectorXd& c, double radius,
+                          Eigen::VectorXd* b);
+
 }  // namespace cmerl

@@ -46,10 +46,10 @@ LassoSparseFixture MakeFixture(int m, int queries) {
   return f;
 }
 
-// Args: |C|, lasso type (0 coordinate descent, 1 admm).
+// Args: |C|, lasso type (0 coordinate descent, 1 homotopy, 2 admm).
 void BM_LassoSparse(benchmark::State& state) {
   const int m = static_cast<int>(state.range(0));
-  const LassoType types[] = {LassoType::kCoordinateDescent, LassoType::kAdmm};
+  const LassoType types[] = {LassoType::kCoordinateDescent, LassoType::kHomotopy, LassoType::kAdmm};
   const LassoSparseFixture f = MakeFixture(m, 64);
   LassoOptions o;
   o.type = types[state.range(1)];
@@ -68,7 +68,7 @@ void BM_LassoSparse(benchmark::State& state) {
   state.SetLabel(ToString(o.type));
 }
 BENCHMARK(BM_LassoSparse)
-    ->ArgsProduct({{200, 500}, {0, 1}})
+    ->ArgsProduct({{200, 500}, {0, 1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

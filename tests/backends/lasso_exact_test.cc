@@ -128,5 +128,42 @@ TEST(LassoExactTest, CoordinateDescentAloneIsNotExact) {
   EXPECT_GT(largest, 1e-6);  // infinite when b's own support certifies no optimum
 }
 
+// The homotopy solves these binding problems itself (no coordinate sweep is spent on a fallback),
+// and where it reaches the support coordinate descent's own iterations found, the finish makes
+// the same KKT solve: the same bits. (Where coordinate descent's support fails the conditions,
+// its finish takes the path's support in the path's order: both exact, as the test above
+// shows, but not always the same last bits.)
+TEST(LassoExactTest, HomotopySolvesAloneAndGivesCoordinateDescentsBitsOnItsSupport) {
+  int shared = 0, columns = 0;
+  for (const Design& d : std::vector<Design>{{60, 50, 0.3}, {120, 60, 0.2}, {200, 50, 0.4}}) {
+    const Eigen::MatrixXd X = KernelDesign(d.p, d.m, d.bandwidth);
+    const Eigen::MatrixXd Y = Targets(X, 6, d.p + d.m);
+    for (double radius : {0.5, 1.0, 3.0}) {
+      // Coordinate descent finished, coordinate descent's own iterate, the homotopy.
+      Eigen::MatrixXd B[3];
+      LassoStats stats[3];
+      const LassoType types[3] = {LassoType::kCoordinateDescent, LassoType::kCoordinateDescent,
+                                  LassoType::kHomotopy};
+      for (int k = 0; k < 3; ++k) {
+        LassoOptions o;
+        o.type = types[k];
+        o.exact_finish = k != 1;
+        std::string error;
+        auto lasso = CreateConstrainedLasso(o, &error);
+        ASSERT_TRUE(lasso && lasso->Setup(X, &error)) << error;
+        ASSERT_TRUE(lasso->Solve(Y, radius, &B[k], &stats[k], &error)) << error;
+      }
+      EXPECT_EQ(stats[2].iterations, 0) << "radius " << radius;
+      for (Eigen::Index i = 0; i < Y.cols(); ++i, ++columns) {
+        if (((B[1].col(i).array() != 0.0) != (B[2].col(i).array() != 0.0)).any()) continue;
+        ++shared;
+        EXPECT_TRUE((B[0].col(i).array() == B[2].col(i).array()).all())
+            << d.p << " x " << d.m << ", radius " << radius << ", column " << i;
+      }
+    }
+  }
+  EXPECT_GE(2 * shared, columns);  // 50 of 54 here
+}
+
 }  // namespace
 }  // namespace cmerl

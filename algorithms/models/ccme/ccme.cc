@@ -144,7 +144,7 @@ WeightMatrix CcmeModel::ComputeWeights(const RowMatrix& states, int a, RowNorms*
   const Eigen::Index q = alpha.cols(), m = alpha.rows();
   RowNorms::Record(alpha, raw);
   if (options_.contraction == CcmeContraction::kL1Projection) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (q > 1)
     for (Eigen::Index i = 0; i < q; ++i) ProjectOrNormaliseL1(alpha.col(i));
   } else if (options_.contraction == CcmeContraction::kClip) {
     for (Eigen::Index i = 0; i < q; ++i) {

@@ -235,7 +235,7 @@ std::vector<WeightMatrix> CmeModel::WeightsAllActions(const RowMatrix& states, i
 WeightMatrix CmeModel::Contract(Eigen::Ref<Eigen::MatrixXd> alpha, RowNorms* raw) const {
   const Eigen::Index q = alpha.cols();
   RowNorms::Record(alpha, raw);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (q > 1)
   for (Eigen::Index i = 0; i < q; ++i) {
     auto col = alpha.col(i);
     switch (options_.contraction) {

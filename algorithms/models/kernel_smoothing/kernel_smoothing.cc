@@ -24,7 +24,7 @@ KernelSmoothingModel::KernelSmoothingModel(const Mdp& mdp, const KernelSmoothing
 void KernelSmoothingModel::NormaliseRows(double sigma, RowMatrix* D) {
   const double c = 1.0 / (2.0 * sigma * sigma);
   const Eigen::Index rows = D->rows(), cols = D->cols();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (rows > 1)
   for (Eigen::Index i = 0; i < rows; ++i) {
     const double dmin = D->row(i).minCoeff();
     if (!std::isfinite(dmin)) {  // no admissible training point (KBRL, unseen action)
@@ -245,7 +245,7 @@ std::vector<WeightMatrix> KernelSmoothingModel::WeightsAllActions(const RowMatri
   std::vector<SparseRowMatrix> csr(num_actions, SparseRowMatrix(q, n));
   {
     std::vector<std::vector<int>> counts(num_actions, std::vector<int>(q, 0));
-#pragma omp parallel
+#pragma omp parallel if (q > 1)
     {
       Scratch scratch = make_scratch();
 #pragma omp for schedule(static)
@@ -261,7 +261,7 @@ std::vector<WeightMatrix> KernelSmoothingModel::WeightsAllActions(const RowMatri
       csr[a].resizeNonZeros(outer[q]);
     }
   }
-#pragma omp parallel
+#pragma omp parallel if (q > 1)
   {
     Scratch scratch = make_scratch();
 #pragma omp for schedule(static)

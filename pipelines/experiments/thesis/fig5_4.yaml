@@ -8,7 +8,9 @@ caption: >-
   CV over 8 log-spaced bandwidths in [0.01, 5] at fits 1, 2, 5), W by Lemma 6 with lambda CV
   over 1e-7..1 (one per decade) every fit. Choices where the thesis is silent: the matching-
   pursuit targets are an incomplete Cholesky of L over D_eval's successors; K_BB carries the
-  1e-8 ridge the thesis puts on L_CC; the lasso is coordinate descent (glmnet-style). The task
+  1e-8 ridge the thesis puts on L_CC; the lasso is the exact homotopy
+  (backend homotopy; the mountain-car and cart-pole figures use coordinate descent: the same
+  optima, the homotopy about 7x faster on these lassos). The task
   as in quad_holding_benchmarks; 169 actions, so 169 lassos per state (the thesis's most
   expensive case). delta_lossy = 0.4, |B| <= 500 (Table 5.1).
 reference_return: 60
@@ -23,8 +25,8 @@ base:
   loop: {horizon: 100, gamma: 0.99, epsilon: 0.3, eval_episodes: 20}
   planner: {evaluation: auto, tolerance: 1.0e-6, improvements: 10}
 runs:
-  - {name: ccme, label: "CCME-LassoSparse", config: {algorithm: ccme, model: {delta: 0.4, max_basis: 500}}}
-  - {name: ccme_l1proj, label: "CCME-L1-Projection", config: {algorithm: ccme_l1proj, model: {delta: 0.4, max_basis: 500}}}
+  - {name: ccme, label: "CCME-LassoSparse", config: {algorithm: ccme, model: {delta: 0.4, max_basis: 500}, backend: homotopy}}
+  - {name: ccme_l1proj, label: "CCME-L1-Projection", config: {algorithm: ccme_l1proj, model: {delta: 0.4, max_basis: 500}, backend: homotopy}}
 profiles:
   quick: {seeds: 1, iterations: 5}    # 1000 samples
   full: {seeds: 20, iterations: 35}

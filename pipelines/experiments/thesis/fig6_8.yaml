@@ -31,7 +31,7 @@ runs:
   - {name: dccme_topn, label: "DCCME-Top40Max", config: {algorithm: dccme_topn, model: {delta: 0.1, top_n: 40, learning_rate: 0.0001}}}
   - {name: accme, label: "ACCME-Top40Max", config: {algorithm: accme, model: {top_n: 40, learning_rate: 0.0001}}}
   - {name: accme_r, label: "ACCME-R-Top40Max", config: {algorithm: accme_r, model: {top_n: 40, learning_rate: 0.0001}}}
-  - {name: ccme, label: "*CCME-LassoSparse (ch. 5)", config: {algorithm: ccme, model: {delta: 0.1, max_basis: 200}}}
+  - {name: ccme, label: "*CCME-LassoSparse (ch. 5)", config: {algorithm: ccme, model: {delta: 0.1, max_basis: 200}, backend: homotopy}}
 profiles:
   quick: {seeds: 1, iterations: 8}    # 1600 samples
   full: {seeds: 20, iterations: 35}
