@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "backends/base/team_threshold.h"
 #include "backends/lasso.h"
 #include "backends/lasso_exact_finish.h"
 
@@ -97,9 +98,7 @@ class CoordinateDescentLasso final : public ConstrainedLasso {
     const Eigen::MatrixXd C = X_.transpose() * Y;
     long long iterations = 0;
     int not_converged = 0, not_exact = 0;
-    // One column (a rollout's state-action) runs on the calling thread: a team would only add
-    // the wait for the other thread's time slice, milliseconds when the other core is busy.
-#pragma omp parallel for schedule(dynamic) if (Y.cols() > 1) \
+#pragma omp parallel for schedule(dynamic) if (WorthATeam(Y.cols())) \
     reduction(+ : iterations, not_converged, not_exact)
     for (Eigen::Index i = 0; i < Y.cols(); ++i) {
       Eigen::VectorXd b = Eigen::VectorXd::Zero(X_.cols());

@@ -9,6 +9,7 @@
 #include "backends/base/backend_names.h"
 #include "backends/base/blas_threads.h"
 #include "backends/base/stopwatch.h"
+#include "backends/base/team_threshold.h"
 #include "backends/column_major_gram.h"
 #include "backends/incomplete_cholesky.h"
 #include "backends/l1_projection.h"
@@ -144,7 +145,7 @@ WeightMatrix CcmeModel::ComputeWeights(const RowMatrix& states, int a, RowNorms*
   const Eigen::Index q = alpha.cols(), m = alpha.rows();
   RowNorms::Record(alpha, raw);
   if (options_.contraction == CcmeContraction::kL1Projection) {
-#pragma omp parallel for schedule(static) if (q > 1)
+#pragma omp parallel for schedule(static) if (WorthATeam(q))
     for (Eigen::Index i = 0; i < q; ++i) ProjectOrNormaliseL1(alpha.col(i));
   } else if (options_.contraction == CcmeContraction::kClip) {
     for (Eigen::Index i = 0; i < q; ++i) {

@@ -7,6 +7,7 @@
 #include "algorithms/common/kernel_setting_checks.h"
 #include "backends/base/backend_names.h"
 #include "backends/base/stopwatch.h"
+#include "backends/base/team_threshold.h"
 #include "backends/column_major_gram.h"
 #include "backends/kernel.h"
 #include "backends/l1_projection.h"
@@ -235,7 +236,7 @@ std::vector<WeightMatrix> CmeModel::WeightsAllActions(const RowMatrix& states, i
 WeightMatrix CmeModel::Contract(Eigen::Ref<Eigen::MatrixXd> alpha, RowNorms* raw) const {
   const Eigen::Index q = alpha.cols();
   RowNorms::Record(alpha, raw);
-#pragma omp parallel for schedule(static) if (q > 1)
+#pragma omp parallel for schedule(static) if (WorthATeam(q))
   for (Eigen::Index i = 0; i < q; ++i) {
     auto col = alpha.col(i);
     switch (options_.contraction) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "backends/base/stopwatch.h"
+#include "backends/base/team_threshold.h"
 #include "backends/kernel.h"
 #include "backends/l1_projection.h"
 #include "backends/symmetric_eigen.h"
@@ -227,7 +228,7 @@ bool FlamAdmmModel::Replay(const Dataset&, Rng&, const FitSummary& recorded, std
 WeightMatrix FlamAdmmModel::ComputeWeights(const RowMatrix& states, int a, RowNorms* raw) const {
   Eigen::MatrixXd alpha = F_ * Features(states, a);  // m × q
   RowNorms::Record(alpha, raw);
-#pragma omp parallel for schedule(static) if (alpha.cols() > 1)
+#pragma omp parallel for schedule(static) if (WorthATeam(alpha.cols()))
   for (Eigen::Index i = 0; i < alpha.cols(); ++i) ProjectOntoL1Ball(1.0, alpha.col(i));
   return WeightMatrix(RowMatrix(alpha.transpose()));
 }
