@@ -16,8 +16,9 @@
 //                       the support it reached. Columns where the path certifies no optimum
 //                       (the constraint does not bind, dependent atoms) fall back to
 //                       coordinate descent, whose options it takes. On CCME's LassoSparse
-//                       problems (|S| ≈ 12 of |C| ≈ 100–250) it is about 10x faster, and gives
-//                       coordinate descent's bits wherever both find the same support;
+//                       problems on the quadrocopter (optima of about 9 of |C| ≈ 110 atoms)
+//                       it is about 7x faster, with coordinate descent's bits wherever both
+//                       find the same support;
 //   admm                the constrained form by ADMM (Boyd et al. 2011, §6.4 with the ℓ1-ball
 //                       indicator): its b-step is a ridge least squares solved by the
 //                       least-squares backend (backends/least_squares.h, `eigen`: one Cholesky
