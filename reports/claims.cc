@@ -505,16 +505,16 @@ std::string ClaimTestText(const ClaimSpec& c) {
 
 std::map<std::string, int> NextBatchSeeds(const std::vector<ClaimResult>& results) {
   std::map<std::string, int> want;
-  for (const auto& r : results)
-    for (const auto& [run, have] : r.run_seeds) {
-      // The batch in progress counts from the last complete look, so that the plan stays the
-      // same while its seeds finish one by one.
-      const int look = have - have % kMinSeedsForVerdict;
-      int seeds = have;
-      if (r.verdict == Verdict::kUndecided && look < kMaxSeeds)
-        seeds = std::max(have, std::min(kMaxSeeds, look + kMinSeedsForVerdict));
-      want[run] = std::max(want[run], seeds);
-    }
+  for (const auto& r : results) {
+    // The claim's last complete look, from the seeds its verdict read (a paired claim's: the
+    // seeds both runs have), so that a run ahead of its partner waits for it, and the plan
+    // stays the same while a batch's seeds finish one by one.
+    const int look = r.seeds - r.seeds % kMinSeedsForVerdict;
+    const int batch = r.verdict == Verdict::kUndecided && look < kMaxSeeds
+                          ? std::min(kMaxSeeds, look + kMinSeedsForVerdict)
+                          : 0;
+    for (const auto& [run, have] : r.run_seeds) want[run] = std::max({want[run], have, batch});
+  }
   return want;
 }
 

@@ -108,9 +108,9 @@ struct ClaimResult {
   std::map<std::string, int> run_seeds;     // per run it names: the seeds at its budget
 };
 
-// The seeds each run should have for the claims, from their verdicts: a run named by a claim
-// still undecided gets the next batch (its last complete look, a multiple of
-// kMinSeedsForVerdict, plus one batch, at most kMaxSeeds); one whose claims are all decided
+// The seeds each run should have for the claims, from their verdicts: the runs of a claim
+// still undecided get its next batch (the claim's last complete look, a multiple of
+// kMinSeedsForVerdict of the seeds its verdict read, plus one batch, at most kMaxSeeds); a run
 // keeps the seeds it has. The largest over the claims naming it; runs no claim names are absent.
 std::map<std::string, int> NextBatchSeeds(const std::vector<ClaimResult>& results);
 

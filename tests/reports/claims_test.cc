@@ -222,19 +222,31 @@ TEST(DecideClaim, LooksOnlyAtCompleteBatches) {
 }
 
 TEST(NextBatchSeeds, AddsABatchWhileUndecidedAndKeepsADecidedRun) {
-  auto result = [](Verdict v, std::map<std::string, int> seeds) {
+  auto result = [](Verdict v, int seeds, std::map<std::string, int> run_seeds) {
     ClaimResult r;
     r.verdict = v;
-    r.run_seeds = std::move(seeds);
+    r.seeds = seeds;
+    r.run_seeds = std::move(run_seeds);
     return r;
   };
   const std::map<std::string, int> want = NextBatchSeeds(
-      {result(Verdict::kUndecided, {{"e/a", 7}, {"e/b", 3}}),   // a batch from 5 in progress
-       result(Verdict::kHolds, {{"e/c", 10}}),                   // decided: stays at 10
-       result(Verdict::kUndecided, {{"e/d", 20}, {"e/e", 0}}),   // at 20: no more; none yet: 5
-       result(Verdict::kFails, {{"e/a", 5}})});                  // another claim on e/a
-  EXPECT_EQ(want, (std::map<std::string, int>{
-                      {"e/a", 10}, {"e/b", 5}, {"e/c", 10}, {"e/d", 20}, {"e/e", 5}}));
+      {result(Verdict::kUndecided, 7, {{"e/a", 7}}),              // a batch from 5 in progress
+       result(Verdict::kHolds, 10, {{"e/c", 10}}),                // decided: stays at 10
+       result(Verdict::kUndecided, 20, {{"e/d", 20}}),            // at 20: no more
+       result(Verdict::kUndecided, 0, {{"e/e", 0}}),              // none yet: 5
+       result(Verdict::kFails, 5, {{"e/a", 5}}),                  // another claim on e/a
+       // Paired at 3 seeds: the run ahead waits at its 5 for its partner's batch, not 10.
+       result(Verdict::kUndecided, 3, {{"e/f", 5}, {"e/g", 3}}),
+       // Paired at 5 and undecided: both to 10.
+       result(Verdict::kUndecided, 5, {{"e/h", 10}, {"e/i", 5}})});
+  EXPECT_EQ(want, (std::map<std::string, int>{{"e/a", 10},
+                                              {"e/c", 10},
+                                              {"e/d", 20},
+                                              {"e/e", 5},
+                                              {"e/f", 5},
+                                              {"e/g", 5},
+                                              {"e/h", 10},
+                                              {"e/i", 10}}));
 }
 
 void WriteSeed(const fs::path& dir, const std::vector<double>& returns,
