@@ -106,6 +106,7 @@ TEST_F(Cli, HelpAndVersionAndList) {
             "(cme*)\ncholmod\tkernel system (cme*), approximate\nincomplete_cholesky\tkernel "
             "system (cme*), approximate\neigen\tleast squares (flam_admm)\nceres\tleast squares "
             "(flam_admm)\ncoordinate_descent\tlasso (ccme*: the compression set and LassoSparse)\n"
+            "homotopy\tlasso (ccme*: the compression set and LassoSparse)\n"
             "admm\tlasso (ccme*: the compression set and LassoSparse)\nadmm_ceres\tlasso (ccme*: the "
             "compression set and LassoSparse)\n");
   const Output exps = Run("list experiments");
