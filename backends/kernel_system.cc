@@ -159,9 +159,12 @@ bool CholeskyInPlace(bool lapack, Eigen::Ref<Eigen::MatrixXd> a) {
   return llt.info() == Eigen::Success;
 }
 
-// A factorisation's storage starts with room for appends up to 1.25 n (its pages untouched
-// until an append writes them).
-Eigen::Index Headroom(Eigen::Index n) { return n + n / 4; }
+// Room for an n × n factorisation in *storage: the buffer it has if that fits (a Reserve hint,
+// or an earlier fit), else one with room for appends up to 1.25 n (its pages untouched until an
+// append writes them).
+void RoomFor(Eigen::Index n, Eigen::MatrixXd* storage) {
+  if (storage->rows() < n || storage->cols() < n) ReserveTopLeft(storage, n + n / 4, n + n / 4);
+}
 
 // A = L Lᵀ with L kept in the lower triangle of the top-left n × n of `storage_`, which keeps
 // capacity across appends (backends/base/capacity.h): an append writes its rows in place.
@@ -172,11 +175,12 @@ class CholeskySystem final : public KernelSystem {
     return lapack_ ? KernelSystemType::kLapack : KernelSystemType::kEigen;
   }
   int size() const override { return static_cast<int>(n_); }
+  void Reserve(int n) override { ReserveTopLeft(&storage_, n, n); }
 
   bool Factor(const Eigen::MatrixXd& K, double ridge, std::string* error) override {
     ridge_ = ridge;
     n_ = 0;
-    ReserveTopLeft(&storage_, Headroom(K.rows()), Headroom(K.rows()));
+    RoomFor(K.rows(), &storage_);
     auto l = storage_.topLeftCorner(K.rows(), K.rows());
     l = K;
     l.diagonal().array() += ridge;
@@ -236,6 +240,7 @@ class SchurInverseSystem final : public KernelSystem {
  public:
   KernelSystemType type() const override { return KernelSystemType::kSchur; }
   int size() const override { return static_cast<int>(n_); }
+  void Reserve(int n) override { ReserveTopLeft(&storage_, n, n); }
 
   bool Factor(const Eigen::MatrixXd& K, double ridge, std::string* error) override {
     ridge_ = ridge;
@@ -247,7 +252,7 @@ class SchurInverseSystem final : public KernelSystem {
       return false;
     }
     const Eigen::Index n = K.rows();
-    ReserveTopLeft(&storage_, Headroom(n), Headroom(n));
+    RoomFor(n, &storage_);
     storage_.topLeftCorner(n, n).setIdentity();
     LAPACKE_dpotrs(LAPACK_COL_MAJOR, 'L', static_cast<int>(n), static_cast<int>(n), l.data(),
                    static_cast<int>(n), storage_.data(), static_cast<int>(storage_.outerStride()));

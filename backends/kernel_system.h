@@ -61,6 +61,10 @@ class KernelSystem {
   virtual ~KernelSystem() = default;
   virtual KernelSystemType type() const = 0;
   virtual int size() const = 0;
+  // A capacity hint: the system will grow to at most n rows, so a backend that keeps its
+  // factor or inverse with capacity (backends/base/capacity.h) allocates it once, at n × n,
+  // instead of regrowing by 1.25× (a copy, and fresh pages zeroed, each time). Touches no page.
+  virtual void Reserve(int /*n*/) {}
 
   // --- matrix path ---
   // Factors A = K + ridge·I (K symmetric positive semi-definite; only the lower triangle is read).

@@ -39,6 +39,9 @@ class Learner {
   // Learns from all of `data` (D_k). Returns false with a one-line message on numerical
   // failure. Invalidates the policy of the previous update.
   virtual bool Update(const Dataset& data, Rng& rng, LearnerRecord* record, std::string* error) = 0;
+  // A capacity hint before the first Update: the data will hold at most `samples` transitions
+  // (TransitionModel::Reserve). Changes no result.
+  virtual void Reserve(int samples) { (void)samples; }
   // The greedy policy of the last successful Update, valid until the next.
   virtual const Policy& GreedyPolicy() const = 0;
   // Q̂(s, a) under the last successful Update at each row of `states` (row i, column a): what

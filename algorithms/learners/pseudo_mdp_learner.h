@@ -14,6 +14,7 @@ class PseudoMdpLearner final : public Learner {
                    const PolicyIterationOptions& planner)
       : mdp_(mdp), model_(std::move(model)), gamma_(gamma), planner_(planner) {}
   std::string Name() const override { return model_->Name(); }
+  void Reserve(int samples) override { model_->Reserve(samples); }
   bool Update(const Dataset& data, Rng& rng, LearnerRecord* record, std::string* error) override;
   // Planning reads only the model, and the next fit does not read the plan: replays the
   // model's fits (TransitionModel::Replay) and plans once, after the last.

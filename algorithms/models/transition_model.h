@@ -43,6 +43,10 @@ class TransitionModel {
     FitSummary summary;
     return Fit(data, rng, &summary, error);
   }
+  // A capacity hint before the first Fit: the data will hold at most `samples` transitions. A
+  // model whose buffers grow with the data (the CME's kernel system and cached weights)
+  // allocates them once at that size; the default ignores it. Changes no result.
+  virtual void Reserve(int samples) { (void)samples; }
   // The support states (m × d), in the order of the weights' columns.
   virtual const RowMatrix& Support() const = 0;
   // α(q_i, a) for every row q_i of `states`: a states.rows() × m weight matrix. When `raw` is

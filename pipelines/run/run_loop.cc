@@ -119,6 +119,8 @@ bool RunLearnerLoop(const Mdp& mdp, Learner& learner, const LoopOptions& loop, D
                     std::uint64_t seed, const ProgressFn& progress, RunResult* result,
                     std::string* error, const Checkpointing* checkpointing) {
   Rng rng(seed);
+  // Each iteration adds at most two episodes of `horizon` transitions (below).
+  learner.Reserve(data.size() + 2 * loop.iterations * loop.horizon);
   const RewardGreedyPolicy initial_policy(mdp);
   const Policy* policy = &initial_policy;  // π_k: π₀ until the first update
   result->iterations.clear();

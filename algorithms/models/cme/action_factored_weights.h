@@ -11,6 +11,7 @@
 // gathered once per fit, grouped by action, so every Y_c reads one contiguous block.
 #include <vector>
 
+#include "backends/base/capacity.h"
 #include "backends/kernel_system.h"
 #include "data/mdps/mdp.h"
 
@@ -24,6 +25,8 @@ class ActionFactoredWeights {
                const RowMatrix& train_states, const std::vector<int>& actions);
   void Clear();
   bool ready() const { return ready_; }
+  // A capacity hint: the system will grow to at most n rows, so A⁻¹'s copy is allocated once.
+  void Reserve(Eigen::Index n) { ReserveTopLeft(&inverse_by_action_, n, n); }
 
   // Raw α of every query state under every action: n × (|A|·q), action a's q columns at
   // a·q (the training points in their original order). A view of buffers kept across calls

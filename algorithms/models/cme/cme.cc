@@ -145,6 +145,13 @@ bool CmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::stri
   return true;
 }
 
+void CmeModel::Reserve(int samples) {
+  system_->Reserve(samples);
+  if (use_growing_) growing_.Reserve(samples, samples, mdp_.NumActions());
+  if (options_.action_factored_weights && system_->type() == KernelSystemType::kSchur)
+    factored_.Reserve(samples);
+}
+
 bool CmeModel::Replay(const Dataset& data, Rng& rng, const FitSummary&, std::string* error) {
   FitSummary summary;
   if (!Fit(data, rng, &summary, error)) return false;

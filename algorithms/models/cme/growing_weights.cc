@@ -36,6 +36,13 @@ bool GrowingWeights::BeforeAppend(const KernelSystem& system, const GaussianKern
   return true;
 }
 
+void GrowingWeights::Reserve(Eigen::Index rows, Eigen::Index cols, int actions) {
+  if (static_cast<double>(rows) * cols * (actions + 1) > static_cast<double>(max_doubles_)) return;
+  alpha_.resize(actions);
+  for (Eigen::MatrixXd& alpha : alpha_) ReserveTopLeft(&alpha, rows, cols);
+  ReserveTopLeft(&scratch_, rows, cols);
+}
+
 Eigen::Block<Eigen::MatrixXd> GrowingWeights::Scratch() {
   ReserveTopLeft(&scratch_, rows_, cols_);
   return scratch_.topLeftCorner(rows_, cols_);

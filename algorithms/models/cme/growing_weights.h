@@ -36,6 +36,11 @@ class GrowingWeights {
   // Forgets the cached weights (a relearn changed σ_SA or κ, or the data did not grow).
   void Clear();
 
+  // A capacity hint: the weights will grow to at most rows × cols per action, so each buffer is
+  // allocated once (untouched pages cost nothing until written). Ignored beyond max_doubles,
+  // where Refresh declines.
+  void Reserve(Eigen::Index rows, Eigen::Index cols, int actions);
+
   // Called with the system *before* it grows from X (n rows) by X_new: computes E and the
   // factor of S for the next Refresh. Does nothing unless weights for exactly n rows are cached.
   bool BeforeAppend(const KernelSystem& system, const GaussianKernel& kernel, const RowMatrix& X,

@@ -97,6 +97,65 @@ TEST(GrowingWeights, FactoredNewColumnsEqualAFreshSolveOverManyAppends) {
   std::printf("factored: worst %.3g, the backend's own solve %.3g\n", worst, worst_own);
 }
 
+// The capacity hint (Reserve, before the first fit) allocates the weights once, at the final
+// size, and changes no bit: the same appends with and without it give identical weights and
+// identical solves of the system. Without it the weights' buffer is regrown (the check sees it).
+TEST_P(GrowingWeightsTest, ReservedBuffersAreNotRegrownAndChangeNoBit) {
+  const CartPole mdp{CartPoleOptions{}};
+  Rng rng(11);
+  const Dataset data = CartPoleData(mdp, 10, 30, rng);
+  const RowMatrix X = data.StateActions(mdp), S1 = data.NextStates();
+  const GaussianKernel kernel{Eigen::VectorXd{{1, 0.25, 1e-4}}, 0.4};
+  const double ridge = 30 * 1e-5;
+  const bool factored = GetParam() == KernelSystemType::kSchur;
+  struct Run {
+    std::vector<Eigen::MatrixXd> weights;
+    Eigen::MatrixXd solve;
+    bool regrown = false;
+  };
+  const auto run = [&](bool reserve) {
+    Run out;
+    auto system = CreateKernelSystem(GetParam());
+    GrowingWeights growing(1LL << 26);
+    ActionFactoredWeights all_actions;
+    const auto final_n = static_cast<int>(X.rows());
+    if (reserve) {
+      system->Reserve(final_n);
+      growing.Reserve(final_n, final_n, 3);
+      all_actions.Reserve(final_n);
+    }
+    std::string error;
+    EXPECT_TRUE(system->FactorKernel(kernel, X.topRows(30), ridge, &error)) << error;
+    const double* first = nullptr;
+    std::vector<RowMatrix> queries;
+    for (int n = 30; n <= final_n; n += 30) {
+      if (n > 30) {
+        EXPECT_TRUE(growing.BeforeAppend(*system, kernel, X.topRows(n - 30),
+                                         X.middleRows(n - 30, 30), ridge, &error)) << error;
+        EXPECT_TRUE(system->AppendKernel(X.middleRows(n - 30, 30), &error)) << error;
+      }
+      if (factored) {
+        const std::vector<int> actions(data.actions().begin(), data.actions().begin() + n);
+        EXPECT_TRUE(all_actions.Prepare(mdp, *system, kernel, data.States().topRows(n), actions));
+      }
+      queries.clear();
+      for (int a = 0; a < 3; ++a) queries.push_back(StateActionRows(mdp, S1.topRows(n), a));
+      const RowMatrix states = S1.topRows(n);
+      EXPECT_TRUE(growing.Refresh(*system, queries, factored ? &all_actions : nullptr, &states));
+      if (first == nullptr) first = growing.Weights(0).data();
+      out.regrown = out.regrown || growing.Weights(0).data() != first;
+    }
+    for (int a = 0; a < 3; ++a) out.weights.push_back(growing.Weights(a));
+    system->SolveKernel(queries[0], &out.solve);
+    return out;
+  };
+  const Run plain = run(false), reserved = run(true);
+  EXPECT_TRUE(plain.regrown);
+  EXPECT_FALSE(reserved.regrown);
+  for (int a = 0; a < 3; ++a) EXPECT_TRUE(plain.weights[a] == reserved.weights[a]) << "action " << a;
+  EXPECT_TRUE(plain.solve == reserved.solve);
+}
+
 // Nothing is cached beyond the budget; the caller then solves from scratch.
 TEST_P(GrowingWeightsTest, DeclinesBeyondItsMemoryBudget) {
   const CartPole mdp{CartPoleOptions{}};
