@@ -8,7 +8,10 @@
 #     PATTERN  an extended regex the run's name ("fig3_2 ks seed 3") must match (default: all)
 #     EXCLUDE  an extended regex it must not match (default: none)
 #   CMERL, DESCRIBE_CMERL and RESULTS as for store_shards.sh
+#   OMP_NUM_THREADS: 1 unless set. A run of `reproduce --jobs 1` otherwise takes a thread per
+#   core, and two of these scripts' teams on two cores wait on each other's joins.
 set -euo pipefail
+export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
 cd "$(dirname "$0")/.."
 profile=${1:?profile}; ids=${2:?experiment ids}; pattern=${3:-.}; exclude=${4:-}
 cmerl=${CMERL:-build/cmerl}; describer=${DESCRIBE_CMERL:-$cmerl}; results=${RESULTS:-results}
