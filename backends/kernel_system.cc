@@ -127,6 +127,12 @@ bool KernelSystem::AppendKernel(const RowMatrix& X_new, std::string* error) {
   return true;
 }
 
+bool KernelSystem::AppendKernelSolving(const RowMatrix& X_new, Eigen::MatrixXd* solved,
+                                       std::string* error) {
+  SolveKernel(X_new, solved);
+  return AppendKernel(X_new, error);
+}
+
 void KernelSystem::SolveKernel(const RowMatrix& Q, Eigen::MatrixXd* alpha) const {
   RowMatrix g;
   GramMatrix(kernel_, points_, Q, &g);
@@ -262,7 +268,8 @@ class SchurInverseSystem final : public KernelSystem {
 
   bool Append(const Eigen::MatrixXd& B, const Eigen::MatrixXd& D, std::string* error) override {
     const Eigen::Index n = n_, k = D.rows();
-    const Eigen::MatrixXd E = Inverse() * B;  // A⁻¹ B, n × k
+    Eigen::MatrixXd& E = appended_solve_;
+    E.noalias() = Inverse() * B;  // A⁻¹ B, n × k: Solve's product
     Eigen::MatrixXd S = D - B.transpose() * E;
     S.diagonal().array() += ridge_;
     Eigen::MatrixXd s_inv = Eigen::MatrixXd::Identity(k, k);
@@ -283,6 +290,13 @@ class SchurInverseSystem final : public KernelSystem {
     return true;
   }
 
+  bool AppendKernelSolving(const RowMatrix& X_new, Eigen::MatrixXd* solved,
+                           std::string* error) override {
+    if (!AppendKernel(X_new, error)) return false;
+    solved->swap(appended_solve_);  // the append's A⁻¹B, formed once
+    return true;
+  }
+
   void Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X) const override {
     X->noalias() = Inverse() * B;
   }
@@ -300,6 +314,7 @@ class SchurInverseSystem final : public KernelSystem {
   Eigen::Block<const Eigen::MatrixXd> Inverse() const { return storage_.topLeftCorner(n_, n_); }
 
   Eigen::MatrixXd storage_;
+  Eigen::MatrixXd appended_solve_;  // the last Append's A⁻¹B (before it grew)
   Eigen::Index n_ = 0;
 };
 

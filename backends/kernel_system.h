@@ -79,6 +79,12 @@ class KernelSystem {
   virtual bool FactorKernel(const GaussianKernel& kernel, const RowMatrix& X, double ridge,
                             std::string* error);
   virtual bool AppendKernel(const RowMatrix& X_new, std::string* error);
+  // AppendKernel, and *solved = A⁻¹B for B = k(X, X_new) against the system before it grew:
+  // what a block update of cached weights needs (growing_weights.h). A backend that forms it in
+  // its own append (schur) hands it over, the same bits as SolveKernel(X_new) before the append;
+  // the default solves, then appends.
+  virtual bool AppendKernelSolving(const RowMatrix& X_new, Eigen::MatrixXd* solved,
+                                   std::string* error);
   // α = A⁻¹ k(X, Q), one column per row of Q, with the same kernel as the factor.
   virtual void SolveKernel(const RowMatrix& Q, Eigen::MatrixXd* alpha) const;
 

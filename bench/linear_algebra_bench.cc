@@ -229,8 +229,8 @@ BENCHMARK(BM_Solve)->Apply([](auto* b) { Sized(b); BackendSizes(b, true); });
 
 // CME-Schur's raw support weights for 3 actions (n queries each) at n, growing from n − 200:
 // solved from scratch (range(1) = 0: 2n²·3n flops on the lapack factor) or updated by the
-// block inverse (1: growing_weights.h, BeforeAppend's E and S included, the system's own
-// append not: BM_Append times it). Update flops: Bᵀα and Eβ, 2·2·m·n₀·q₀ per action, and the
+// block inverse (1: growing_weights.h, Append's E and S and the system's own append included:
+// BM_Append times the append alone). Update flops: Bᵀα and Eβ, 2·2·m·n₀·q₀ per action, and the
 // new queries' columns, 2n²m per action (m = 200, q₀ = n₀).
 std::vector<RowMatrix> SupportQueries(const RowMatrix& states) {
   std::vector<RowMatrix> q(3, states);
@@ -254,11 +254,8 @@ void BM_SupportWeights(benchmark::State& state) {
     if (update) growing.Refresh(*system, SupportQueries(support.topRows(n0)));  // weights at n₀
     state.ResumeTiming();
     if (update) {
-      if (!growing.BeforeAppend(*system, kKernel, all.topRows(n0), all.bottomRows(m), kRidge, &error))
+      if (!growing.Append(system.get(), kKernel, all.topRows(n0), all.bottomRows(m), kRidge, &error))
         state.SkipWithError(error.c_str());
-      state.PauseTiming();
-      if (!system->AppendKernel(all.bottomRows(m), &error)) state.SkipWithError(error.c_str());
-      state.ResumeTiming();
     }
     growing.Refresh(*system, queries);
     benchmark::DoNotOptimize(growing.Weights(2).data());

@@ -206,6 +206,28 @@ TEST_P(KernelPathTest, AppendingRowsEqualsRefactorising) {
   Check(*grown, X, Q, a1);
 }
 
+// AppendKernelSolving hands over A⁻¹B against the system before it grew: the same bits as
+// SolveKernel(X_new) called before the append (the schur backend forms it once, in its append),
+// and a system grown exactly as AppendKernel grows it.
+TEST_P(KernelPathTest, AppendingWhileSolvingGivesTheSolveBeforeTheAppend) {
+  const RowMatrix X = RandomPoints(260, 13), Q = RandomPoints(10, 14);
+  auto solving = Make(), plain = Make();
+  std::string error;
+  ASSERT_TRUE(solving->FactorKernel(kernel_, X.topRows(200), ridge_, &error)) << error;
+  ASSERT_TRUE(plain->FactorKernel(kernel_, X.topRows(200), ridge_, &error)) << error;
+  Eigen::MatrixXd before, handed;
+  plain->SolveKernel(X.bottomRows(60), &before);
+  ASSERT_TRUE(plain->AppendKernel(X.bottomRows(60), &error)) << error;
+  ASSERT_TRUE(solving->AppendKernelSolving(X.bottomRows(60), &handed, &error)) << error;
+  ASSERT_EQ(handed.rows(), 200);
+  ASSERT_EQ(handed.cols(), 60);
+  EXPECT_TRUE(handed == before) << ToString(GetParam());
+  Eigen::MatrixXd a1, a2;
+  solving->SolveKernel(Q, &a1);
+  plain->SolveKernel(Q, &a2);
+  EXPECT_TRUE(a1 == a2) << ToString(GetParam());
+}
+
 // A hard rank cap: far from exact, and the computed bound still holds.
 TEST(IncompleteCholesky, RankCapKeepsTheBound) {
   const GaussianKernel k{Eigen::Vector3d(1, 1, 1), 0.5};

@@ -128,11 +128,9 @@ bool CmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::stri
   } else {
     const RowMatrix X_new = X.bottomRows(n - n_old);
     if (!block_update_) growing_.Clear();
-    if (block_update_ &&
-        !growing_.BeforeAppend(*system_, {options_.kernel.state_action_scaling, bandwidth_},
-                               train_, X_new, ridge_, error))
+    if (!growing_.Append(system_.get(), {options_.kernel.state_action_scaling, bandwidth_},
+                         train_, X_new, ridge_, error))
       return false;
-    if (!system_->AppendKernel(X_new, error)) return false;
   }
   train_ = X;
   support_ = data.NextStates();

@@ -13,16 +13,17 @@ void GrowingWeights::Clear() {
   pending_.valid = false;
 }
 
-bool GrowingWeights::BeforeAppend(const KernelSystem& system, const GaussianKernel& kernel,
-                                  const RowMatrix& X, const RowMatrix& X_new, double ridge,
-                                  std::string* error) {
+bool GrowingWeights::Append(KernelSystem* system, const GaussianKernel& kernel, const RowMatrix& X,
+                            const RowMatrix& X_new, double ridge, std::string* error) {
   pending_.valid = false;
-  if (rows_ == 0 || rows_ != X.rows() || system.size() != X.rows()) return true;
+  if (rows_ == 0 || rows_ != X.rows() || system->size() != X.rows())
+    return system->AppendKernel(X_new, error);
   Pending& p = pending_;
+  // E = A⁻¹B with the system's own solve, before it grew.
+  if (!system->AppendKernelSolving(X_new, &p.E, error)) return false;
   p.kernel = kernel;
   p.X_new = X_new;
   p.B = ColumnMajorGram(kernel, X, X_new);
-  system.SolveKernel(X_new, &p.E);  // E = A⁻¹B with the system's own solve
   Eigen::MatrixXd S = ColumnMajorGram(kernel, X_new, X_new);
   S.diagonal().array() += ridge;
   S.noalias() -= p.B.transpose() * p.E;

@@ -41,14 +41,15 @@ class GrowingWeights {
   // where Refresh declines.
   void Reserve(Eigen::Index rows, Eigen::Index cols, int actions);
 
-  // Called with the system *before* it grows from X (n rows) by X_new: computes E and the
-  // factor of S for the next Refresh. Does nothing unless weights for exactly n rows are cached.
-  bool BeforeAppend(const KernelSystem& system, const GaussianKernel& kernel, const RowMatrix& X,
-                    const RowMatrix& X_new, double ridge, std::string* error);
+  // Grows the system from X (n rows) by X_new and, when weights for exactly n rows are cached,
+  // prepares the next Refresh's update: E from the append (KernelSystem::AppendKernelSolving,
+  // so a schur backend forms A⁻¹B once) and the factor of S.
+  bool Append(KernelSystem* system, const GaussianKernel& kernel, const RowMatrix& X,
+              const RowMatrix& X_new, double ridge, std::string* error);
 
   // Brings the cached weights to the system's size for `queries` (one matrix of state-action rows
   // per action, whose first rows are the cached queries when one append separates them):
-  // updated by the block formula when BeforeAppend prepared it, else solved. False (and nothing
+  // updated by the block formula when Append prepared it, else solved. False (and nothing
   // cached) when they would exceed max_doubles. With `factored` ready for the system, every
   // action's Bᵀα (as Eᵀk(X, Q)) and new queries' columns come from it at once (2nmq and 2n²c
   // flop for c new states, instead of that per action); `states` are then the queries' states
@@ -71,7 +72,7 @@ class GrowingWeights {
   Eigen::Index rows_ = 0, cols_ = 0;  // the cached weights' size (0 × 0: nothing cached)
   Eigen::Index updated_columns_ = 0;
 
-  // What BeforeAppend prepared, valid for cached weights of `from_rows` rows.
+  // What Append prepared, valid for cached weights of `from_rows` rows.
   struct Pending {
     bool valid = false;
     Eigen::Index from_rows = 0;

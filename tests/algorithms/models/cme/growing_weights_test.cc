@@ -41,9 +41,8 @@ double WorstOverAppends(KernelSystemType type, bool factored, double* worst_own)
   *worst_own = 0.0;
   for (int n = 30; n <= X.rows(); n += 30) {
     if (n > 30) {
-      EXPECT_TRUE(growing.BeforeAppend(*system, kernel, X.topRows(n - 30),
-                                       X.middleRows(n - 30, 30), ridge, &error)) << error;
-      EXPECT_TRUE(system->AppendKernel(X.middleRows(n - 30, 30), &error)) << error;
+      EXPECT_TRUE(growing.Append(system.get(), kernel, X.topRows(n - 30),
+                                 X.middleRows(n - 30, 30), ridge, &error)) << error;
     }
     if (factored) {
       const std::vector<int> actions(data.actions().begin(), data.actions().begin() + n);
@@ -130,9 +129,8 @@ TEST_P(GrowingWeightsTest, ReservedBuffersAreNotRegrownAndChangeNoBit) {
     std::vector<RowMatrix> queries;
     for (int n = 30; n <= final_n; n += 30) {
       if (n > 30) {
-        EXPECT_TRUE(growing.BeforeAppend(*system, kernel, X.topRows(n - 30),
-                                         X.middleRows(n - 30, 30), ridge, &error)) << error;
-        EXPECT_TRUE(system->AppendKernel(X.middleRows(n - 30, 30), &error)) << error;
+        EXPECT_TRUE(growing.Append(system.get(), kernel, X.topRows(n - 30),
+                                   X.middleRows(n - 30, 30), ridge, &error)) << error;
       }
       if (factored) {
         const std::vector<int> actions(data.actions().begin(), data.actions().begin() + n);
