@@ -4,9 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <queue>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "pipelines/reproduce/progress.h"
 #include "reports/csv_table.h"
@@ -48,6 +51,14 @@ PowerLaw Fit(const std::vector<Sample>& samples, int stage) {
   return p;
 }
 
+// The OpenMP threads a run's manifest records (build.openmp_threads), 0 where it says nothing.
+int ManifestThreads(const fs::path& manifest) {
+  std::ifstream in(manifest);
+  const auto j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("build") || !j["build"].is_object())
+    return 0;
+  return j["build"].value("openmp_threads", 0);
+}
 
 }  // namespace
 
@@ -56,7 +67,13 @@ double PowerLaw::At(double n) const { return points == 0 ? 0.0 : std::exp(log_c 
 bool FitCostModel(const std::vector<std::string>& dirs, const std::string& exclude,
                   CostModel* out, std::string* error) {
   *out = CostModel{};
-  std::map<std::string, std::vector<Sample>> samples;
+  // Per (algorithm, MDP) the runs' samples, by the OpenMP threads each ran with.
+  struct Run {
+    std::string dir;
+    int threads = 0;
+    std::vector<Sample> samples;
+  };
+  std::map<std::string, std::vector<Run>> found;
   for (const auto& results_dir : dirs) {
     std::error_code ec;
     if (!fs::is_directory(results_dir, ec)) continue;
@@ -72,20 +89,32 @@ bool FitCostModel(const std::vector<std::string>& dirs, const std::string& exclu
       if (!CsvTable::Read(dir.string(), &t, &ignored) || t.rows() == 0 || !t.Has("algorithm"))
         continue;
       const std::string key = t.Text("algorithm", 0) + " " + t.Text("mdp", 0);
+      Run run{dir.parent_path().string(), ManifestThreads(dir.parent_path() / "manifest.json"), {}};
       for (int r = 0; r < t.rows(); ++r) {
         const double model = t.Number("model_seconds", r), plan = t.Number("planning_seconds", r);
-        samples[key].push_back(
+        run.samples.push_back(
             {t.Number("samples", r), {model, plan, t.Number("iteration_seconds", r) - model - plan}});
       }
-      out->runs[key].push_back(dir.parent_path().string());
+      found[key].push_back(std::move(run));
     }
     if (ec) {
       *error = "cannot read " + results_dir + ": " + ec.message();
       return false;
     }
   }
-  for (const auto& [key, s] : samples)
-    for (int stage = 0; stage < 3; ++stage) out->stages[key].push_back(Fit(s, stage));
+  // The plan prices one thread per run: where a pair has runs on one thread, only those are
+  // fitted (a run on two threads beside other jobs is neither one core's time nor two's).
+  for (const auto& [key, pair_runs] : found) {
+    const bool any_one_thread = std::any_of(pair_runs.begin(), pair_runs.end(),
+                                            [](const Run& r) { return r.threads == 1; });
+    std::vector<Sample> samples;
+    for (const Run& r : pair_runs) {
+      if (any_one_thread && r.threads != 1) continue;
+      samples.insert(samples.end(), r.samples.begin(), r.samples.end());
+      out->runs[key].push_back(r.dir);
+    }
+    for (int stage = 0; stage < 3; ++stage) out->stages[key].push_back(Fit(samples, stage));
+  }
   return true;
 }
 

@@ -5,7 +5,9 @@
 // stage is fitted as a power law in the samples n, seconds ≈ c·n^b (log-log least squares over
 // the iterations with n ≥ 400, seeds and experiments pooled). A run of K iterations is then
 // predicted as the sum of the three stages at n = 200, 400, … (two trajectories of the horizon
-// per iteration). Runs whose (algorithm, MDP) never ran here are listed as unknown, not guessed.
+// per iteration). Where a pair has runs whose manifest records one OpenMP thread, only those are
+// fitted: the plan prices one thread per run. Runs whose (algorithm, MDP) never ran here are
+// listed as unknown, not guessed.
 #include <array>
 #include <map>
 #include <string>

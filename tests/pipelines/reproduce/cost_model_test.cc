@@ -14,18 +14,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A finished run: model 1e-6 n², planning 1e-3 n, rest 0.5 s per iteration.
-void WriteRun(const fs::path& dir, int iterations) {
+// A finished run: model 1e-6 n², planning 1e-3 n, rest 0.5 s per iteration, each × `scale`;
+// its manifest records `threads` OpenMP threads (0: says nothing).
+void WriteRun(const fs::path& dir, int iterations, double scale = 1.0, int threads = 0) {
   fs::create_directories(dir);
   std::ofstream t(dir / "timings.csv");
   t << "experiment,algorithm,mdp,seed,iteration,samples,model_seconds,planning_seconds,"
        "iteration_seconds\n";
   for (int k = 1; k <= iterations; ++k) {
-    const double n = 200.0 * k, model = 1e-6 * n * n, plan = 1e-3 * n;
+    const double n = 200.0 * k, model = scale * 1e-6 * n * n, plan = scale * 1e-3 * n;
     t << "e,cme_schur_l1proj,cart_pole,1," << k << "," << n << "," << model << "," << plan << ","
-      << model + plan + 0.5 << "\n";
+      << model + plan + scale * 0.5 << "\n";
   }
-  std::ofstream(dir / "manifest.json") << "{}";
+  std::ofstream m(dir / "manifest.json");
+  if (threads > 0) m << "{\"build\": {\"openmp_threads\": " << threads << "}}";
+  else m << "{}";
 }
 
 TEST(CostModel, RecoversPowerLawsAndSumsThemOverARunsIterations) {
@@ -74,6 +77,27 @@ TEST(CostModel, RecoversPowerLawsAndSumsThemOverARunsIterations) {
   EXPECT_NE(plan.find("ks on cart_pole ×1"), std::string::npos) << plan;
   // Fitted without the 10-iteration run, the 6-iteration one alone predicts it exactly.
   EXPECT_NE(plan.find("(1.00×)"), std::string::npos) << plan;
+  fs::remove_all(root);
+}
+
+// Where a pair has one-thread runs, runs on other thread counts are left out of its fit: a
+// two-thread run 10× slower (as beside other jobs) moves nothing. Without one-thread runs
+// every run counts.
+TEST(CostModel, FitsOneThreadRunsWhereThereAreAny) {
+  const fs::path root = fs::temp_directory_path() / "cmerl_cost_model_threads_test";
+  fs::remove_all(root);
+  WriteRun(root / "e" / "a" / "seed_1", 10, 1.0, 1);
+  WriteRun(root / "e" / "a" / "seed_2", 10, 10.0, 2);
+  CostModel model;
+  std::string error;
+  ASSERT_TRUE(FitCostModel({root.string()}, "", &model, &error)) << error;
+  EXPECT_EQ(model.runs.at("cme_schur_l1proj cart_pole").size(), 1u);
+  double seconds = 0.0;
+  ASSERT_TRUE(PredictRunSeconds(model, "cme_schur_l1proj", "cart_pole", 1, 400, &seconds));
+  EXPECT_NEAR(seconds, 1e-6 * 400 * 400 + 1e-3 * 400 + 0.5, 1e-9);
+  std::ofstream(root / "e" / "a" / "seed_1" / "manifest.json") << "{}";  // none says one thread
+  ASSERT_TRUE(FitCostModel({root.string()}, "", &model, &error)) << error;
+  EXPECT_EQ(model.runs.at("cme_schur_l1proj cart_pole").size(), 2u);
   fs::remove_all(root);
 }
 
