@@ -8,9 +8,12 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
+#include "algorithms/models/deep_cme/top_n_max.h"
 #include "backends/neural_network.h"
+#include "backends/base/random.h"
 
 namespace cmerl {
 namespace {
@@ -118,6 +121,22 @@ void BM_NetworkAdamStep(benchmark::State& state) {
   state.counters["bytes"] = 7.0 * word * P;
 }
 BENCHMARK(BM_NetworkAdamStep)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// TopNMax over one row of m logits (the deep CMEs' weights at a state-action: m = |C|), keeping
+// N = range(1) (40: ACCME and DCCME-TopNMax; 0: all, DCCME's softmax). The rollouts ask for
+// |A| × states rows per step.
+void BM_TopNMax(benchmark::State& state) {
+  const int m = static_cast<int>(state.range(0));
+  const int n = state.range(1) == 0 ? m : static_cast<int>(state.range(1));
+  Rng rng(3);
+  std::normal_distribution<double> normal;
+  Eigen::VectorXd logits(m);
+  for (int i = 0; i < m; ++i) logits[i] = normal(rng);
+  for (auto _ : state) benchmark::DoNotOptimize(TopNMax(logits, n).probability.data());
+}
+BENCHMARK(BM_TopNMax)
+    ->ArgsProduct({{500, 2000, 7000}, {40, 0}})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace cmerl

@@ -15,8 +15,14 @@ TopNMaxResult TopNMax(const Eigen::Ref<const Eigen::VectorXd>& logits, int n) {
   const auto larger = [&](int a, int b) {
     return logits[a] > logits[b] || (logits[a] == logits[b] && a < b);
   };
-  std::partial_sort(out.index.begin(), out.index.begin() + keep, out.index.end(), larger);
+  // `larger` is a strict total order (ties by index), so the N largest, sorted, are one
+  // sequence however they are found: selecting them in O(m) and sorting only those gives
+  // partial_sort's result without its heap over the whole row (ACCME's rollouts ask for
+  // |A| × states rows of |C| logits each step).
+  if (keep < m)
+    std::nth_element(out.index.begin(), out.index.begin() + (keep - 1), out.index.end(), larger);
   out.index.resize(keep);
+  std::sort(out.index.begin(), out.index.end(), larger);
   out.probability.resize(keep);
   const double top = logits[out.index[0]];  // subtracted for overflow-free exponentials
   for (int i = 0; i < keep; ++i) out.probability[i] = std::exp(logits[out.index[i]] - top);

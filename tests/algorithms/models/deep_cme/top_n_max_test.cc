@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <random>
 
 namespace cmerl {
 namespace {
@@ -41,6 +42,30 @@ TEST(TopNMaxTest, NAtLeastTheLengthIsTheSoftmax) {
 TEST(TopNMaxTest, TiesGoToTheLowerIndex) {
   const Eigen::VectorXd tied = Eigen::VectorXd::Constant(5, 1.0);
   EXPECT_EQ(TopNMax(tied, 2).index, (std::vector<int>{0, 1}));
+}
+
+// On longer rows with many ties (logits on a coarse grid): the kept indices, in order, and the
+// probabilities' bits equal a full stable sort's first N followed by the same softmax, for N
+// below, at and above the length.
+TEST(TopNMaxTest, EqualsAFullSortBitForBitOnTiedRows) {
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<int> grid(-8, 8);
+  for (int m : {1, 37, 500}) {
+    Eigen::VectorXd logits(m);
+    for (int i = 0; i < m; ++i) logits[i] = 0.25 * grid(rng);
+    for (int n : {1, 5, 40, m, m + 3}) {
+      std::vector<int> order(m);
+      std::iota(order.begin(), order.end(), 0);
+      std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return logits[a] > logits[b]; });
+      order.resize(std::min(n, m));
+      Eigen::VectorXd p(order.size());
+      for (size_t k = 0; k < order.size(); ++k) p[k] = std::exp(logits[order[k]] - logits[order[0]]);
+      p /= p.sum();
+      const TopNMaxResult r = TopNMax(logits, n);
+      EXPECT_EQ(r.index, order) << "m " << m << ", n " << n;
+      EXPECT_TRUE(r.probability == p) << "m " << m << ", n " << n;
+    }
+  }
 }
 
 // d(gᵀα)/dh by central differences: the kept logits match the backward pass, the others get
