@@ -18,6 +18,30 @@ Dataset CartPoleData(const CartPole& mdp, int blocks, int steps, Rng& rng) {
   return data;
 }
 
+// One step of the tests' appends: the system grows to X's first n rows (from n − 30; none at
+// n = 30), the factored weights are prepared for it (with `all_actions`), and the weights are
+// refreshed for the first n successor states under each action, which it returns.
+std::vector<RowMatrix> GrowAndRefresh(const CartPole& mdp, const Dataset& data,
+                                      const GaussianKernel& kernel, double ridge, int n,
+                                      KernelSystem* system, GrowingWeights* growing,
+                                      ActionFactoredWeights* all_actions) {
+  const RowMatrix X = data.StateActions(mdp), S1 = data.NextStates();
+  std::string error;
+  if (n > 30) {
+    EXPECT_TRUE(growing->Append(system, kernel, X.topRows(n - 30), X.middleRows(n - 30, 30),
+                                ridge, &error)) << error;
+  }
+  if (all_actions) {
+    const std::vector<int> actions(data.actions().begin(), data.actions().begin() + n);
+    EXPECT_TRUE(all_actions->Prepare(mdp, *system, kernel, data.States().topRows(n), actions));
+  }
+  std::vector<RowMatrix> queries;
+  for (int a = 0; a < 3; ++a) queries.push_back(StateActionRows(mdp, S1.topRows(n), a));
+  const RowMatrix states = S1.topRows(n);
+  EXPECT_TRUE(growing->Refresh(*system, queries, all_actions, &states));
+  return queries;
+}
+
 class GrowingWeightsTest : public ::testing::TestWithParam<KernelSystemType> {};
 
 // The block update over many appends against K + κI assembled and factored from scratch: the
@@ -29,7 +53,7 @@ double WorstOverAppends(KernelSystemType type, bool factored, double* worst_own)
   const CartPole mdp{CartPoleOptions{}};
   Rng rng(11);
   const Dataset data = CartPoleData(mdp, 20, 30, rng);
-  const RowMatrix X = data.StateActions(mdp), S1 = data.NextStates();
+  const RowMatrix X = data.StateActions(mdp);
   const GaussianKernel kernel{Eigen::VectorXd{{1, 0.25, 1e-4}}, 0.4};
   const double ridge = 30 * 1e-5;
   auto system = CreateKernelSystem(type);
@@ -40,18 +64,8 @@ double WorstOverAppends(KernelSystemType type, bool factored, double* worst_own)
   double worst = 0.0;  // the update's error
   *worst_own = 0.0;
   for (int n = 30; n <= X.rows(); n += 30) {
-    if (n > 30) {
-      EXPECT_TRUE(growing.Append(system.get(), kernel, X.topRows(n - 30),
-                                 X.middleRows(n - 30, 30), ridge, &error)) << error;
-    }
-    if (factored) {
-      const std::vector<int> actions(data.actions().begin(), data.actions().begin() + n);
-      EXPECT_TRUE(all_actions.Prepare(mdp, *system, kernel, data.States().topRows(n), actions));
-    }
-    std::vector<RowMatrix> queries;
-    for (int a = 0; a < 3; ++a) queries.push_back(StateActionRows(mdp, S1.topRows(n), a));
-    const RowMatrix states = S1.topRows(n);
-    EXPECT_TRUE(growing.Refresh(*system, queries, factored ? &all_actions : nullptr, &states));
+    const std::vector<RowMatrix> queries = GrowAndRefresh(
+        mdp, data, kernel, ridge, n, system.get(), &growing, factored ? &all_actions : nullptr);
     EXPECT_EQ(growing.updated_columns(), n - 30);  // every old column updated, none re-solved
     // The reference: K + κI assembled and factored from scratch (dense LLT).
     RowMatrix K;
@@ -103,7 +117,7 @@ TEST_P(GrowingWeightsTest, ReservedBuffersAreNotRegrownAndChangeNoBit) {
   const CartPole mdp{CartPoleOptions{}};
   Rng rng(11);
   const Dataset data = CartPoleData(mdp, 10, 30, rng);
-  const RowMatrix X = data.StateActions(mdp), S1 = data.NextStates();
+  const RowMatrix X = data.StateActions(mdp);
   const GaussianKernel kernel{Eigen::VectorXd{{1, 0.25, 1e-4}}, 0.4};
   const double ridge = 30 * 1e-5;
   const bool factored = GetParam() == KernelSystemType::kSchur;
@@ -128,18 +142,8 @@ TEST_P(GrowingWeightsTest, ReservedBuffersAreNotRegrownAndChangeNoBit) {
     const double* first = nullptr;
     std::vector<RowMatrix> queries;
     for (int n = 30; n <= final_n; n += 30) {
-      if (n > 30) {
-        EXPECT_TRUE(growing.Append(system.get(), kernel, X.topRows(n - 30),
-                                   X.middleRows(n - 30, 30), ridge, &error)) << error;
-      }
-      if (factored) {
-        const std::vector<int> actions(data.actions().begin(), data.actions().begin() + n);
-        EXPECT_TRUE(all_actions.Prepare(mdp, *system, kernel, data.States().topRows(n), actions));
-      }
-      queries.clear();
-      for (int a = 0; a < 3; ++a) queries.push_back(StateActionRows(mdp, S1.topRows(n), a));
-      const RowMatrix states = S1.topRows(n);
-      EXPECT_TRUE(growing.Refresh(*system, queries, factored ? &all_actions : nullptr, &states));
+      queries = GrowAndRefresh(mdp, data, kernel, ridge, n, system.get(), &growing,
+                               factored ? &all_actions : nullptr);
       if (first == nullptr) first = growing.Weights(0).data();
       out.regrown = out.regrown || growing.Weights(0).data() != first;
     }
