@@ -119,8 +119,11 @@ bool RunLearnerLoop(const Mdp& mdp, Learner& learner, const LoopOptions& loop, D
                     std::uint64_t seed, const ProgressFn& progress, RunResult* result,
                     std::string* error, const Checkpointing* checkpointing) {
   Rng rng(seed);
-  // Each iteration adds at most two episodes of `horizon` transitions (below).
-  learner.Reserve(data.size() + 2 * loop.iterations * loop.horizon);
+  // Each iteration collects one trajectory from π_k and one from its ε-greedy ν^{π_k}: at most
+  // that many episodes of `horizon` transitions, the capacity the learner may reserve.
+  const std::vector<double> collect_epsilons = {0.0, loop.epsilon};
+  learner.Reserve(data.size() +
+                  static_cast<int>(collect_epsilons.size()) * loop.iterations * loop.horizon);
   const RewardGreedyPolicy initial_policy(mdp);
   const Policy* policy = &initial_policy;  // π_k: π₀ until the first update
   result->iterations.clear();
@@ -138,9 +141,9 @@ bool RunLearnerLoop(const Mdp& mdp, Learner& learner, const LoopOptions& loop, D
     rec.iteration = k;
     Stopwatch iteration_start;
 
-    // Collect: one trajectory from π_k and one from its ε-greedy ν^{π_k} (Alg 8 line 5).
+    // Collect (Alg 8 line 5).
     Stopwatch start;
-    RolloutEpisodes(mdp, *policy, {0.0, loop.epsilon}, loop.horizon, loop.gamma, rng, &data);
+    RolloutEpisodes(mdp, *policy, collect_epsilons, loop.horizon, loop.gamma, rng, &data);
     rec.collect_seconds = start.Seconds();
     rec.samples = data.size();
 

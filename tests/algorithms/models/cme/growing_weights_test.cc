@@ -18,29 +18,42 @@ Dataset CartPoleData(const CartPole& mdp, int blocks, int steps, Rng& rng) {
   return data;
 }
 
-// One step of the tests' appends: the system grows to X's first n rows (from n − 30; none at
-// n = 30), the factored weights are prepared for it (with `all_actions`), and the weights are
-// refreshed for the first n successor states under each action, which it returns.
-std::vector<RowMatrix> GrowAndRefresh(const CartPole& mdp, const Dataset& data,
-                                      const GaussianKernel& kernel, double ridge, int n,
-                                      KernelSystem* system, GrowingWeights* growing,
-                                      ActionFactoredWeights* all_actions) {
-  const RowMatrix X = data.StateActions(mdp), S1 = data.NextStates();
-  std::string error;
-  if (n > 30) {
-    EXPECT_TRUE(growing->Append(system, kernel, X.topRows(n - 30), X.middleRows(n - 30, 30),
-                                ridge, &error)) << error;
+// What the append tests grow a system over, 30 rows at a time: `blocks` cart-pole rollouts of
+// 30 steps (seed 11), with σ_SA and λ as the CV picks them (0.4; λ = 1e-5 at n = 30: κ = 3e-4).
+struct CartPoleAppends {
+  explicit CartPoleAppends(int blocks) {
+    Rng rng(11);
+    data = CartPoleData(mdp, blocks, 30, rng);
+    X = data.StateActions(mdp);
+    S1 = data.NextStates();
   }
-  if (all_actions) {
-    const std::vector<int> actions(data.actions().begin(), data.actions().begin() + n);
-    EXPECT_TRUE(all_actions->Prepare(mdp, *system, kernel, data.States().topRows(n), actions));
+  const CartPole mdp{CartPoleOptions{}};
+  Dataset data;
+  RowMatrix X, S1;  // state-actions and successor states
+  const GaussianKernel kernel{Eigen::VectorXd{{1, 0.25, 1e-4}}, 0.4};
+  const double ridge = 30 * 1e-5;
+
+  // One append: the system grows to X's first n rows (from n − 30; none at n = 30), the
+  // factored weights are prepared for it (with `all_actions`), and the weights are refreshed
+  // for the first n successor states under each action, which it returns.
+  std::vector<RowMatrix> GrowAndRefresh(int n, KernelSystem* system, GrowingWeights* growing,
+                                        ActionFactoredWeights* all_actions) const {
+    std::string error;
+    if (n > 30) {
+      EXPECT_TRUE(growing->Append(system, kernel, X.topRows(n - 30), X.middleRows(n - 30, 30),
+                                  ridge, &error)) << error;
+    }
+    if (all_actions) {
+      const std::vector<int> actions(data.actions().begin(), data.actions().begin() + n);
+      EXPECT_TRUE(all_actions->Prepare(mdp, *system, kernel, data.States().topRows(n), actions));
+    }
+    std::vector<RowMatrix> queries;
+    for (int a = 0; a < 3; ++a) queries.push_back(StateActionRows(mdp, S1.topRows(n), a));
+    const RowMatrix states = S1.topRows(n);
+    EXPECT_TRUE(growing->Refresh(*system, queries, all_actions, &states));
+    return queries;
   }
-  std::vector<RowMatrix> queries;
-  for (int a = 0; a < 3; ++a) queries.push_back(StateActionRows(mdp, S1.topRows(n), a));
-  const RowMatrix states = S1.topRows(n);
-  EXPECT_TRUE(growing->Refresh(*system, queries, all_actions, &states));
-  return queries;
-}
+};
 
 class GrowingWeightsTest : public ::testing::TestWithParam<KernelSystemType> {};
 
@@ -50,12 +63,10 @@ class GrowingWeightsTest : public ::testing::TestWithParam<KernelSystemType> {};
 // 3e-4), 19 appends of 30 rows. With `factored` (schur only), the new columns come from the
 // action-factored weights, prepared for each grown system as the CME does.
 double WorstOverAppends(KernelSystemType type, bool factored, double* worst_own) {
-  const CartPole mdp{CartPoleOptions{}};
-  Rng rng(11);
-  const Dataset data = CartPoleData(mdp, 20, 30, rng);
-  const RowMatrix X = data.StateActions(mdp);
-  const GaussianKernel kernel{Eigen::VectorXd{{1, 0.25, 1e-4}}, 0.4};
-  const double ridge = 30 * 1e-5;
+  const CartPoleAppends c(20);
+  const RowMatrix& X = c.X;
+  const GaussianKernel& kernel = c.kernel;
+  const double ridge = c.ridge;
   auto system = CreateKernelSystem(type);
   std::string error;
   EXPECT_TRUE(system->FactorKernel(kernel, X.topRows(30), ridge, &error)) << error;
@@ -64,8 +75,8 @@ double WorstOverAppends(KernelSystemType type, bool factored, double* worst_own)
   double worst = 0.0;  // the update's error
   *worst_own = 0.0;
   for (int n = 30; n <= X.rows(); n += 30) {
-    const std::vector<RowMatrix> queries = GrowAndRefresh(
-        mdp, data, kernel, ridge, n, system.get(), &growing, factored ? &all_actions : nullptr);
+    const std::vector<RowMatrix> queries =
+        c.GrowAndRefresh(n, system.get(), &growing, factored ? &all_actions : nullptr);
     EXPECT_EQ(growing.updated_columns(), n - 30);  // every old column updated, none re-solved
     // The reference: K + κI assembled and factored from scratch (dense LLT).
     RowMatrix K;
@@ -114,12 +125,7 @@ TEST(GrowingWeights, FactoredNewColumnsEqualAFreshSolveOverManyAppends) {
 // size, and changes no bit: the same appends with and without it give identical weights and
 // identical solves of the system. Without it the weights' buffer is regrown (the check sees it).
 TEST_P(GrowingWeightsTest, ReservedBuffersAreNotRegrownAndChangeNoBit) {
-  const CartPole mdp{CartPoleOptions{}};
-  Rng rng(11);
-  const Dataset data = CartPoleData(mdp, 10, 30, rng);
-  const RowMatrix X = data.StateActions(mdp);
-  const GaussianKernel kernel{Eigen::VectorXd{{1, 0.25, 1e-4}}, 0.4};
-  const double ridge = 30 * 1e-5;
+  const CartPoleAppends c(10);
   const bool factored = GetParam() == KernelSystemType::kSchur;
   struct Run {
     std::vector<Eigen::MatrixXd> weights;
@@ -131,19 +137,18 @@ TEST_P(GrowingWeightsTest, ReservedBuffersAreNotRegrownAndChangeNoBit) {
     auto system = CreateKernelSystem(GetParam());
     GrowingWeights growing(1LL << 26);
     ActionFactoredWeights all_actions;
-    const auto final_n = static_cast<int>(X.rows());
+    const auto final_n = static_cast<int>(c.X.rows());
     if (reserve) {
       system->Reserve(final_n);
       growing.Reserve(final_n, final_n, 3);
       all_actions.Reserve(final_n);
     }
     std::string error;
-    EXPECT_TRUE(system->FactorKernel(kernel, X.topRows(30), ridge, &error)) << error;
+    EXPECT_TRUE(system->FactorKernel(c.kernel, c.X.topRows(30), c.ridge, &error)) << error;
     const double* first = nullptr;
     std::vector<RowMatrix> queries;
     for (int n = 30; n <= final_n; n += 30) {
-      queries = GrowAndRefresh(mdp, data, kernel, ridge, n, system.get(), &growing,
-                               factored ? &all_actions : nullptr);
+      queries = c.GrowAndRefresh(n, system.get(), &growing, factored ? &all_actions : nullptr);
       if (first == nullptr) first = growing.Weights(0).data();
       out.regrown = out.regrown || growing.Weights(0).data() != first;
     }
