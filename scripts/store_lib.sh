@@ -2,6 +2,12 @@
 # finished seed into the evidence store and committing it with the claims page it changes.
 # Expects $profile, $describer and $store to be set.
 
+# store_lock / store_unlock: one store script at a time copies seeds and commits them. Without
+# it, a second script's `git add` could take a half-copied seed, or commit a claims page drawn
+# before another script's seed landed.
+store_lock() { exec 9>"$(git rev-parse --git-dir)/cmerl-store.lock" && flock 9; }
+store_unlock() { flock -u 9 && exec 9>&-; }
+
 # seed_identity MANIFEST: its config hash and "parameters" block (every section's parameters,
 # defaults filled in), what `cmerl reproduce` identifies a seed by (SeedIdentity).
 seed_identity() {

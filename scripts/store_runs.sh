@@ -42,7 +42,10 @@ while :; do
   tried[$name]=1
   # A cached run may have finished here without reaching the store (stopped before its commit).
   [[ $next == pending* ]] && "$cmerl" reproduce "${common[@]}" --jobs 1 --run "$name"
-  store_seed "$dir" "${dir#"$results"/}" || continue
-  store_commit "Evidence store: $profile, $name"
-  echo "store_runs: committed $name"
+  store_lock
+  if store_seed "$dir" "${dir#"$results"/}"; then
+    store_commit "Evidence store: $profile, $name"
+    echo "store_runs: committed $name"
+  fi
+  store_unlock
 done

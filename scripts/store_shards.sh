@@ -24,6 +24,7 @@ store=data/results
 for i in $(seq "$first" "$shards"); do
   "$cmerl" reproduce --profile "$profile" --only "$ids" --jobs "$jobs" --results "$results" \
     --reports out/reports --reuse-store --shard "$i/$shards"
+  store_lock
   added=0
   while IFS= read -r manifest; do
     seed_dir=$(dirname "$manifest")
@@ -33,4 +34,5 @@ for i in $(seq "$first" "$shards"); do
     store_commit "Evidence store: $profile, $ids, shard $i/$shards ($added seed runs)"
     echo "store_shards: committed shard $i/$shards ($added seed runs)"
   fi
+  store_unlock
 done
