@@ -78,13 +78,20 @@ void ProjectOntoL1Ball(double z, Eigen::Ref<Eigen::VectorXd> y) {
   if (norm > z) ProjectOutside(z, norm, y);
 }
 
-void ProjectOrNormaliseL1(Eigen::Ref<Eigen::VectorXd> alpha) {
+L1Contraction::L1Contraction(const Eigen::Ref<const Eigen::VectorXd>& alpha) {
   const double norm = alpha.lpNorm<1>();
   if (norm > 1.0) {
-    ProjectOutside(1.0, norm, alpha);
+    project_ = true;
+    tau_ = ThresholdOutside(alpha, 1.0, norm);
   } else if (norm > 0.0) {
-    alpha /= norm;
+    divide_ = true;  // a quotient per entry, as Eigen's α /= ‖α‖₁ computes it
+    norm_ = norm;
   }
+}
+
+void ProjectOrNormaliseL1(Eigen::Ref<Eigen::VectorXd> alpha) {
+  const L1Contraction contract(alpha);
+  for (Eigen::Index j = 0; j < alpha.size(); ++j) alpha[j] = contract(alpha[j]);
 }
 
 }  // namespace cmerl

@@ -7,6 +7,7 @@
 // and deterministic, τ summed in a fixed order over the entries kept (l1_projection.cc); the
 // sort-based method of Duchi et al. (2008, Fig. 1) is the tests' reference.
 #include <Eigen/Dense>
+#include <cmath>
 
 namespace cmerl {
 
@@ -20,5 +21,24 @@ void ProjectOntoL1Ball(double z, Eigen::Ref<Eigen::VectorXd> y);
 // outside it, and normalise to ‖α‖₁ = 1 when inside ("the vector is normalised if it already
 // exists in the interior"). An all-zero vector stays zero.
 void ProjectOrNormaliseL1(Eigen::Ref<Eigen::VectorXd> alpha);
+
+// The same contraction as a rule for each entry, read off α once: ProjectOrNormaliseL1(α)ⱼ =
+// L1Contraction(α)(αⱼ), bit for bit. It lets the image go elsewhere (a CSR row) while α stays as
+// it is, so that CME-Schur contracts its cached support weights without copying them.
+class L1Contraction {
+ public:
+  explicit L1Contraction(const Eigen::Ref<const Eigen::VectorXd>& alpha);
+  double operator()(double a) const {
+    if (project_) {
+      const double d = std::abs(a) - tau_;
+      return d > 0.0 ? std::copysign(d, a) : 0.0;
+    }
+    return divide_ ? a / norm_ : a;
+  }
+
+ private:
+  bool project_ = false, divide_ = false;
+  double tau_ = 0.0, norm_ = 1.0;
+};
 
 }  // namespace cmerl

@@ -144,5 +144,35 @@ TEST(ProjectOrNormaliseL1, TheThesissContractionStep) {
   EXPECT_EQ(outside[2], 0.0);
 }
 
+// The entry rule against the contraction written out: τ from L1BallThreshold and
+// sign(y)·max(|y| − τ, 0) outside the ball, Eigen's y /= ‖y‖₁ inside, and the rule applied in
+// place must both give these bits.
+TEST(L1Contraction, EqualsTheContractionStepBitForBit) {
+  Rng rng(11);
+  std::normal_distribution<double> normal;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::Index n = 1 + trial % 37;
+    Eigen::VectorXd y(n);
+    for (Eigen::Index i = 0; i < n; ++i) y[i] = normal(rng) * (trial % 3 == 0 ? 0.01 : 1.0);
+    if (trial % 17 == 0) y.setZero();
+    Eigen::VectorXd expected = y;
+    const double norm = y.lpNorm<1>();
+    if (norm > 1.0) {
+      const double tau = L1BallThreshold(y, 1.0);
+      for (Eigen::Index i = 0; i < n; ++i)
+        expected[i] = std::abs(y[i]) - tau > 0.0 ? std::copysign(std::abs(y[i]) - tau, y[i]) : 0.0;
+    } else if (norm > 0.0) {
+      expected /= norm;
+    }
+    const L1Contraction contract(y);
+    Eigen::VectorXd in_place = y;
+    ProjectOrNormaliseL1(in_place);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      EXPECT_EQ(contract(y[i]), expected[i]) << "trial " << trial << " entry " << i;
+      EXPECT_EQ(in_place[i], expected[i]) << "trial " << trial << " entry " << i;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace cmerl

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "algorithms/common/kernel_basis.h"
 #include "algorithms/models/ccme/primal_weights.h"
+#include "algorithms/planning/sparse_rows.h"
 #include "backends/base/backend_names.h"
 #include "backends/base/blas_threads.h"
 #include "backends/base/stopwatch.h"
@@ -142,7 +142,7 @@ Eigen::MatrixXd CcmeModel::RawWeights(const RowMatrix& states, int a) const {
 WeightMatrix CcmeModel::ComputeWeights(const RowMatrix& states, int a, RowNorms* raw) const {
   const ScopedBlasThreads blas(1);  // the lassos run under OpenMP
   Eigen::MatrixXd alpha = RawWeights(states, a);  // m × q
-  const Eigen::Index q = alpha.cols(), m = alpha.rows();
+  const Eigen::Index q = alpha.cols();
   RowNorms::Record(alpha, raw);
   if (options_.contraction == CcmeContraction::kL1Projection) {
 #pragma omp parallel for schedule(static) if (WorthATeam(q))
@@ -172,14 +172,8 @@ WeightMatrix CcmeModel::ComputeWeights(const RowMatrix& states, int a, RowNorms*
       if (norm > 0.0) alpha.col(i) /= norm;
     }
   }
-  std::vector<Eigen::Triplet<double>> triplets;
-  for (Eigen::Index i = 0; i < q; ++i)
-    for (Eigen::Index j = 0; j < m; ++j)
-      if (std::abs(alpha(j, i)) >= std::numeric_limits<double>::min())  // no subnormals
-        triplets.emplace_back(static_cast<int>(i), static_cast<int>(j), alpha(j, i));
-  SparseRowMatrix sparse(q, m);
-  sparse.setFromTriplets(triplets.begin(), triplets.end());
-  return WeightMatrix(std::move(sparse));
+  const auto as_is = [](const Eigen::Ref<const Eigen::VectorXd>&) { return [](double v) { return v; }; };
+  return WeightMatrix(SparseRowsOfColumns(alpha, as_is));  // contracted above, in place
 }
 
 ParamSpecs CcmeParamSpecs() {

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "algorithms/common/kernel_setting_checks.h"
+#include "algorithms/planning/sparse_rows.h"
 #include "backends/base/backend_names.h"
 #include "backends/base/stopwatch.h"
 #include "backends/base/team_threshold.h"
@@ -197,7 +198,11 @@ std::vector<WeightMatrix> CmeModel::WeightsAllActions(const RowMatrix& states, i
   if (block_update_ && states.rows() == support_.rows() && states == support_) {
     if (RefreshSupportWeights(num_actions)) {
       for (int a = 0; a < num_actions; ++a) {
-        auto alpha = growing_.Scratch();
+        if (options_.contraction == Contraction::kL1Projection) {
+          out.push_back(ProjectedWeights(growing_.Weights(a), raw));  // reads the cache as it is
+          continue;
+        }
+        auto alpha = growing_.Scratch();  // the cache must survive the in-place contraction
         alpha = growing_.Weights(a);
         out.push_back(Contract(alpha, raw));
       }
@@ -239,39 +244,32 @@ std::vector<WeightMatrix> CmeModel::WeightsAllActions(const RowMatrix& states, i
 }
 
 WeightMatrix CmeModel::Contract(Eigen::Ref<Eigen::MatrixXd> alpha, RowNorms* raw) const {
+  if (options_.contraction == Contraction::kL1Projection) return ProjectedWeights(alpha, raw);
   const Eigen::Index q = alpha.cols();
   RowNorms::Record(alpha, raw);
 #pragma omp parallel for schedule(static) if (WorthATeam(q))
   for (Eigen::Index i = 0; i < q; ++i) {
     auto col = alpha.col(i);
-    switch (options_.contraction) {
-      case Contraction::kNormalise: {
-        const double norm = col.lpNorm<1>();
-        if (norm > 0.0) col /= norm;
-        break;
-      }
-      case Contraction::kL1Projection:
-        ProjectOrNormaliseL1(col);
-        break;
-      case Contraction::kClip: {
-        col = col.cwiseMax(0.0);
-        const double mass = col.sum();
-        if (mass > 0.0) col /= mass;
-        break;
-      }
+    if (options_.contraction == Contraction::kNormalise) {
+      const double norm = col.lpNorm<1>();
+      if (norm > 0.0) col /= norm;
+    } else {  // kClip
+      col = col.cwiseMax(0.0);
+      const double mass = col.sum();
+      if (mass > 0.0) col /= mass;
     }
     // Subnormal weights slow the planner's dense LU and products by an order of magnitude.
     for (Eigen::Index j = 0; j < col.size(); ++j)
       if (std::abs(col[j]) < std::numeric_limits<double>::min()) col[j] = 0.0;
   }
-  if (options_.contraction != Contraction::kL1Projection) return WeightMatrix(RowMatrix(alpha.transpose()));
-  std::vector<Eigen::Triplet<double>> triplets;
-  for (Eigen::Index i = 0; i < q; ++i)
-    for (Eigen::Index j = 0; j < alpha.rows(); ++j)
-      if (alpha(j, i) != 0.0) triplets.emplace_back(static_cast<int>(i), static_cast<int>(j), alpha(j, i));
-  SparseRowMatrix sparse(q, alpha.rows());
-  sparse.setFromTriplets(triplets.begin(), triplets.end());
-  return WeightMatrix(std::move(sparse));
+  return WeightMatrix(RowMatrix(alpha.transpose()));
+}
+
+WeightMatrix CmeModel::ProjectedWeights(const Eigen::Ref<const Eigen::MatrixXd>& alpha,
+                                        RowNorms* raw) const {
+  RowNorms::Record(alpha, raw);
+  return WeightMatrix(SparseRowsOfColumns(
+      alpha, [](const Eigen::Ref<const Eigen::VectorXd>& column) { return L1Contraction(column); }));
 }
 
 ParamSpecs CmeParamSpecs() {

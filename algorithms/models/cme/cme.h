@@ -117,8 +117,11 @@ class CmeModel final : public TransitionModel {
   // Whether solving the support's weights afresh by factored_ beats the block update after an
   // append of m rows to n.
   bool FreshSupportWeightsAreCheaper(Eigen::Index n, Eigen::Index m) const;
-  // Contracts raw α (one column per query) and stores it dense or CSR.
+  // Contracts raw α (one column per query) and stores it dense or CSR; the dense contractions
+  // work in place.
   WeightMatrix Contract(Eigen::Ref<Eigen::MatrixXd> alpha, RowNorms* raw) const;
+  // The L1 projection's CSR rows, read off α without changing it (§3.1.2).
+  WeightMatrix ProjectedWeights(const Eigen::Ref<const Eigen::MatrixXd>& alpha, RowNorms* raw) const;
 
   const Mdp& mdp_;
   std::string name_;
