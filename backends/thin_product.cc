@@ -75,9 +75,11 @@ void ThinProduct(const Eigen::Ref<const Eigen::MatrixXd>& B, const Eigen::Ref<co
       for (Index i = 0; i < tiled_rows; i += kRows) {
         for (int j = 0; j < count; ++j)
           _mm_prefetch(reinterpret_cast<const char*>(bj + j * ldb + i + kAhead), _MM_HINT_T0);
-        for (Index k = k0; k < k_end; k += kCols)
-          kTiles[std::min(kCols, k_end - k)](bj + i, ldb, xj + k, ldx, count, y + k * ldy + i,
-                                             ldy);
+        for (Index k = k0, w; k < k_end; k += w) {
+          const Index left = k_end - k;
+          w = left == 7 || left == 8 ? 4 : std::min(kCols, left);  // 6+2 as 4+4: 8 chains each
+          kTiles[w](bj + i, ldb, xj + k, ldx, count, y + k * ldy + i, ldy);
+        }
       }
     }
   }
