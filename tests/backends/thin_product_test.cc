@@ -27,12 +27,12 @@ bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // Views into larger matrices, so B's, X's and Y's strides exceed their shapes; sizes on both
 // sides of the 8-row tiles, the 16-column groups of B, the 6-column tiles and 64-column panels
-// of Y, and m = 0.
+// of Y (and a panel's last 7 or 8 columns, tiled 4 + 3 and 4 + 4), and m = 0.
 TEST(ThinProduct, GivesTheBitsOfOneFmaChainPerEntryAtEveryShapeAndStride) {
   Rng rng(5);
   const int rows[] = {1, 7, 8, 9, 37, 300};
   const int depths[] = {0, 1, 15, 16, 17, 250};
-  const int widths[] = {1, 2, 5, 6, 7, 13, 20, 64, 70};
+  const int widths[] = {1, 2, 5, 6, 7, 8, 13, 14, 20, 64, 70};
   for (int n : rows)
     for (int m : depths)
       for (int q : widths) {
