@@ -269,7 +269,7 @@ class SchurInverseSystem final : public KernelSystem {
   bool Append(const Eigen::MatrixXd& B, const Eigen::MatrixXd& D, std::string* error) override {
     const Eigen::Index n = n_, k = D.rows();
     Eigen::MatrixXd& E = appended_solve_;
-    E.noalias() = Inverse() * B;  // A⁻¹ B, n × k: Solve's product
+    E.noalias() = Held() * B;  // A⁻¹ B, n × k: Solve's product
     Eigen::MatrixXd S = D - B.transpose() * E;
     S.diagonal().array() += ridge_;
     Eigen::MatrixXd s_inv = Eigen::MatrixXd::Identity(k, k);
@@ -298,12 +298,10 @@ class SchurInverseSystem final : public KernelSystem {
   }
 
   void Solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X) const override {
-    X->noalias() = Inverse() * B;
+    X->noalias() = Held() * B;
   }
-  bool InverseColumns(const std::vector<int>& order, Eigen::MatrixXd* out) const override {
-    ReserveTopLeft(out, n_, static_cast<Eigen::Index>(order.size()));
-    for (size_t k = 0; k < order.size(); ++k) out->col(k).head(n_) = Inverse().col(order[k]);
-    return true;
+  InverseView Inverse() const override {
+    return {storage_.data(), n_, n_, Eigen::OuterStride<>(storage_.rows())};
   }
   double FactorFlops() const override {  // potrf, then potrs on the identity
     const double n = size();
@@ -311,7 +309,7 @@ class SchurInverseSystem final : public KernelSystem {
   }
 
  private:
-  Eigen::Block<const Eigen::MatrixXd> Inverse() const { return storage_.topLeftCorner(n_, n_); }
+  Eigen::Block<const Eigen::MatrixXd> Held() const { return storage_.topLeftCorner(n_, n_); }
 
   Eigen::MatrixXd storage_;
   Eigen::MatrixXd appended_solve_;  // the last Append's A⁻¹B (before it grew)

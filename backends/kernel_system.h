@@ -88,12 +88,10 @@ class KernelSystem {
   // α = A⁻¹ k(X, Q), one column per row of Q, with the same kernel as the factor.
   virtual void SolveKernel(const RowMatrix& Q, Eigen::MatrixXd* alpha) const;
 
-  // A⁻¹[:, order], the inverse's columns in the given order, into the top-left n × |order|
-  // block of *out (which keeps its capacity: backends/base/capacity.h), when the backend holds A⁻¹
-  // explicitly (schur); false otherwise, and *out is untouched.
-  virtual bool InverseColumns(const std::vector<int>& /*order*/, Eigen::MatrixXd* /*out*/) const {
-    return false;
-  }
+  // A⁻¹ itself (n × n), where the backend holds it explicitly (schur): a view valid until the
+  // system next changes. Other backends hold none: a 0 × 0 view.
+  using InverseView = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
+  virtual InverseView Inverse() const { return {nullptr, 0, 0, Eigen::OuterStride<>(1)}; }
   // Floating-point operations of the last factorisation (or refactorisation) and of a solve
   // with `rhs` right-hand sides: the benchmarks' floors. Defaults: dense Cholesky, n³/3, 2n²·rhs.
   virtual double FactorFlops() const;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #if defined(__AVX2__) && defined(__FMA__)
 #include <immintrin.h>
@@ -15,11 +16,11 @@ using Index = Eigen::Index;
 
 #ifdef CMERL_THIN_PRODUCT_AVX2
 // A tile of Y: 8 rows (two registers) by kCols ≤ 6 columns, 12 accumulators, 2 registers of B
-// and a broadcast of X: 15 of AVX2's 16. It adds `count` columns of B to what the tile holds,
-// each by one fused multiply-add in order.
+// and a broadcast of X: 15 of AVX2's 16. It adds `count` columns of B (cols[j] + i: rows i to
+// i + 7 of the j-th) to what the tile holds, each by one fused multiply-add in order.
 template <int kCols>
-inline void Tile(const double* b, Index ldb, const double* x, Index ldx, int count, double* y,
-                 Index ldy) {
+inline void Tile(const double* const* cols, Index i, const double* x, Index ldx, int count,
+                 double* y, Index ldy) {
   __m256d lo[kCols], hi[kCols];
 #pragma GCC unroll 8
   for (int k = 0; k < kCols; ++k) {
@@ -27,7 +28,8 @@ inline void Tile(const double* b, Index ldb, const double* x, Index ldx, int cou
     hi[k] = _mm256_loadu_pd(y + k * ldy + 4);
   }
   for (int j = 0; j < count; ++j) {
-    const __m256d b_lo = _mm256_loadu_pd(b + j * ldb), b_hi = _mm256_loadu_pd(b + j * ldb + 4);
+    const double* b = cols[j] + i;
+    const __m256d b_lo = _mm256_loadu_pd(b), b_hi = _mm256_loadu_pd(b + 4);
 #pragma GCC unroll 8
     for (int k = 0; k < kCols; ++k) {
       const __m256d xk = _mm256_broadcast_sd(x + j * ldx + k);
@@ -42,17 +44,15 @@ inline void Tile(const double* b, Index ldb, const double* x, Index ldx, int cou
   }
 }
 
-using TileFn = void (*)(const double*, Index, const double*, Index, int, double*, Index);
+using TileFn = void (*)(const double* const*, Index, const double*, Index, int, double*, Index);
 constexpr TileFn kTiles[] = {nullptr, Tile<1>, Tile<2>, Tile<3>, Tile<4>, Tile<5>, Tile<6>};
 #endif
 
-}  // namespace
-
-void ThinProduct(const Eigen::Ref<const Eigen::MatrixXd>& B, const Eigen::Ref<const RowMatrix>& X,
-                 Eigen::Ref<Eigen::MatrixXd> Y) {
-  const Index n = B.rows(), m = B.cols(), q = X.cols();
-  const Index ldb = B.outerStride(), ldx = X.outerStride(), ldy = Y.outerStride();
-  const double* b = B.data();
+// Y = [cols[0] … cols[m − 1]] X for n-row columns of B wherever they lie.
+void ProductOfColumns(const double* const* cols, Index n, const Eigen::Ref<const RowMatrix>& X,
+                      Eigen::Ref<Eigen::MatrixXd> Y) {
+  const Index m = X.rows(), q = X.cols();
+  const Index ldx = X.outerStride(), ldy = Y.outerStride();
   const double* x = X.data();
   double* y = Y.data();
   Y.setZero();  // every chain starts from +0
@@ -70,15 +70,15 @@ void ThinProduct(const Eigen::Ref<const Eigen::MatrixXd>& B, const Eigen::Ref<co
     const Index k_end = std::min(q, k0 + kPanel);
     for (Index j0 = 0; j0 < m; j0 += kGroup) {
       const int count = static_cast<int>(std::min(kGroup, m - j0));
-      const double* bj = b + j0 * ldb;
+      const double* const* bj = cols + j0;
       const double* xj = x + j0 * ldx;
       for (Index i = 0; i < tiled_rows; i += kRows) {
         for (int j = 0; j < count; ++j)
-          _mm_prefetch(reinterpret_cast<const char*>(bj + j * ldb + i + kAhead), _MM_HINT_T0);
+          _mm_prefetch(reinterpret_cast<const char*>(bj[j] + i + kAhead), _MM_HINT_T0);
         for (Index k = k0, w; k < k_end; k += w) {
           const Index left = k_end - k;
           w = left == 7 || left == 8 ? 4 : std::min(kCols, left);  // 6+2 as 4+4: 8 chains each
-          kTiles[w](bj + i, ldb, xj + k, ldx, count, y + k * ldy + i, ldy);
+          kTiles[w](bj, i, xj + k, ldx, count, y + k * ldy + i, ldy);
         }
       }
     }
@@ -88,10 +88,26 @@ void ThinProduct(const Eigen::Ref<const Eigen::MatrixXd>& B, const Eigen::Ref<co
   for (Index k = 0; k < q; ++k)
     for (Index j = 0; j < m; ++j) {
       const double xjk = x[j * ldx + k];
-      const double* bj = b + j * ldb;
+      const double* bj = cols[j];
       double* yk = y + k * ldy;
       for (Index i = tiled_rows; i < n; ++i) yk[i] = std::fma(bj[i], xjk, yk[i]);
     }
+}
+
+}  // namespace
+
+void ThinProduct(const Eigen::Ref<const Eigen::MatrixXd>& B, const Eigen::Ref<const RowMatrix>& X,
+                 Eigen::Ref<Eigen::MatrixXd> Y) {
+  std::vector<const double*> cols(B.cols());
+  for (Index j = 0; j < B.cols(); ++j) cols[j] = B.data() + j * B.outerStride();
+  ProductOfColumns(cols.data(), B.rows(), X, Y);
+}
+
+void ThinProduct(const Eigen::Ref<const Eigen::MatrixXd>& B, const int* columns,
+                 const Eigen::Ref<const RowMatrix>& X, Eigen::Ref<Eigen::MatrixXd> Y) {
+  std::vector<const double*> cols(X.rows());
+  for (Index j = 0; j < X.rows(); ++j) cols[j] = B.data() + columns[j] * B.outerStride();
+  ProductOfColumns(cols.data(), B.rows(), X, Y);
 }
 
 }  // namespace cmerl

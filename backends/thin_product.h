@@ -20,4 +20,9 @@ namespace cmerl {
 void ThinProduct(const Eigen::Ref<const Eigen::MatrixXd>& B,
                  const Eigen::Ref<const RowMatrix>& X, Eigen::Ref<Eigen::MatrixXd> Y);
 
+// Y = B[:, columns] X: the X.rows() columns of B that `columns` lists, in that order, read where
+// they lie (no gathered copy of them), with the bits of ThinProduct on the gathered matrix.
+void ThinProduct(const Eigen::Ref<const Eigen::MatrixXd>& B, const int* columns,
+                 const Eigen::Ref<const RowMatrix>& X, Eigen::Ref<Eigen::MatrixXd> Y);
+
 }  // namespace cmerl

@@ -77,5 +77,29 @@ TEST(ThinProduct, AgreesWithTheGeneralProductWithinTheRoundingBound) {
     }
 }
 
+// The columns read where they lie, in a listed order with repeats and gaps (CME-Schur's A⁻¹
+// grouped by action): the bits of the documented chain over the gathered matrix.
+TEST(ThinProduct, ListedColumnsGiveTheChainOfTheGatheredMatrix) {
+  Rng rng(8);
+  for (int n : {7, 37, 300})
+    for (int m : {1, 16, 41})
+      for (int q : {1, 8, 20}) {
+        Eigen::MatrixXd big_b(n + 2, 50);
+        for (double& v : big_b.reshaped()) v = StandardNormal(rng);
+        const auto B = big_b.block(1, 0, n, 50);  // outer stride n + 2
+        std::vector<int> columns(m);
+        for (int& c : columns) c = UniformInt(rng, 0, 49);
+        RowMatrix X(m, q);
+        for (double& v : X.reshaped()) v = StandardNormal(rng);
+        Eigen::MatrixXd Y(n, q);
+        ThinProduct(B, columns.data(), X, Y);
+        const Eigen::MatrixXd ref = FmaChain(B(Eigen::all, columns), X);
+        int differing = 0;
+        for (int i = 0; i < n; ++i)
+          for (int k = 0; k < q; ++k) differing += !SameBits(Y(i, k), ref(i, k));
+        EXPECT_EQ(differing, 0) << "n " << n << " m " << m << " q " << q;
+      }
+}
+
 }  // namespace
 }  // namespace cmerl

@@ -1,6 +1,7 @@
 #include "algorithms/models/cme/action_factored_weights.h"
 
 #include <algorithm>
+#include <cassert>
 #include <numeric>
 
 #include "backends/thin_product.h"
@@ -18,7 +19,8 @@ bool ActionFactoredWeights::Prepare(const Mdp& mdp, const KernelSystem& system,
   order.resize(n);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int i, int j) { return actions[i] < actions[j]; });
-  if (!system.InverseColumns(order, &inverse_by_action_)) return false;
+  if (system.Inverse().rows() != n) return false;  // no explicit inverse
+  system_ = &system;
   n_ = n;
   states_by_action_ = train_states(order, Eigen::all);
   begin_.assign(A + 1, 0);
@@ -37,7 +39,8 @@ bool ActionFactoredWeights::Prepare(const Mdp& mdp, const KernelSystem& system,
 
 void ActionFactoredWeights::Clear() {
   ready_ = false;
-  n_ = 0;  // inverse_by_action_ keeps its storage: the next fit's is a little larger
+  system_ = nullptr;
+  n_ = 0;
   states_by_action_.resize(0, 0);
   order_.clear();
   begin_.clear();
@@ -51,12 +54,14 @@ Eigen::Map<Eigen::MatrixXd> ActionFactoredWeights::Solve(const RowMatrix& states
   if (alpha_.size() < static_cast<size_t>(n * q * A)) alpha_.resize(n * q * A);
   RowMatrix ks;  // k_S(training states by action, query states): n × q
   GramMatrix(state_kernel_, states_by_action_, states, &ks);
+  const KernelSystem::InverseView inverse = system_->Inverse();
+  assert(inverse.rows() == n && "the system changed after Prepare");
   Eigen::Map<Eigen::MatrixXd> y(y_.data(), n, q * P);
   // Thin: 1–22 states in the rollouts, chunks of 64 or the 200 new rows' states in planning,
   // where a GEMM would spend about as long packing A⁻¹ as multiplying it (thin_product.h).
   for (Eigen::Index p = 0; p < P; ++p) {
     const Eigen::Index b = begin_[present_[p]], m = begin_[present_[p] + 1] - b;
-    ThinProduct(inverse_by_action_.block(0, b, n, m), ks.middleRows(b, m), y.middleCols(p * q, q));
+    ThinProduct(inverse, order_.data() + b, ks.middleRows(b, m), y.middleCols(p * q, q));
   }
   // α(·, a) = Σ_c k_A(c, a) Y_c over the actions c in the data: each Y_c is n·q contiguous
   // doubles, a column of (nq × P).

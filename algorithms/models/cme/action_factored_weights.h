@@ -7,11 +7,10 @@
 // kernel columns costs 2n²q per action; the mix is one product of (nq × P)(P × |A|) over the P
 // actions present in the data.
 // On the quadrocopter's 81 and 169 actions that is the planner's and the rollouts' weights
-// about |A| times cheaper. It needs A⁻¹ itself (the schur backend keeps it); its columns are
-// gathered once per fit, grouped by action, so every Y_c reads one contiguous block.
+// about |A| times cheaper. It needs A⁻¹ itself (the schur backend keeps it), whose columns I_c
+// the thin product reads where they lie (thin_product.h), in the order of the training points.
 #include <vector>
 
-#include "backends/base/capacity.h"
 #include "backends/kernel_system.h"
 #include "data/mdps/mdp.h"
 
@@ -20,14 +19,12 @@ namespace cmerl {
 class ActionFactoredWeights {
  public:
   // For the system's current A (n training points X = [states, action values of `actions`]);
-  // false, and nothing held, when the backend keeps no explicit inverse.
+  // false, and nothing held, when the backend keeps no explicit inverse. The system must outlive
+  // this and not change before the next Prepare or Clear: Solve reads its A⁻¹.
   bool Prepare(const Mdp& mdp, const KernelSystem& system, const GaussianKernel& kernel,
                const RowMatrix& train_states, const std::vector<int>& actions);
   void Clear();
   bool ready() const { return ready_; }
-  // A capacity hint: the system will grow to at most n rows, so A⁻¹'s copy is allocated once.
-  void Reserve(Eigen::Index n) { ReserveTopLeft(&inverse_by_action_, n, n); }
-
   // Raw α of every query state under every action: n × (|A|·q), action a's q columns at
   // a·q (the training points in their original order). A view of buffers kept across calls
   // (a chunk of the support's weights is about a gigabyte, whose first touch would cost as
@@ -46,10 +43,7 @@ class ActionFactoredWeights {
  private:
   bool ready_ = false;
   GaussianKernel state_kernel_;
-  // A⁻¹'s columns, grouped by action (stable): the top-left n_ × n_ block of a buffer kept with
-  // capacity, so a fit does not pay the first touch of a fresh n² (the model's fit at n = 7000
-  // took 2.52 s with a fresh buffer, 1.60 s with this, side by side; 1.28 s without the path).
-  Eigen::MatrixXd inverse_by_action_;
+  const KernelSystem* system_ = nullptr;  // whose A⁻¹ Solve reads
   Eigen::Index n_ = 0;
   std::vector<int> order_;             // training point of each grouped position
   RowMatrix states_by_action_;         // the training states in the same order

@@ -103,6 +103,7 @@ bool CmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::stri
   // factored_ still describes the last fit's system, the same backend as this one.
   block_update_ = use_growing_ &&
                   !(n_old > 0 && n > n_old && FreshSupportWeightsAreCheaper(n, n - n_old));
+  factored_.Clear();  // it reads the system's A⁻¹, which changes now
   if (relearn) {
     if (options_.bandwidth > 0.0) {
       bandwidth_ = options_.bandwidth;
@@ -135,7 +136,6 @@ bool CmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::stri
   }
   train_ = X;
   support_ = data.NextStates();
-  factored_.Clear();
   if (options_.action_factored_weights)
     factored_.Prepare(mdp_, *system_, {options_.kernel.state_action_scaling, bandwidth_},
                       RowMatrix(X.leftCols(mdp_.StateDim())), data.actions());
@@ -147,8 +147,6 @@ bool CmeModel::Fit(const Dataset& data, Rng& rng, FitSummary* summary, std::stri
 void CmeModel::Reserve(int samples) {
   system_->Reserve(samples);
   if (use_growing_) growing_.Reserve(samples, samples, mdp_.NumActions());
-  if (options_.action_factored_weights && system_->type() == KernelSystemType::kSchur)
-    factored_.Reserve(samples);
 }
 
 bool CmeModel::Replay(const Dataset& data, Rng& rng, const FitSummary&, std::string* error) {

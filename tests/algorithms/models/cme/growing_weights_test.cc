@@ -141,7 +141,6 @@ TEST_P(GrowingWeightsTest, ReservedBuffersAreNotRegrownAndChangeNoBit) {
     if (reserve) {
       system->Reserve(final_n);
       growing.Reserve(final_n, final_n, 3);
-      all_actions.Reserve(final_n);
     }
     std::string error;
     EXPECT_TRUE(system->FactorKernel(c.kernel, c.X.topRows(30), c.ridge, &error)) << error;
