@@ -93,7 +93,7 @@ class CmeModel final : public TransitionModel {
   // depend on it.
   bool Replay(const Dataset& data, Rng& rng, const FitSummary& recorded,
               std::string* error) override;
-  // The kernel system, the cached support weights (n × n per action) and A⁻¹'s copy, once.
+  // The kernel system and the cached support weights (n × n per action), once.
   void Reserve(int samples) override;
   const RowMatrix& Support() const override { return support_; }
   std::vector<WeightMatrix> WeightsAllActions(const RowMatrix& states, int num_actions,

@@ -59,7 +59,8 @@ class GrowingWeights {
 
   // The raw weights of action a after Refresh: n × |Q|, one column per query.
   Eigen::Block<Eigen::MatrixXd> Weights(int a) { return alpha_[a].topLeftCorner(rows_, cols_); }
-  // A scratch n × |Q| buffer with the same capacity, for the contraction's in-place work.
+  // A scratch n × |Q| buffer with the same capacity, for the dense contractions' in-place work
+  // (the L1 projection reads Weights(a) as it is: CmeModel::ProjectedWeights).
   Eigen::Block<Eigen::MatrixXd> Scratch();
 
   // How many of the last Refresh's columns were updated (rather than solved), for the tests.
