@@ -172,7 +172,9 @@ WeightMatrix CcmeModel::ComputeWeights(const RowMatrix& states, int a, RowNorms*
       if (norm > 0.0) alpha.col(i) /= norm;
     }
   }
-  const auto as_is = [](const Eigen::Ref<const Eigen::VectorXd>&) { return [](double v) { return v; }; };
+  const auto as_is = [](const Eigen::Ref<const Eigen::VectorXd>&) {
+    return [](double v) { return v; };
+  };
   return WeightMatrix(SparseRowsOfColumns(alpha, as_is));  // contracted above, in place
 }
 

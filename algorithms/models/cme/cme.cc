@@ -266,8 +266,10 @@ WeightMatrix CmeModel::Contract(Eigen::Ref<Eigen::MatrixXd> alpha, RowNorms* raw
 WeightMatrix CmeModel::ProjectedWeights(const Eigen::Ref<const Eigen::MatrixXd>& alpha,
                                         RowNorms* raw) const {
   RowNorms::Record(alpha, raw);
-  return WeightMatrix(SparseRowsOfColumns(
-      alpha, [](const Eigen::Ref<const Eigen::VectorXd>& column) { return L1Contraction(column); }));
+  const auto contraction = [](const Eigen::Ref<const Eigen::VectorXd>& column) {
+    return L1Contraction(column);
+  };
+  return WeightMatrix(SparseRowsOfColumns(alpha, contraction));
 }
 
 ParamSpecs CmeParamSpecs() {

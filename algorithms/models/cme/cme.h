@@ -121,7 +121,8 @@ class CmeModel final : public TransitionModel {
   // work in place.
   WeightMatrix Contract(Eigen::Ref<Eigen::MatrixXd> alpha, RowNorms* raw) const;
   // The L1 projection's CSR rows, read off α without changing it (§3.1.2).
-  WeightMatrix ProjectedWeights(const Eigen::Ref<const Eigen::MatrixXd>& alpha, RowNorms* raw) const;
+  WeightMatrix ProjectedWeights(const Eigen::Ref<const Eigen::MatrixXd>& alpha,
+                                RowNorms* raw) const;
 
   const Mdp& mdp_;
   std::string name_;

@@ -46,7 +46,8 @@ void ExpectSameCsr(const SparseRowMatrix& a, const SparseRowMatrix& b) {
   ASSERT_EQ(a.cols(), b.cols());
   ASSERT_EQ(a.nonZeros(), b.nonZeros());
   ASSERT_TRUE(a.isCompressed());
-  for (Eigen::Index i = 0; i <= a.rows(); ++i) ASSERT_EQ(a.outerIndexPtr()[i], b.outerIndexPtr()[i]);
+  for (Eigen::Index i = 0; i <= a.rows(); ++i)
+    ASSERT_EQ(a.outerIndexPtr()[i], b.outerIndexPtr()[i]);
   for (Eigen::Index k = 0; k < a.nonZeros(); ++k) {
     ASSERT_EQ(a.innerIndexPtr()[k], b.innerIndexPtr()[k]) << k;
     ASSERT_EQ(a.valuePtr()[k], b.valuePtr()[k]) << k;
