@@ -25,27 +25,31 @@ common=(--profile "$profile" --only "$ids" --results "$results" --reports out/re
 # undecided claim), which adds run nodes and moves the later ones.
 list_runs() { "$cmerl" reproduce "${common[@]}" --list-runs | grep -E '^(cached|pending) '; }
 declare -A tried
+# One pass over the list runs every node not yet tried; the list is read again only after a
+# run or a commit (a cached seed that is in the store already costs no new listing).
 while :; do
   mapfile -t nodes < <(list_runs)
-  next=""
+  progressed=""
   for line in "${nodes[@]}"; do
     name=$(echo "$line" | awk '{print $2, $3, $4, $5}')
     [[ $name =~ $pattern ]] || continue
     [ -n "$exclude" ] && [[ $name =~ $exclude ]] && continue
     [ -n "${tried[$name]:-}" ] && continue
-    next=$line
-    break
+    tried[$name]=1
+    dir=$(echo "$line" | awk '{print $NF}')
+    # A cached run may have finished here without reaching the store (stopped before its commit).
+    if [[ $line == pending* ]]; then
+      "$cmerl" reproduce "${common[@]}" --jobs 1 --run "$name"
+      progressed=1
+    fi
+    store_lock
+    if store_seed "$dir" "${dir#"$results"/}"; then
+      store_commit "Evidence store: $profile, $name"
+      echo "store_runs: committed $name"
+      progressed=1
+    fi
+    store_unlock
+    [ -n "$progressed" ] && break
   done
-  [ -n "$next" ] || break
-  name=$(echo "$next" | awk '{print $2, $3, $4, $5}')
-  dir=$(echo "$next" | awk '{print $NF}')
-  tried[$name]=1
-  # A cached run may have finished here without reaching the store (stopped before its commit).
-  [[ $next == pending* ]] && "$cmerl" reproduce "${common[@]}" --jobs 1 --run "$name"
-  store_lock
-  if store_seed "$dir" "${dir#"$results"/}"; then
-    store_commit "Evidence store: $profile, $name"
-    echo "store_runs: committed $name"
-  fi
-  store_unlock
+  [ -n "$progressed" ] || break
 done
