@@ -28,8 +28,8 @@ int Claims(const std::string& results, const std::string& registry, const std::s
   if (profiles.empty())
     return Fail("--results: no experiment results under " + results +
                 " (neither <dir>/<experiment>/experiment.json nor <dir>/<profile>/…)");
-  std::vector<ClaimResult> claims;
-  if (!EvaluateClaims(profiles, specs, &claims, &error)) return Fail(error);
+  std::vector<ClaimResult> claims;  // README's headline table reads the seeds, not the verdicts
+  if (format != "headline" && !EvaluateClaims(profiles, specs, &claims, &error)) return Fail(error);
   if (format == "csv") {
     std::fputs(ClaimsCsv(claims).c_str(), stdout);
     return 0;
