@@ -59,10 +59,7 @@ double ThresholdOutside(const Eigen::Ref<const Eigen::VectorXd>& y, double z, do
 
 void ProjectOutside(double z, double norm, Eigen::Ref<Eigen::VectorXd> y) {
   const double tau = ThresholdOutside(y, z, norm);
-  for (Eigen::Index i = 0; i < y.size(); ++i) {
-    const double a = std::abs(y[i]) - tau;
-    y[i] = a > 0.0 ? std::copysign(a, y[i]) : 0.0;
-  }
+  for (Eigen::Index i = 0; i < y.size(); ++i) y[i] = ShrinkByThreshold(y[i], tau);
 }
 
 }  // namespace

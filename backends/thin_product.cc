@@ -94,18 +94,25 @@ void ProductOfColumns(const double* const* cols, Index n, const Eigen::Ref<const
     }
 }
 
+// B's column pointers, a table per thread kept across calls (the rollouts ask every step).
+std::vector<const double*>& ColumnTable(Index m) {
+  thread_local std::vector<const double*> table;
+  table.resize(m);
+  return table;
+}
+
 }  // namespace
 
 void ThinProduct(const Eigen::Ref<const Eigen::MatrixXd>& B, const Eigen::Ref<const RowMatrix>& X,
                  Eigen::Ref<Eigen::MatrixXd> Y) {
-  std::vector<const double*> cols(B.cols());
+  std::vector<const double*>& cols = ColumnTable(B.cols());
   for (Index j = 0; j < B.cols(); ++j) cols[j] = B.data() + j * B.outerStride();
   ProductOfColumns(cols.data(), B.rows(), X, Y);
 }
 
 void ThinProduct(const Eigen::Ref<const Eigen::MatrixXd>& B, const int* columns,
                  const Eigen::Ref<const RowMatrix>& X, Eigen::Ref<Eigen::MatrixXd> Y) {
-  std::vector<const double*> cols(X.rows());
+  std::vector<const double*>& cols = ColumnTable(X.rows());
   for (Index j = 0; j < X.rows(); ++j) cols[j] = B.data() + columns[j] * B.outerStride();
   ProductOfColumns(cols.data(), B.rows(), X, Y);
 }
