@@ -4,6 +4,8 @@
 // (BM_Stream) measured in the same run to give each its floor.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+
 #include <Eigen/Dense>
 
 #include "algorithms/models/cme/growing_weights.h"
@@ -313,10 +315,17 @@ BENCHMARK(BM_L1Projection)->Arg(1000)->Arg(2000)->Arg(4000)->Arg(8000);
 
 // The CME's weights at q query states, α = A⁻¹ K (n × n times n × q, 2n²q flops, A⁻¹'s 8n² bytes
 // read once), on one thread as the loop runs: range(2) = 0 the general product (OpenBLAS, which
-// packs A⁻¹ first), 1 backends/thin_product.h. q = 2 and 20 are the rollouts' collection and
-// evaluation steps, 64 the planner's chunks (kFactoredChunkStates).
+// packs A⁻¹ first), 1 and 2 backends/thin_product.h's AVX2 and AVX-512 kernels. q = 2 and 20 are
+// the rollouts' collection and evaluation steps, 64 the planner's chunks (kFactoredChunkStates).
 void BM_ThinProduct(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0)), q = static_cast<int>(state.range(1));
+  const ThinProductKernel kernel =
+      state.range(2) == 2 ? ThinProductKernel::kAvx512 : ThinProductKernel::kAvx2;
+  const std::vector<ThinProductKernel> here = ThinProductKernelsHere();
+  if (state.range(2) > 0 && std::find(here.begin(), here.end(), kernel) == here.end()) {
+    state.SkipWithError("this CPU lacks the kernel's instruction set");
+    return;
+  }
   const Eigen::MatrixXd inverse = RandomMatrix(n, n, 1);
   const RowMatrix k = RandomMatrix(n, q, 2);
   Eigen::MatrixXd alpha(n, q);
@@ -325,13 +334,13 @@ void BM_ThinProduct(benchmark::State& state) {
     if (state.range(2) == 0)
       alpha.noalias() = inverse * k;
     else
-      ThinProduct(inverse, k, alpha);
+      ThinProduct(inverse, k, alpha, kernel);
     benchmark::DoNotOptimize(alpha.data());
   }
   Work(state, 2.0 * n * double(n) * q, 8.0 * n * double(n));
 }
 BENCHMARK(BM_ThinProduct)
-    ->ArgsProduct({{1000, 2800, 7000}, {2, 20, 64}, {0, 1}})
+    ->ArgsProduct({{1000, 2800, 7000}, {2, 20, 64}, {0, 1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

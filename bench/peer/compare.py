@@ -59,19 +59,28 @@ def print_floor(root, runs, iterations):
         config = json.load(f)["config_yaml"]
     loop = yaml.safe_load(config)["loop"]
     gemm, reads = peaks["gemm_flop_per_second"], peaks["gemv_bytes_per_second"]
-    ratios = []
+    # The same work at the GEMM peak of the kernels cmerl's BLAS is pinned to (Haswell's AVX2
+    # ones): no floor, since cmerl's own thin product runs above it, but what its GEMMs can reach.
+    pinned = peaks.get("gemm_pinned_flop_per_second", gemm)
+    ratios, pinned_ratios = [], []
     for s, (t, _, _) in runs.items():
         flop, bytes_read = floor_work([int(t[k]["samples"]) for k in iterations],
                                       loop["horizon"], loop["eval_episodes"])
         floor = flop / gemm + bytes_read / reads
         ours = sum(float(t[k]["iteration_seconds"]) for k in iterations)
         ratios.append(ours / floor)
+        pinned_ratios.append(ours / (flop / pinned + bytes_read / reads))
         print(f"  seed {s}: floor {flop:.3g} flop + {bytes_read:.3g} bytes = {floor:.2f} s; "
               f"cmerl {ours:.2f} s, {ours / floor:.2f}× its floor")
-    print(f"floor: one thread, measured in this run: GEMM {gemm / 1e9:.1f} GFLOP/s, "
-          f"matrix-vector reads {reads / 1e9:.1f} GB/s; cmerl's whole run is "
-          f"{statistics.fmean(ratios):.2f}× its floor (target ≤ {TARGET}×: "
-          f"{'met' if max(ratios) <= TARGET else 'not met'})")
+    cores = ", ".join(f"{core} {v / 1e9:.1f}" for core, v in peaks.get("gemm_by_core", {}).items())
+    print(f"floor: one thread, measured in this run: GEMM {gemm / 1e9:.1f} GFLOP/s "
+          f"(by OpenBLAS core: {cores or 'one measured'}), matrix-vector reads "
+          f"{reads / 1e9:.1f} GB/s; cmerl's whole run is {statistics.fmean(ratios):.2f}× its floor "
+          f"(target ≤ {TARGET}×: {'met' if max(ratios) <= TARGET else 'not met'})")
+    if pinned != gemm:
+        print(f"  against the same work at the pinned kernels' GEMM peak ({pinned / 1e9:.1f} "
+              f"GFLOP/s; no floor, as the thin product runs above it): "
+              f"{statistics.fmean(pinned_ratios):.2f}×")
 
 
 def read(path):
