@@ -279,9 +279,10 @@ struct DagBuilder {
 
 // The paper profile: each run a claim names runs to the largest budget of its claims, with the
 // seeds their verdicts call for, judged from the runs here and in the evidence store
-// (NextBatchSeeds: 5 → 10 → 15 → 20 while undecided).
+// (NextBatchSeeds: 5 → 10 → 15 → 20 while undecided). `summary` gets one line of how many runs
+// get how many seeds, for `reproduce` to print; the claims page prices the same plan silently.
 bool ClaimsPlan(const ReproduceOptions& options, const std::vector<Experiment>& experiments,
-                std::map<std::string, Profile>* out, std::string* error) {
+                std::map<std::string, Profile>* out, std::string* summary, std::string* error) {
   std::vector<ClaimSpec> claims;
   if (!LoadClaimRegistry(ResolveDataPath(options.claims_registry), &claims, nullptr, error))
     return false;
@@ -324,8 +325,8 @@ bool ClaimsPlan(const ReproduceOptions& options, const std::vector<Experiment>& 
   std::string text;
   for (const auto& [seeds, runs] : histogram)
     text += (text.empty() ? "" : ", ") + std::to_string(runs) + " at " + std::to_string(seeds);
-  std::printf("reproduce --profile %s: the runs %zu claims name, seeds from their verdicts: %s\n",
-              options.profile.c_str(), results.size(), text.c_str());
+  *summary = "reproduce --profile " + options.profile + ": the runs " +
+             std::to_string(results.size()) + " claims name, seeds from their verdicts: " + text;
   return true;
 }
 
@@ -441,7 +442,8 @@ bool PricePaperBatch(const std::string& claims_registry, const std::string& stor
   ProgressDisplay* no_progress = nullptr;
   DagBuilder builder{options, experiments, "", fs::path(options.results_dir) / options.profile,
                      "", "", &no_progress, {}, {}, {}, {}, {}};
-  if (!ClaimsPlan(options, experiments, &builder.claims_plan, error)) return false;
+  std::string summary;
+  if (!ClaimsPlan(options, experiments, &builder.claims_plan, &summary, error)) return false;
   std::vector<int> index_inputs;
   for (const auto& e : experiments)
     if (!builder.AddExperiment(e, &index_inputs, error)) return false;
@@ -509,9 +511,11 @@ bool Reproduce(const ReproduceOptions& options, std::string* error) {
                      {},
                      {},
                      {}};
-  if (options.profile == kClaimsProfile &&
-      !ClaimsPlan(options, experiments, &builder.claims_plan, error))
-    return false;
+  if (options.profile == kClaimsProfile) {
+    std::string summary;
+    if (!ClaimsPlan(options, experiments, &builder.claims_plan, &summary, error)) return false;
+    std::printf("%s\n", summary.c_str());
+  }
   std::vector<int> index_inputs;
   for (const auto& e : experiments) {
     if (!options.only.empty() &&
