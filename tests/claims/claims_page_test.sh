@@ -10,7 +10,7 @@ claims=(claims --results "$source/data/results" --claims "$source/data/reference
 "$cmerl" "${claims[@]}" --format markdown > "$page"
 "$cmerl" "${claims[@]}" --format csv > "$csv"
 # Each format is the command's whole stdout: the page opens with its title and the CSV with its
-# header (a progress line of the plan that prices the undecided claims once led both).
+# header (the progress line of the plan that prices the undecided claims once led the page).
 if [[ $(head -n 1 "$page") != "# "* ]] || [[ $(head -n 1 "$csv") != id,* ]]; then
   echo "cmerl claims: a line precedes the page's title or the CSV's header:" >&2
   head -n 1 "$page" "$csv" >&2
