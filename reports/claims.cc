@@ -574,6 +574,30 @@ std::string VerdictCounts(const std::vector<ClaimResult>& results) {
          std::to_string(static_cast<int>(results.size()) - holds - fails) + " undecided";
 }
 
+std::string UndecidedOutlook(const std::vector<ClaimResult>& results) {
+  int last = 0, within = 0, beyond = 0, too_few = 0;
+  for (const auto& r : results) {
+    if (r.verdict != Verdict::kUndecided) continue;
+    if (r.seeds >= kMaxSeeds) ++last;
+    else if (r.seeds_needed > 0) ++within;
+    else if (r.seeds < kMinSeedsForVerdict) ++too_few;
+    else ++beyond;
+  }
+  const int undecided = last + within + beyond + too_few;
+  if (undecided == 0) return "";
+  const std::string max = std::to_string(kMaxSeeds);
+  std::string parts;
+  const auto add = [&parts](int count, const std::string& text) {
+    if (count) parts += (parts.empty() ? "" : "; ") + std::to_string(count) + " " + text;
+  };
+  add(last, "at " + max + " seeds, the last look");
+  add(within, "would be decided within " + max + " seeds");
+  add(beyond, "would need more than " + max + " seeds");
+  add(too_few, "have too few seeds at their budget to tell");
+  return "Of the " + std::to_string(undecided) + " undecided, if their means and spreads stay as "
+         "observed: " + parts + ".";
+}
+
 std::string ClaimsText(const std::vector<ClaimResult>& results) {
   std::string out;
   for (const auto& r : results) {
@@ -684,7 +708,7 @@ std::string ClaimsMarkdown(const std::vector<ClaimResult>& results,
       "). Budgets are samples at 200 per iteration. Statistics, tests and their definitions: "
       "[reproduce.md](reproduce.md#claims).\n\n";
   out += "**" + std::to_string(results.size()) + " claims: " + VerdictCounts(results) +
-         ".**\n\n";
+         ".** " + UndecidedOutlook(results) + "\n\n";
   out += headline_markdown;
   out += "## The claims\n\n| claim | thesis | verdict | seeds | estimate [" +
          LookConfidenceText(0.05) + "] | needs | what is tested |\n|---|---|---|---|---|---|---|\n";

@@ -169,6 +169,11 @@ std::string ClaimCellsText(const ClaimResult& r);
 // "6 hold, 13 fail, 91 undecided": the verdicts' counts, as every rendering gives them.
 std::string VerdictCounts(const std::vector<ClaimResult>& results);
 
+// What more seeds can do for the undecided claims: how many are at the last look (kMaxSeeds),
+// would be decided within it or need more than it if their mean and spread stayed as observed
+// (seeds_needed), or have too few seeds at their budget to tell. "" when none is undecided.
+std::string UndecidedOutlook(const std::vector<ClaimResult>& results);
+
 // The table for the terminal, claims.csv (a row per claim), and docs/claims.md.
 std::string ClaimsText(const std::vector<ClaimResult>& results);
 std::string ClaimsCsv(const std::vector<ClaimResult>& results);

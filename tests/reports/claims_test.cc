@@ -106,6 +106,26 @@ TEST(DecideClaim, AtLeastTheLineHoldsFailsOrStaysUndecided) {
   EXPECT_EQ(few.seeds_needed, 5);
 }
 
+// Each undecided claim in one part of the outlook: at the last look, decidable within it, beyond
+// it, or too few seeds to tell; decided claims in none.
+TEST(UndecidedOutlook, SortsTheUndecidedByWhatMoreSeedsCanDo) {
+  const ClaimSpec c = Threshold("at_least", 40);
+  std::vector<double> on_the_line;  // 20 seeds around 40: undecided at the last look
+  for (int i = 0; i < 20; ++i) on_the_line.push_back(i % 2 ? 38 : 42);
+  const std::vector<ClaimResult> results = {
+      DecideClaim(c, {{"e/a", Seeds(on_the_line)}}),
+      DecideClaim(c, {{"e/a", Seeds({60, 61, 62})}}),            // 3 seeds: needs 5
+      DecideClaim(c, {{"e/a", Seeds({38, 42, 40, 39, 41})}}),    // mean on the line: > 20
+      DecideClaim(c, {{"e/a", Seeds({})}}),                      // no seed at the budget
+      DecideClaim(c, {{"e/a", Seeds({45, 46, 44, 45, 47})}})};   // holds
+  ASSERT_EQ(results[4].verdict, Verdict::kHolds);
+  EXPECT_EQ(UndecidedOutlook(results),
+            "Of the 4 undecided, if their means and spreads stay as observed: 1 at 20 seeds, the "
+            "last look; 1 would be decided within 20 seeds; 1 would need more than 20 seeds; 1 "
+            "have too few seeds at their budget to tell.");
+  EXPECT_EQ(UndecidedOutlook({results[4]}), "");
+}
+
 TEST(DecideClaim, AtMostOrientsTheTestDownward) {
   const ClaimSpec c = Threshold("at_most", 2.25);
   const ClaimResult r = DecideClaim(c, {{"e/a", Seeds({2.0, 1.9, 2.1, 2.0, 1.95})}});
