@@ -578,10 +578,14 @@ std::string UndecidedOutlook(const std::vector<ClaimResult>& results) {
   int last = 0, within = 0, beyond = 0, too_few = 0;
   for (const auto& r : results) {
     if (r.verdict != Verdict::kUndecided) continue;
-    if (r.seeds >= kMaxSeeds) ++last;
-    else if (r.seeds_needed > 0) ++within;
-    else if (r.seeds < kMinSeedsForVerdict) ++too_few;
-    else ++beyond;
+    if (r.seeds >= kMaxSeeds)
+      ++last;
+    else if (r.seeds_needed > 0)
+      ++within;
+    else if (r.seeds < kMinSeedsForVerdict)
+      ++too_few;
+    else
+      ++beyond;
   }
   const int undecided = last + within + beyond + too_few;
   if (undecided == 0) return "";
@@ -594,8 +598,10 @@ std::string UndecidedOutlook(const std::vector<ClaimResult>& results) {
   add(within, "would be decided within " + max + " seeds");
   add(beyond, "would need more than " + max + " seeds");
   add(too_few, "have too few seeds at their budget to tell");
-  return "Of the " + std::to_string(undecided) + " undecided, if their means and spreads stay as "
-         "observed: " + parts + ".";
+  return "Of the " + std::to_string(undecided) +
+         " undecided, if their means and spreads stay as "
+         "observed: " +
+         parts + ".";
 }
 
 std::string ClaimsText(const std::vector<ClaimResult>& results) {
@@ -707,8 +713,8 @@ std::string ClaimsMarkdown(const std::vector<ClaimResult>& results,
       std::to_string(kMaxSeeds) +
       "). Budgets are samples at 200 per iteration. Statistics, tests and their definitions: "
       "[reproduce.md](reproduce.md#claims).\n\n";
-  out += "**" + std::to_string(results.size()) + " claims: " + VerdictCounts(results) +
-         ".** " + UndecidedOutlook(results) + "\n\n";
+  out += "**" + std::to_string(results.size()) + " claims: " + VerdictCounts(results) + ".** " +
+         UndecidedOutlook(results) + "\n\n";
   out += headline_markdown;
   out += "## The claims\n\n| claim | thesis | verdict | seeds | estimate [" +
          LookConfidenceText(0.05) + "] | needs | what is tested |\n|---|---|---|---|---|---|---|\n";

@@ -114,10 +114,10 @@ TEST(UndecidedOutlook, SortsTheUndecidedByWhatMoreSeedsCanDo) {
   for (int i = 0; i < 20; ++i) on_the_line.push_back(i % 2 ? 38 : 42);
   const std::vector<ClaimResult> results = {
       DecideClaim(c, {{"e/a", Seeds(on_the_line)}}),
-      DecideClaim(c, {{"e/a", Seeds({60, 61, 62})}}),            // 3 seeds: needs 5
-      DecideClaim(c, {{"e/a", Seeds({38, 42, 40, 39, 41})}}),    // mean on the line: > 20
-      DecideClaim(c, {{"e/a", Seeds({})}}),                      // no seed at the budget
-      DecideClaim(c, {{"e/a", Seeds({45, 46, 44, 45, 47})}})};   // holds
+      DecideClaim(c, {{"e/a", Seeds({60, 61, 62})}}),           // 3 seeds: needs 5
+      DecideClaim(c, {{"e/a", Seeds({38, 42, 40, 39, 41})}}),   // mean on the line: > 20
+      DecideClaim(c, {{"e/a", Seeds({})}}),                     // no seed at the budget
+      DecideClaim(c, {{"e/a", Seeds({45, 46, 44, 45, 47})}})};  // holds
   ASSERT_EQ(results[4].verdict, Verdict::kHolds);
   EXPECT_EQ(UndecidedOutlook(results),
             "Of the 4 undecided, if their means and spreads stay as observed: 1 at 20 seeds, the "
