@@ -94,7 +94,7 @@ constexpr TileFn kTiles[] = {nullptr, Tile<1>, Tile<2>, Tile<3>, Tile<4>, Tile<5
 
 // The AVX-512 tile: 8·kRegs rows (kRegs registers of 8) by kCols ≤ 12 columns, up to 24
 // accumulators of AVX-512's 32, by the same chains as the AVX2 tile. On the CPUs whose FMA units
-// are 512 bits wide it does twice the AVX2 tile's flops per cycle.
+// are 512 bits wide it does up to twice the AVX2 tile's flops per cycle.
 template <int kRegs, int kCols>
 [[gnu::target("avx512f")]] void Tile512(const double* const* cols, Index i, const double* x,
                                         Index ldx, int count, double* y, Index ldy) {
@@ -127,8 +127,9 @@ template <int kRegs>
 constexpr const TileFn* kTiles512 = kTiles512Of<kRegs, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12>;
 
 // Rows [0, 8⌊n/8⌋) by 16-row AVX-512 tiles and, where 8 rows are left, one 8-row tile; returns
-// the rows done. A panel's columns go in tiles of 12, the last 13 to 24 split into two halves,
-// so that every tile has at least 14 chains against the FMA's latency.
+// the rows done. A panel's columns go in tiles of 12, its last 13 to 24 split into two halves, so
+// that no tile of a panel wider than 12 has fewer than 7 columns (14 chains against the FMA's
+// latency).
 [[gnu::target("avx512f")]] Index ProductAvx512(const double* const* cols, Index n, Index m, Index q,
                                                const double* x, Index ldx, double* y, Index ldy) {
   constexpr Index kCols = 12;
