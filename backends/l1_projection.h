@@ -22,15 +22,15 @@ void ProjectOntoL1Ball(double z, Eigen::Ref<Eigen::VectorXd> y);
 // exists in the interior"). An all-zero vector stays zero.
 void ProjectOrNormaliseL1(Eigen::Ref<Eigen::VectorXd> alpha);
 
-// The same contraction as a rule for each entry, read off α once: ProjectOrNormaliseL1(α)ⱼ =
-// L1Contraction(α)(αⱼ), bit for bit. It lets the image go elsewhere (a CSR row) while α stays as
-// it is, so that CME-Schur contracts its cached support weights without copying them.
 // sign(a)·max(|a| − τ, 0): an entry of the projection outside the ball, for its threshold τ.
 inline double ShrinkByThreshold(double a, double tau) {
   const double d = std::abs(a) - tau;
   return d > 0.0 ? std::copysign(d, a) : 0.0;
 }
 
+// The same contraction as a rule for each entry, read off α once: ProjectOrNormaliseL1(α)ⱼ =
+// L1Contraction(α)(αⱼ), bit for bit. It lets the image go elsewhere (a CSR row) while α stays as
+// it is, so that CME-Schur contracts its cached support weights without copying them.
 class L1Contraction {
  public:
   explicit L1Contraction(const Eigen::Ref<const Eigen::VectorXd>& alpha);

@@ -23,6 +23,7 @@ namespace cmerl {
 enum class ThinProductKernel { kPortable, kAvx2, kAvx512 };
 
 // The kernels this CPU runs, from the portable one up; the fastest is the last (chosen once).
+// A kernel passed to ThinProduct must be one of these: another would be an illegal instruction.
 std::vector<ThinProductKernel> ThinProductKernelsHere();
 ThinProductKernel FastestThinProductKernel();
 

@@ -599,9 +599,7 @@ std::string UndecidedOutlook(const std::vector<ClaimResult>& results) {
   add(beyond, "would need more than " + max + " seeds");
   add(too_few, "have too few seeds at their budget to tell");
   return "Of the " + std::to_string(undecided) +
-         " undecided, if their means and spreads stay as "
-         "observed: " +
-         parts + ".";
+         " undecided, if their means and spreads stay as observed: " + parts + ".";
 }
 
 std::string ClaimsText(const std::vector<ClaimResult>& results) {

@@ -279,8 +279,8 @@ struct DagBuilder {
 
 // The paper profile: each run a claim names runs to the largest budget of its claims, with the
 // seeds their verdicts call for, judged from the runs here and in the evidence store
-// (NextBatchSeeds: 5 → 10 → 15 → 20 while undecided). `summary` gets one line of how many runs
-// get how many seeds, for `reproduce` to print; the claims page prices the same plan silently.
+// (NextBatchSeeds: 5 → 10 → 15 → 20 while undecided). `summary`, unless null, gets one line of how
+// many runs get how many seeds, for `reproduce` to print; the claims page prices it silently.
 bool ClaimsPlan(const ReproduceOptions& options, const std::vector<Experiment>& experiments,
                 std::map<std::string, Profile>* out, std::string* summary, std::string* error) {
   std::vector<ClaimSpec> claims;
@@ -325,8 +325,9 @@ bool ClaimsPlan(const ReproduceOptions& options, const std::vector<Experiment>& 
   std::string text;
   for (const auto& [seeds, runs] : histogram)
     text += (text.empty() ? "" : ", ") + std::to_string(runs) + " at " + std::to_string(seeds);
-  *summary = "reproduce --profile " + options.profile + ": the runs " +
-             std::to_string(results.size()) + " claims name, seeds from their verdicts: " + text;
+  if (summary)
+    *summary = "reproduce --profile " + options.profile + ": the runs " +
+               std::to_string(results.size()) + " claims name, seeds from their verdicts: " + text;
   return true;
 }
 
@@ -442,8 +443,7 @@ bool PricePaperBatch(const std::string& claims_registry, const std::string& stor
   ProgressDisplay* no_progress = nullptr;
   DagBuilder builder{options, experiments, "", fs::path(options.results_dir) / options.profile,
                      "", "", &no_progress, {}, {}, {}, {}, {}};
-  std::string summary;
-  if (!ClaimsPlan(options, experiments, &builder.claims_plan, &summary, error)) return false;
+  if (!ClaimsPlan(options, experiments, &builder.claims_plan, nullptr, error)) return false;
   std::vector<int> index_inputs;
   for (const auto& e : experiments)
     if (!builder.AddExperiment(e, &index_inputs, error)) return false;

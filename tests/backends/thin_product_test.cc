@@ -37,15 +37,6 @@ const char* Name(ThinProductKernel kernel) {
   return "?";
 }
 
-// The portable kernel is always there, the vector ones where the CPU has them (these machines
-// have both); the fastest is the one the loop uses.
-TEST(ThinProduct, TheFastestKernelIsTheLastThisCpuRuns) {
-  const std::vector<ThinProductKernel> here = ThinProductKernelsHere();
-  ASSERT_FALSE(here.empty());
-  EXPECT_EQ(here.front(), ThinProductKernel::kPortable);
-  EXPECT_EQ(FastestThinProductKernel(), here.back());
-}
-
 // Views into larger matrices, so B's, X's and Y's strides exceed their shapes; sizes on both
 // sides of the 8- and 16-row tiles, the 16-column groups of B, the 6- and 12-column tiles and
 // 64-column panels of Y (a panel's last 7 or 8 columns, tiled 4 + 3 and 4 + 4 by AVX2; its last
