@@ -102,8 +102,9 @@ endfunction()
 
 # --- backends: numerics behind small interfaces ---------------------------------------------
 file(GLOB_RECURSE BACKEND_SOURCES CONFIGURE_DEPENDS backends/*.cc)
+list(FILTER BACKEND_SOURCES EXCLUDE REGEX ".*/backends/torch_network\\.cc$")  # its own module, below
 cmerl_layer(backends ${BACKEND_SOURCES})
-target_link_libraries(cmerl_backends PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${LAPACKE_LIBRARY} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES})
+target_link_libraries(cmerl_backends PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${LAPACKE_LIBRARY} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES} ${CMAKE_DL_LIBS})
 # The ISA is part of the interface: Eigen's alignment of its objects follows the vector width
 # (32 bytes for AVX2, 16 for SSE2), so every translation unit that shares Eigen types with
 # cmerl, a consumer's included, must be compiled for the same -march (a consumer built for
@@ -120,14 +121,30 @@ if(WITH_CHOLMOD)
   target_link_libraries(cmerl_backends PUBLIC ${CHOLMOD_LIBRARY})
   target_compile_definitions(cmerl_backends PUBLIC CMERL_WITH_CHOLMOD=1)
 endif()
-# The neural-network layer (backends/neural_network.h) on libtorch; only torch_network.cc
-# includes its headers.
+# The neural-network layer (backends/neural_network.h) on libtorch, whose headers only
+# torch_network.cc includes: it is a module of its own, libcmerl_torch.so beside the executable
+# (an install's in <libdir>/cmerl), which the first network loads (neural_network.cc). Nothing
+# links libtorch, so the processes that make no network do not load its 286 libraries.
 find_package(Torch REQUIRED)
-target_link_libraries(cmerl_backends PRIVATE ${TORCH_LIBRARIES})
+add_library(cmerl_torch MODULE backends/torch_network.cc)
+set_target_properties(cmerl_torch PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_include_directories(cmerl_torch PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_options(cmerl_torch PRIVATE -march=${CMERL_ARCH})  # Eigen's alignment, as above
+target_link_libraries(cmerl_torch PRIVATE Eigen3::Eigen ${TORCH_LIBRARIES})
+if(NOT CMERL_SANITIZE)  # a sanitized module leaves the runtime's symbols to the executable
+  target_link_options(cmerl_torch PRIVATE -Wl,--no-undefined)  # it needs nothing from cmerl
+endif()
+add_dependencies(cmerl_backends cmerl_torch)  # whatever links cmerl finds the module built
 # clang 14 cannot instantiate libtorch's headers (c10::IValue, an incomplete type in ATen's List)
 # as C++20; as C++17 it can, and this file needs nothing newer.
 set_source_files_properties(backends/torch_network.cc PROPERTIES COMPILE_OPTIONS
                             "-Wno-extra;$<$<CXX_COMPILER_ID:Clang>:-std=c++17>")
+# The loader reads the version from torch's header (a macro) and looks for an install's module
+# under the library folder.
+find_path(CMERL_TORCH_VERSION_DIR torch/version.h PATHS ${TORCH_INCLUDE_DIRS} NO_DEFAULT_PATH REQUIRED)
+set_property(SOURCE backends/neural_network.cc APPEND PROPERTY INCLUDE_DIRECTORIES ${CMERL_TORCH_VERSION_DIR})
+set_property(SOURCE backends/neural_network.cc APPEND PROPERTY COMPILE_DEFINITIONS
+             CMERL_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
 if(WITH_CERES)
   find_package(Ceres REQUIRED)
   target_link_libraries(cmerl_backends PUBLIC Ceres::ceres)
@@ -173,6 +190,7 @@ file(CREATE_LINK ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/share/cmerl SYMBOLIC)
 
 # --- install: the executable, the libraries and headers, the data, a CMake package ----------
 install(TARGETS cmerl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS cmerl_torch LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmerl)
 install(TARGETS cmerl_backends cmerl_data cmerl_algorithms cmerl_reports cmerl_pipelines
                 cmerl_all
         EXPORT cmerlTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -1,4 +1,7 @@
-// The libtorch implementation of backends/neural_network.h: the one file that includes torch.
+// The libtorch implementation of backends/neural_network.h, the one file that includes torch. It
+// is built as its own module, libcmerl_torch.so, which CreateNeuralNetwork loads the first time a
+// network is made (neural_network.cc): linked into cmerl, libtorch's 286 shared libraries and its
+// static initialisers made `cmerl --version` take 650 ms of CPU (13 ms without them).
 #include <torch/torch.h>
 
 #include <cmath>
@@ -132,80 +135,10 @@ class TorchNetwork final : public NeuralNetwork {
 
 }  // namespace
 
-bool NeuralNetworkOptions::IsValid(std::string* error) const {
-  bool widths_ok = !hidden.empty();
-  for (int w : hidden) widths_ok = widths_ok && w >= 1;
-  if (inputs < 1 || !widths_ok || linear_outputs < 0) {
-    *error = "neural network: inputs and every hidden width must be >= 1, linear_outputs >= 0";
-    return false;
-  }
-  if (!(init_std >= 0.0) || !(learning_rate > 0.0) || !(beta1 >= 0.0 && beta1 < 1.0) ||
-      !(beta2 >= 0.0 && beta2 < 1.0) || !(epsilon > 0.0)) {
-    *error = "neural network: need init_std >= 0, learning_rate > 0, betas in [0, 1), epsilon > 0";
-    return false;
-  }
-  return true;
-}
-
-bool ReadHiddenWidths(const Params& model, const std::string& owner, std::vector<int>* out,
-                      std::string* error) {
-  Eigen::VectorXd widths;
-  if (!model.Get("hidden", &widths, error)) return false;
-  out->clear();
-  for (double w : widths) {
-    if (w != std::floor(w)) {
-      *error = owner + ": model.hidden must list whole widths";
-      return false;
-    }
-    out->push_back(static_cast<int>(w));
-  }
-  return true;
-}
-
-int NeuralNetwork::outputs() const {
-  return options().linear_outputs > 0 ? options().linear_outputs : options().hidden.back();
-}
-
-std::string TorchVersion() { return TORCH_VERSION; }
-
-std::unique_ptr<NeuralNetwork> CreateNeuralNetwork(const NeuralNetworkOptions& options, Rng& rng,
-                                                   std::string* error) {
-  if (!options.IsValid(error)) return nullptr;
-  return std::make_unique<TorchNetwork>(options, &rng);
-}
-
-void RowSparseAdam::AppendRows(int count) {
-  const Eigen::Index cols = m_.cols();
-  m_.conservativeResize(m_.rows() + count, cols);
-  v_.conservativeResize(v_.rows() + count, cols);
-  m_.bottomRows(count).setZero();
-  v_.bottomRows(count).setZero();
-}
-
-void RowSparseAdam::KeepRows(const std::vector<int>& keep) {
-  m_ = RowMatrix(m_(keep, Eigen::all));
-  v_ = RowMatrix(v_(keep, Eigen::all));
-}
-
-void RowSparseAdam::Step(const std::vector<int>& rows, const RowMatrix& gradient,
-                         RowMatrix* theta) {
-  if (m_.cols() != theta->cols()) {  // first use: zero moments
-    m_ = RowMatrix::Zero(theta->rows(), theta->cols());
-    v_ = RowMatrix::Zero(theta->rows(), theta->cols());
-  }
-  if (m_.rows() != theta->rows()) std::abort();  // AppendRows/KeepRows not kept in step
-  ++steps_;
-  const double c1 = 1.0 / (1.0 - std::pow(beta1_, steps_));
-  const double c2 = 1.0 / (1.0 - std::pow(beta2_, steps_));
-  for (size_t k = 0; k < rows.size(); ++k) {
-    const int r = rows[k];
-    auto m = m_.row(r).array();
-    auto v = v_.row(r).array();
-    const auto g = gradient.row(static_cast<Eigen::Index>(k)).array();
-    m = beta1_ * m + (1.0 - beta1_) * g;
-    v = beta2_ * v + (1.0 - beta2_) * g.square();
-    theta->row(r).array() -= lr_ * (m * c1) / ((v * c2).sqrt() + epsilon_);
-  }
-}
-
 }  // namespace cmerl
+
+// The module's one entry point, looked up by name (neural_network.cc); options are valid.
+extern "C" [[gnu::visibility("default")]] cmerl::NeuralNetwork* cmerl_create_torch_network(
+    const cmerl::NeuralNetworkOptions& options, cmerl::Rng* rng) {
+  return new cmerl::TorchNetwork(options, rng);
+}

@@ -1,28 +1,13 @@
 #include "pipelines/run/data_root.h"
 
-#include <dlfcn.h>
-
 #include <cstdlib>
 #include <filesystem>
+
+#include "backends/base/image_path.h"
 
 namespace cmerl {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-// The file this function was loaded from: the executable, or the shared module linking it.
-fs::path ImagePath() {
-  Dl_info info{};
-  if (dladdr(reinterpret_cast<void*>(&ImagePath), &info) == 0 || info.dli_fname == nullptr)
-    return {};
-  std::error_code ec;
-  fs::path p = fs::canonical(info.dli_fname, ec);
-  if (ec) p = fs::canonical("/proc/self/exe", ec);
-  return ec ? fs::path() : p;
-}
-
-}  // namespace
 
 std::string DataRoot() {
   if (const char* env = std::getenv("CMERL_DATA_DIR"); env && *env) return env;

@@ -29,6 +29,23 @@ if strings "$stage/bin/cmerl" | grep -qF "$source/"; then
 fi
 echo "installed cmerl: $(wc -l <<<"$experiments") experiments from its own share/cmerl"
 
+# A network comes from the install's own module (<libdir>/cmerl/libcmerl_torch.so), not the
+# build tree's: a one-iteration DQN run.
+test -n "$(find "$stage" -path "*/cmerl/libcmerl_torch.so")" || { echo "no module installed"; exit 1; }
+cat > "$work/dqn.yaml" <<'YAML'
+algorithm: dqn
+iterations: 1
+mdp: {name: mountain_car}
+kernel: {state_scaling: [1, 100], state_action_scaling: [1, 100, 0.04], state_bandwidth: 0.5}
+model: {hidden: [8]}
+loop: {horizon: 20, eval_episodes: 1}
+YAML
+loaded=$(cd "$work" && env -u CMERL_TORCH_MODULE LD_DEBUG=files "$stage/bin/cmerl" run \
+         --config dqn.yaml --out dqn 2>&1 >/dev/null | grep -o "file=[^ ]*libcmerl_torch.so" | sort -u)
+test -f "$work/dqn/results.csv" || { echo "the installed cmerl's DQN run failed"; exit 1; }
+[[ $loaded == "file=$stage/"* ]] || { echo "the installed cmerl loaded the network module: $loaded"; exit 1; }
+echo "installed cmerl: a network from ${loaded#file=}"
+
 package=$(find "$stage" -path "*-packages/cmerl/__init__.py" | head -1)
 if [ -n "$package" ]; then
   root=$(cd "$work" && PYTHONPATH=$(dirname "$(dirname "$package")") /usr/bin/python3 -c \

@@ -548,4 +548,35 @@ TEST_F(Cli, ReuseStoreTakesAStoredSeedInsteadOfRunningIt) {
   EXPECT_NE(o.out.find("pending tiny ks seed 1"), std::string::npos) << o.out;
 }
 
+// libtorch lives in its own module (backends/neural_network.cc), loaded by the first network: a
+// run without one never maps it (glibc's loader lists every object it loads under
+// LD_DEBUG=files), a DQN run does, and a module that is not there is one line and no results.
+TEST_F(Cli, OnlyRunsWithANetworkLoadLibtorch) {
+  const std::string ks = WriteConfig("ks.yaml", SmallConfig());
+  Output o = Run("run --config " + ks + " --set iterations=1 --out " + (dir_ / "ks").string(),
+                 "LD_DEBUG=files");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_NE(o.err.find("libopenblas"), std::string::npos) << "LD_DEBUG lists nothing";
+  EXPECT_EQ(o.err.find("libtorch"), std::string::npos) << "KS loaded libtorch";
+  const std::string dqn = WriteConfig(
+      "dqn.yaml", "algorithm: dqn\nseed: 1\niterations: 1\n"
+                  "mdp: {name: mountain_car, noise: true, action_repeat: 5}\n"
+                  "kernel: {state_scaling: [1, 100], state_action_scaling: [1, 100, 0.04], "
+                  "state_bandwidth: 0.5}\n"
+                  "model: {updates_per_transition: 1, hidden: [8]}\n"
+                  "loop: {horizon: 20, gamma: 0.99, epsilon: 0.3, eval_episodes: 1}\n");
+  o = Run("run --config " + dqn + " --out " + (dir_ / "dqn").string(), "LD_DEBUG=files");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_NE(o.err.find("libcmerl_torch.so"), std::string::npos);
+  EXPECT_NE(o.err.find("libtorch_cpu"), std::string::npos);
+  const fs::path out = dir_ / "missing";
+  o = Run("run --config " + dqn + " --out " + out.string(),
+          "CMERL_TORCH_MODULE=" + (dir_ / "nowhere.so").string());
+  EXPECT_NE(o.exit_code, 0);
+  EXPECT_EQ(o.err.rfind("cmerl: error: ", 0), 0u) << o.err;
+  EXPECT_NE(o.err.find("no file at $CMERL_TORCH_MODULE"), std::string::npos) << o.err;
+  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << "one line: " << o.err;
+  EXPECT_FALSE(fs::exists(out / "results.csv"));
+}
+
 }  // namespace
