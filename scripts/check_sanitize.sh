@@ -2,7 +2,8 @@
 # The unit and conformance tests, and the fuzz corpus replays, under AddressSanitizer and
 # UndefinedBehaviorSanitizer (`make check-sanitize` builds BUILD with CMERL_SANITIZE=ON first).
 # The GoogleTest binary runs as JOBS shards of one process each rather than one process per
-# test: under ASan each process takes about 4 s to start (libtorch's static initialisers).
+# test: a process that makes a network loads libtorch (its module, at the first network), which
+# under ASan takes about 1.2 s of CPU (dlopen of the sanitized module, timed alone).
 #
 #   scripts/check_sanitize.sh BUILD [JOBS]
 # Out: the bit-exact regression groups (their goldens are the Release build's bits) and the
