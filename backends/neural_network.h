@@ -61,11 +61,13 @@ class NeuralNetwork {
 bool ReadHiddenWidths(const Params& model, const std::string& owner, std::vector<int>* out,
                       std::string* error);
 
-// A network with fresh weights from `rng`; null with a message for invalid options.
 // The libtorch version compiled in ("1.13.0"): part of a run's build fingerprint, since the
 // networks' bits may differ between versions.
 std::string TorchVersion();
 
+// A network with fresh weights from `rng`; null with a message for invalid options, or when
+// libtorch's module (libcmerl_torch.so, which the first call loads: neural_network.cc) is not
+// found beside or above the program, nor at $CMERL_TORCH_MODULE.
 std::unique_ptr<NeuralNetwork> CreateNeuralNetwork(const NeuralNetworkOptions& options, Rng& rng,
                                                    std::string* error);
 
