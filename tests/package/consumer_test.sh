@@ -41,9 +41,9 @@ model: {hidden: [8]}
 loop: {horizon: 20, eval_episodes: 1}
 YAML
 loaded=$(cd "$work" && env -u CMERL_TORCH_MODULE LD_DEBUG=files "$stage/bin/cmerl" run \
-         --config dqn.yaml --out dqn 2>&1 >/dev/null | grep -o "file=[^ ]*libcmerl_torch.so" | sort -u)
+         --config dqn.yaml --out dqn 2>&1 >/dev/null | grep -o "file=[^ ]*libcmerl_torch.so" | sort -u || true)
 test -f "$work/dqn/results.csv" || { echo "the installed cmerl's DQN run failed"; exit 1; }
-[[ $loaded == "file=$stage/"* ]] || { echo "the installed cmerl loaded the network module: $loaded"; exit 1; }
+[[ $loaded == "file=$stage/"* ]] || { echo "the installed cmerl's network module is not the install's: $loaded"; exit 1; }
 echo "installed cmerl: a network from ${loaded#file=}"
 
 package=$(find "$stage" -path "*-packages/cmerl/__init__.py" | head -1)

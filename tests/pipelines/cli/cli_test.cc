@@ -577,6 +577,25 @@ TEST_F(Cli, OnlyRunsWithANetworkLoadLibtorch) {
   EXPECT_NE(o.err.find("no file at $CMERL_TORCH_MODULE"), std::string::npos) << o.err;
   EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << "one line: " << o.err;
   EXPECT_FALSE(fs::exists(out / "results.csv"));
+  // A file that is no module, and a program with no module beside or above it.
+  std::ofstream(dir_ / "garbage.so") << "not an ELF object\n";
+  o = Run("run --config " + dqn + " --out " + out.string(),
+          "CMERL_TORCH_MODULE=" + (dir_ / "garbage.so").string());
+  EXPECT_NE(o.exit_code, 0);
+  EXPECT_NE(o.err.find("cannot load " + (dir_ / "garbage.so").string()), std::string::npos) << o.err;
+  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << "one line: " << o.err;
+  EXPECT_FALSE(fs::exists(out / "results.csv"));
+  const fs::path alone = dir_ / "alone" / "cmerl";
+  fs::create_directories(alone.parent_path());
+  fs::copy_file(CMERL_BINARY, alone);
+  const std::string cmd = "CMERL_DATA_DIR=" + std::string(CMERL_SOURCE_DIR) + " " +
+                          alone.string() + " run --config " + dqn + " --out " + out.string() +
+                          " 2>" + (dir_ / "alone.err").string();
+  EXPECT_NE(std::system(cmd.c_str()), 0);
+  const std::string err = cmerl::ReadFileText((dir_ / "alone.err").string());
+  EXPECT_NE(err.find("no libcmerl_torch.so beside or above this program"), std::string::npos)
+      << err;
+  EXPECT_FALSE(fs::exists(out / "results.csv"));
 }
 
 }  // namespace
