@@ -416,7 +416,7 @@ ClaimResult DecideClaim(const ClaimSpec& claim,
   // strictest any cell may face.
   const double cell_alpha = alpha / out.cells.size();
   out.seeds = out.cells.empty() ? 0 : out.cells.front().t.n;
-  int weakest = 0;
+  int weakest = 0, weakest_failing = -1;
   for (size_t i = 0; i < out.cells.size(); ++i) {
     ClaimCell& c = out.cells[i];
     c.rejected = rejected[i];
@@ -428,7 +428,13 @@ ClaimResult DecideClaim(const ClaimSpec& claim,
     // The weakest cell: the smallest oriented mean (unknown means count as weakest).
     const auto& w = out.cells[weakest].t;
     if (std::isnan(c.t.mean) || (!std::isnan(w.mean) && c.t.mean < w.mean)) weakest = i;
+    if (c.verdict == Verdict::kFails &&
+        (weakest_failing < 0 || c.t.mean < out.cells[weakest_failing].t.mean))
+      weakest_failing = i;
   }
+  // A failed claim shows the cell that failed it, whose interval is the evidence, even where
+  // other cells have no seed yet.
+  if (weakest_failing >= 0) weakest = weakest_failing;
   const int m = static_cast<int>(out.cells.size());
   if (out.cells_fail > 0) out.verdict = Verdict::kFails;
   else if (out.cells_hold == m) out.verdict = Verdict::kHolds;
@@ -447,6 +453,8 @@ ClaimResult DecideClaim(const ClaimSpec& claim,
   }
   const TTest& w = out.cells[weakest].t;
   if (!std::isnan(w.mean)) {
+    out.has_estimate = true;
+    out.estimate_seeds = w.n;
     // Back to the statistic's orientation: the value itself for a threshold, else A − B.
     const double offset = claim.test == "at_least" || claim.test == "at_most" ? claim.threshold : 0.0;
     out.estimate = sign * w.mean + offset;
@@ -527,10 +535,11 @@ std::string Digits(const ClaimSpec& c, double x) {
 }  // namespace
 
 std::string ClaimEstimateText(const ClaimResult& r) {
-  if (r.seeds == 0) return "–";
+  if (!r.has_estimate) return "–";
   const ClaimSpec& c = *r.spec;
   std::string s = Digits(c, r.estimate);
   if (r.has_interval) s += " [" + Digits(c, r.lower) + ", " + Digits(c, r.upper) + "]";
+  if (r.estimate_seeds != r.seeds) s += " (" + std::to_string(r.estimate_seeds) + " seeds)";
   return s;
 }
 
@@ -627,7 +636,7 @@ std::string ClaimsCsv(const std::vector<ClaimResult>& results) {
     out += CsvField(c.id) + "," + CsvField(c.section) + "," + CsvField(c.figure) + "," +
            CsvField(StatisticName(c)) + "," + std::to_string(c.budget) + "," + c.test + "," +
            Significant(c.alpha, 4) + "," + VerdictName(r.verdict) + "," +
-           std::to_string(r.seeds) + "," + (r.seeds ? Significant(r.estimate, 6) : "") + "," +
+           std::to_string(r.seeds) + "," + (r.has_estimate ? Significant(r.estimate, 6) : "") + "," +
            (r.has_interval ? Significant(r.lower, 6) : "") + "," +
            (r.has_interval ? Significant(r.upper, 6) : "") + "," +
            std::to_string(r.cells.size()) + "," + std::to_string(r.cells_hold) + "," +
@@ -701,8 +710,9 @@ std::string ClaimsMarkdown(const std::vector<ClaimResult>& results,
       "α = 0.05 is split over the " + std::to_string(kLooks) + " looks at " +
       std::to_string(kMinSeedsForVerdict) + ", 10, 15 and " + std::to_string(kMaxSeeds) +
       " seeds, so the interval is " + LookConfidenceText(0.05) +
-      ". A grid claim shows its weakest cell "
-      "and is decided cell by cell with Holm's correction. A claim **holds** when the "
+      ". A grid claim shows its weakest cell (a failed one, the weakest cell that fails it, "
+      "with that cell's seeds where they are not the claim's) and is decided cell by cell "
+      "with Holm's correction. A claim **holds** when the "
       "interval excludes what contradicts it, **fails** when it excludes the claim, and is "
       "**undecided** otherwise or below " +
       std::to_string(kMinSeedsForVerdict) +

@@ -95,9 +95,11 @@ struct ClaimResult {
   Verdict verdict = Verdict::kUndecided;
   int seeds = 0;  // the fewest seeds behind any cell
   // The estimate and its (1 − α) interval, in the statistic's own orientation: the run's value
-  // (at_least, at_most) or the difference A − B; for a grid, its weakest cell's.
+  // (at_least, at_most) or the difference A − B; for a grid, its weakest cell's (of a failed
+  // grid, its weakest failing cell's), from that cell's seeds.
   double estimate = 0.0, lower = 0.0, upper = 0.0;
-  bool has_interval = false;
+  bool has_estimate = false, has_interval = false;
+  int estimate_seeds = 0;
   int cells_hold = 0, cells_fail = 0;
   // Undecided: the seeds a power estimate says would decide it (the largest over its undecided
   // cells), 0 for "more than 20" or unknown.

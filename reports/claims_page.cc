@@ -63,8 +63,9 @@ bool WriteClaimsPages(const std::vector<ClaimResult>& results,
        "read. The estimate is the run's statistic, or the difference of two runs paired by "
        "seed, with its Student-t interval at the level that decides it ("
     << LookConfidenceText(0.05) << ": α = 0.05 split over the " << kLooks
-    << " looks at 5, 10, 15 and 20 seeds); a grid claim shows its weakest cell and is "
-       "decided cell by cell with Holm's correction. A claim holds when the interval excludes "
+    << " looks at 5, 10, 15 and 20 seeds); a grid claim shows its weakest cell (a failed "
+       "one, the weakest cell that fails it) and is decided cell by cell with Holm's "
+       "correction. A claim holds when the interval excludes "
        "what contradicts it, fails when it excludes the claim, and is undecided otherwise or "
        "below "
     << kMinSeedsForVerdict << " seeds. <i>Needs</i>: the seeds that would decide it if its "

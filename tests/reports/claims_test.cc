@@ -181,6 +181,19 @@ TEST(DecideClaim, EveryPairIsDecidedCellByCellWithHolm) {
   // One cell reversed beyond doubt fails the whole claim.
   c.pairs = {{"e/a1", "e/b"}, {"e/b", "e/a1"}};
   EXPECT_EQ(DecideClaim(c, v).verdict, Verdict::kFails);
+  // With a cell that has no seed yet, the claim fails all the same, and shows the failing
+  // cell: b − a1, (−1, −2, −1, −2, −1), its interval and its 5 seeds (the claim's fewest: 0).
+  c.pairs = {{"e/a1", "e/b"}, {"e/b", "e/a1"}, {"e/none", "e/b"}};
+  const ClaimResult failed = DecideClaim(c, v);
+  EXPECT_EQ(failed.verdict, Verdict::kFails);
+  EXPECT_EQ(failed.seeds, 0);
+  EXPECT_EQ(failed.estimate_seeds, 5);
+  EXPECT_DOUBLE_EQ(failed.estimate, -1.4);
+  ASSERT_TRUE(failed.has_interval);
+  EXPECT_LT(failed.upper, 0.0);
+  const std::string text = ClaimEstimateText(failed);
+  EXPECT_EQ(text.rfind("-1.40 [", 0), 0u) << text;
+  EXPECT_NE(text.find("] (5 seeds)"), std::string::npos) << text;
 }
 
 TEST(DecideClaim, MonotoneComparesAdjacentRunsInItsDirection) {
