@@ -41,7 +41,8 @@ TorchFactory LoadTorchModule(std::string* error) {
   for (const fs::path& path : candidates) {
     if (!fs::is_regular_file(path, ec)) continue;
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (handle) factory = reinterpret_cast<TorchFactory>(dlsym(handle, "cmerl_create_torch_network"));
+    if (handle)
+      factory = reinterpret_cast<TorchFactory>(dlsym(handle, "cmerl_create_torch_network"));
     if (factory) return factory;
     const char* why = dlerror();
     *error = "neural network: cannot load " + path.string() + ": " + (why ? why : "no entry point");

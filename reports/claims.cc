@@ -636,7 +636,8 @@ std::string ClaimsCsv(const std::vector<ClaimResult>& results) {
     out += CsvField(c.id) + "," + CsvField(c.section) + "," + CsvField(c.figure) + "," +
            CsvField(StatisticName(c)) + "," + std::to_string(c.budget) + "," + c.test + "," +
            Significant(c.alpha, 4) + "," + VerdictName(r.verdict) + "," +
-           std::to_string(r.seeds) + "," + (r.has_estimate ? Significant(r.estimate, 6) : "") + "," +
+           std::to_string(r.seeds) + "," +
+           (r.has_estimate ? Significant(r.estimate, 6) : "") + "," +
            (r.has_interval ? Significant(r.lower, 6) : "") + "," +
            (r.has_interval ? Significant(r.upper, 6) : "") + "," +
            std::to_string(r.cells.size()) + "," + std::to_string(r.cells_hold) + "," +

@@ -582,7 +582,8 @@ TEST_F(Cli, OnlyRunsWithANetworkLoadLibtorch) {
   o = Run("run --config " + dqn + " --out " + out.string(),
           "CMERL_TORCH_MODULE=" + (dir_ / "garbage.so").string());
   EXPECT_NE(o.exit_code, 0);
-  EXPECT_NE(o.err.find("cannot load " + (dir_ / "garbage.so").string()), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("cannot load " + (dir_ / "garbage.so").string()), std::string::npos)
+      << o.err;
   EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << "one line: " << o.err;
   EXPECT_FALSE(fs::exists(out / "results.csv"));
   const fs::path alone = dir_ / "alone" / "cmerl";
