@@ -105,10 +105,12 @@ TEST_F(Reproduce, KilledAndRestartedEqualsUninterruptedAndARerunIsCached) {
   ASSERT_TRUE(fs::exists(dir_ / "whole" / "reports" / "index.html"));
   ASSERT_TRUE(fs::exists(dir_ / "whole" / "reports" / "tiny.png"));
 
-  // Killed while the first run is computing, then after the first run finished (mid-second).
-  KillAfter("killed", 0, 150);
+  // Killed while the first run is computing, then as soon as one more run has finished (inside
+  // the next). A tiny run takes tens of milliseconds once cmerl starts in a few (libtorch is
+  // loaded only by a network), so the kills wait no longer than that.
+  KillAfter("killed", 0, 30);
   const int after_first_kill = CompletedRuns("killed");
-  KillAfter("killed", after_first_kill + 1, 100);
+  KillAfter("killed", after_first_kill + 1, 0);
   EXPECT_LT(CompletedRuns("killed"), 4) << "the kill came too late to test anything";
   ASSERT_EQ(Wait(Start("killed")), 0) << Log("killed");
 
