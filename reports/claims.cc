@@ -453,7 +453,6 @@ ClaimResult DecideClaim(const ClaimSpec& claim,
   }
   const TTest& w = out.cells[weakest].t;
   if (!std::isnan(w.mean)) {
-    out.has_estimate = true;
     out.estimate_seeds = w.n;
     // Back to the statistic's orientation: the value itself for a threshold, else A − B.
     const double offset = claim.test == "at_least" || claim.test == "at_most" ? claim.threshold : 0.0;
@@ -535,7 +534,7 @@ std::string Digits(const ClaimSpec& c, double x) {
 }  // namespace
 
 std::string ClaimEstimateText(const ClaimResult& r) {
-  if (!r.has_estimate) return "–";
+  if (r.estimate_seeds == 0) return "–";
   const ClaimSpec& c = *r.spec;
   std::string s = Digits(c, r.estimate);
   if (r.has_interval) s += " [" + Digits(c, r.lower) + ", " + Digits(c, r.upper) + "]";
@@ -637,7 +636,7 @@ std::string ClaimsCsv(const std::vector<ClaimResult>& results) {
            CsvField(StatisticName(c)) + "," + std::to_string(c.budget) + "," + c.test + "," +
            Significant(c.alpha, 4) + "," + VerdictName(r.verdict) + "," +
            std::to_string(r.seeds) + "," +
-           (r.has_estimate ? Significant(r.estimate, 6) : "") + "," +
+           (r.estimate_seeds ? Significant(r.estimate, 6) : "") + "," +
            (r.has_interval ? Significant(r.lower, 6) : "") + "," +
            (r.has_interval ? Significant(r.upper, 6) : "") + "," +
            std::to_string(r.cells.size()) + "," + std::to_string(r.cells_hold) + "," +

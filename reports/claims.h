@@ -98,8 +98,8 @@ struct ClaimResult {
   // (at_least, at_most) or the difference A − B; for a grid, its weakest cell's (of a failed
   // grid, its weakest failing cell's), from that cell's seeds.
   double estimate = 0.0, lower = 0.0, upper = 0.0;
-  bool has_estimate = false, has_interval = false;
-  int estimate_seeds = 0;
+  bool has_interval = false;
+  int estimate_seeds = 0;  // 0: no estimate
   int cells_hold = 0, cells_fail = 0;
   // Undecided: the seeds a power estimate says would decide it (the largest over its undecided
   // cells), 0 for "more than 20" or unknown.

@@ -33,9 +33,10 @@ class Cli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  Output Run(const std::string& args, const std::string& env = "") {
+  Output Run(const std::string& args, const std::string& env = "",
+             const std::string& binary = CMERL_BINARY) {
     const std::string out = (dir_ / "stdout").string(), err = (dir_ / "stderr").string();
-    const std::string cmd = env + " " + std::string(CMERL_BINARY) + " " + args + " >" + out + " 2>" + err;
+    const std::string cmd = env + " " + binary + " " + args + " >" + out + " 2>" + err;
     const int status = std::system(cmd.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, cmerl::ReadFileText(out), cmerl::ReadFileText(err)};
   }
@@ -58,10 +59,11 @@ class Cli : public ::testing::Test {
   }
 
   // The contract for bad input: exit non-zero, exactly one line naming the problem, no files.
-  void ExpectBadInput(const std::string& args, const std::string& message) {
+  void ExpectBadInput(const std::string& args, const std::string& message,
+                      const std::string& env = "", const std::string& binary = CMERL_BINARY) {
     const fs::path out = dir_ / "out";
     fs::remove_all(out);
-    const Output o = Run(args + " --out " + out.string());
+    const Output o = Run(args + " --out " + out.string(), env, binary);
     EXPECT_NE(o.exit_code, 0) << args;
     EXPECT_NE(o.err.find(message), std::string::npos) << "stderr: " << o.err;
     EXPECT_EQ(o.err.rfind("cmerl: error: ", 0), 0u) << o.err;
@@ -569,34 +571,17 @@ TEST_F(Cli, OnlyRunsWithANetworkLoadLibtorch) {
   ASSERT_EQ(o.exit_code, 0) << o.err;
   EXPECT_NE(o.err.find("libcmerl_torch.so"), std::string::npos);
   EXPECT_NE(o.err.find("libtorch_cpu"), std::string::npos);
-  const fs::path out = dir_ / "missing";
-  o = Run("run --config " + dqn + " --out " + out.string(),
-          "CMERL_TORCH_MODULE=" + (dir_ / "nowhere.so").string());
-  EXPECT_NE(o.exit_code, 0);
-  EXPECT_EQ(o.err.rfind("cmerl: error: ", 0), 0u) << o.err;
-  EXPECT_NE(o.err.find("no file at $CMERL_TORCH_MODULE"), std::string::npos) << o.err;
-  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << "one line: " << o.err;
-  EXPECT_FALSE(fs::exists(out / "results.csv"));
+  ExpectBadInput("run --config " + dqn, "no file at $CMERL_TORCH_MODULE",
+                 "CMERL_TORCH_MODULE=" + (dir_ / "nowhere.so").string());
   // A file that is no module, and a program with no module beside or above it.
   std::ofstream(dir_ / "garbage.so") << "not an ELF object\n";
-  o = Run("run --config " + dqn + " --out " + out.string(),
-          "CMERL_TORCH_MODULE=" + (dir_ / "garbage.so").string());
-  EXPECT_NE(o.exit_code, 0);
-  EXPECT_NE(o.err.find("cannot load " + (dir_ / "garbage.so").string()), std::string::npos)
-      << o.err;
-  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << "one line: " << o.err;
-  EXPECT_FALSE(fs::exists(out / "results.csv"));
+  ExpectBadInput("run --config " + dqn, "cannot load " + (dir_ / "garbage.so").string(),
+                 "CMERL_TORCH_MODULE=" + (dir_ / "garbage.so").string());
   const fs::path alone = dir_ / "alone" / "cmerl";
   fs::create_directories(alone.parent_path());
   fs::copy_file(CMERL_BINARY, alone);
-  const std::string cmd = "CMERL_DATA_DIR=" + std::string(CMERL_SOURCE_DIR) + " " +
-                          alone.string() + " run --config " + dqn + " --out " + out.string() +
-                          " 2>" + (dir_ / "alone.err").string();
-  EXPECT_NE(std::system(cmd.c_str()), 0);
-  const std::string err = cmerl::ReadFileText((dir_ / "alone.err").string());
-  EXPECT_NE(err.find("no libcmerl_torch.so beside or above this program"), std::string::npos)
-      << err;
-  EXPECT_FALSE(fs::exists(out / "results.csv"));
+  ExpectBadInput("run --config " + dqn, "no libcmerl_torch.so beside or above this program",
+                 "CMERL_DATA_DIR=" + std::string(CMERL_SOURCE_DIR), alone.string());
 }
 
 }  // namespace
