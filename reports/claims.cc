@@ -231,15 +231,14 @@ namespace {
 
 // Where profile directory `profile_dir` keeps the seeds of `run` ("experiment/run"): through
 // experiment.json (a same_as run lives under the experiment that computes it), else directly.
-fs::path RunDirIn(const std::string& profile_dir, const std::string& run) {
+fs::path RunDirIn(const std::string& profile_dir, const std::string& run,
+                  SeedFileCache* cache) {
   const auto slash = run.find('/');
   const fs::path exp_dir = fs::path(profile_dir) / run.substr(0, slash);
   const std::string name = run.substr(slash + 1);
-  nlohmann::json exp;
-  std::string ignored;
-  if (fs::exists(exp_dir / "experiment.json") &&
-      ReadJson(exp_dir / "experiment.json", &exp, &ignored) && exp.contains("runs"))
-    for (const auto& r : exp.at("runs"))
+  const nlohmann::json* exp = cache->Experiment(exp_dir);
+  if (exp && exp->contains("runs"))
+    for (const auto& r : exp->at("runs"))
       if (r.value("name", "") == name) return RunResultsDir(exp_dir.string(), r);
   return exp_dir / name;
 }
@@ -309,7 +308,10 @@ bool SeedStatistic(const ClaimSpec& c, const CsvTable& results, const CsvTable* 
 
 bool RunStatistic(const std::vector<std::string>& profile_dirs, const ClaimSpec& claim,
                   const std::string& run, std::map<int, double>* values,
-                  std::vector<std::string>* versions, std::string* error) {
+                  std::vector<std::string>* versions, std::string* error,
+                  SeedFileCache* cache) {
+  SeedFileCache own;
+  if (!cache) cache = &own;
   const bool needs_timings =
       claim.statistic == "seconds_per_iteration" || claim.statistic == "exponent";
   // The seeds pooled must be one computation: the same parameters, defaults filled in (their
@@ -317,7 +319,7 @@ bool RunStatistic(const std::vector<std::string>& profile_dirs, const ClaimSpec&
   std::string parameters;
   fs::path first;
   for (const auto& profile : profile_dirs) {
-    const fs::path run_dir = RunDirIn(profile, run);
+    const fs::path run_dir = RunDirIn(profile, run, cache);
     std::error_code ec;
     if (!fs::is_directory(run_dir, ec)) continue;
     std::vector<fs::path> seeds;
@@ -329,19 +331,15 @@ bool RunStatistic(const std::vector<std::string>& profile_dirs, const ClaimSpec&
     for (const auto& dir : seeds) {
       const int seed = std::atoi(dir.filename().string().substr(5).c_str());
       if (seed < 1 || values->count(seed)) continue;
-      CsvTable results, timings;
-      if (!CsvTable::Read((dir / "results.csv").string(), &results, error)) return false;
-      if (needs_timings && !CsvTable::Read((dir / "timings.csv").string(), &timings, error))
-        return false;
+      const SeedFiles* files = cache->Seed(dir, needs_timings, error);
+      if (!files) return false;
       double v;
-      if (!SeedStatistic(claim, results, needs_timings ? &timings : nullptr, &v)) continue;
+      if (!SeedStatistic(claim, files->results, needs_timings ? &*files->timings : nullptr, &v))
+        continue;
       (*values)[seed] = v;
-      nlohmann::json manifest;
-      std::string unreadable;  // a manifest that cannot be read labels its seed "unknown"
-      const bool readable = ReadJson(dir / "manifest.json", &manifest, &unreadable);
-      versions->push_back(readable ? manifest.value("code_version", "unknown") : "unknown");
-      if (!readable || !manifest.contains("parameters")) continue;
-      const std::string these = manifest["parameters"].dump();
+      versions->push_back(files->code_version);
+      if (!files->parameters) continue;
+      const std::string& these = *files->parameters;
       if (first.empty()) {
         parameters = these;
         first = dir;
@@ -471,11 +469,12 @@ bool EvaluateClaims(const std::vector<std::string>& profile_dirs,
                     const std::vector<ClaimSpec>& claims, std::vector<ClaimResult>* results,
                     std::string* error) {
   results->clear();
+  SeedFileCache cache;
   for (const auto& c : claims) {
     std::map<std::string, std::map<int, double>> values;
     std::vector<std::string> versions;
     for (const auto& r : c.AllRuns())
-      if (!RunStatistic(profile_dirs, c, r, &values[r], &versions, error)) {
+      if (!RunStatistic(profile_dirs, c, r, &values[r], &versions, error, &cache)) {
         *error = "claim " + c.id + ": " + *error;
         return false;
       }

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "reports/claim_statistics.h"
+#include "reports/seed_files.h"
 
 namespace cmerl {
 
@@ -142,10 +143,12 @@ bool HeadlineMarkdown(const Headline& h, const std::vector<std::string>& profile
 // Per-seed values of a run's statistic, keyed by seed, from the first profile directory that
 // has the seed finished and at the budget; `versions` gains the manifests' code versions.
 // False, with one line, when two of the seeds read ran with different parameters (manifests'
-// "parameters" blocks): a store must not pool two computations as one run.
+// "parameters" blocks): a store must not pool two computations as one run. `cache`, shared
+// by the calls of one evaluation, reads each seed's files once (none: a cache of this call's).
 bool RunStatistic(const std::vector<std::string>& profile_dirs, const ClaimSpec& claim,
                   const std::string& run, std::map<int, double>* values,
-                  std::vector<std::string>* versions, std::string* error);
+                  std::vector<std::string>* versions, std::string* error,
+                  SeedFileCache* cache = nullptr);
 
 // Decides one claim from per-seed values of each run it names (the oriented tests above), at its
 // last complete look: the first 5, 10, 15 or 20 seeds (paired: of those both runs have); the
