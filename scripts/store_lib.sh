@@ -33,11 +33,12 @@ store_seed() {
 
 # store_commit MESSAGE: describes the store's experiments, regenerates docs/claims.md and
 # README.md's headline table (a test checks that they follow the store) and commits them alone,
-# whatever else is staged.
+# whatever else is staged. The describe step's stamps (experiment.key, git-ignored) stay, so
+# that only a description whose experiment, plan or code changed is written again: each is a
+# grid DP of the experiment's MDP, 4 of the 5 s of CPU that describing every experiment took.
 store_commit() {
   "$describer" reproduce --profile "$profile" --results "$store" --reports out/reports \
     --describe >/dev/null
-  find "$store" -name experiment.key -delete  # the cache's stamps are not evidence
   "$describer" claims --results "$store" --format markdown > "docs/claims.md.$$.tmp"
   mv "docs/claims.md.$$.tmp" docs/claims.md
   scripts/readme_headline.sh "$describer" . > "README.md.$$.tmp"

@@ -114,6 +114,12 @@ struct DagBuilder {
     DagNode node;
     node.name = e.id + " optimum";
     node.key_material = version + "\nprofile " + options.profile + "\n" + e.source;
+    // The paper profile's seeds come from the claims' verdicts (ClaimsPlan), not from the
+    // source: a description written before a batch grew is stale.
+    for (const auto& r : e.runs)
+      if (const auto in = ProfileIn(e, r, options.profile, claims_plan))
+        node.key_material += "\n" + r.name + " " + std::to_string(in->seeds) + " seeds " +
+                             std::to_string(in->iterations) + " iterations";
     node.stamp = (exp_dir / "experiment.key").string();
     node.outputs = {(exp_dir / "experiment.json").string()};
     const std::string profile = options.profile;

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
@@ -469,6 +470,7 @@ TEST_F(Cli, ClaimsFromTheStoreAndTheirBadInput) {
 
 // The paper profile runs what the claims name, to their budget, in batches of 5 seeds: none
 // in the store yet gives the first batch; 5 stored seeds of an undecided claim, the second.
+// The experiment's description follows the batch: its stamp from the first batch is stale.
 TEST_F(Cli, PaperProfileSeedsFollowTheClaims) {
   const fs::path store = dir_ / "store";
   const fs::path exps = TinyExperiments(
@@ -485,6 +487,18 @@ TEST_F(Cli, PaperProfileSeedsFollowTheClaims) {
   auto seed_dirs = [](const std::string& listing) {
     return std::count(listing.begin(), listing.end(), '\n') - 1;  // the plan's first line
   };
+  const std::string describe = "reproduce --profile paper --only tiny --describe --results " +
+                               (dir_ / "described").string() + " --reports " +
+                               (dir_ / "rep").string() + " --claims " + registry + " --store " +
+                               store.string();
+  const fs::path description = dir_ / "described" / "paper" / "tiny" / "experiment.json";
+  auto described_seeds = [&] {
+    const Output d = Run(describe, env);
+    EXPECT_EQ(d.exit_code, 0) << d.err;
+    nlohmann::json j = nlohmann::json::parse(cmerl::ReadFileText(description.string()));
+    return j.at("runs").at(0).at("seeds").get<int>();
+  };
+  EXPECT_EQ(described_seeds(), 5);
   Output o = Run(args, env);
   ASSERT_EQ(o.exit_code, 0) << o.err;
   EXPECT_EQ(seed_dirs(o.out), 5) << o.out;  // tiny/ks seeds 1–5; the unclaimed run is not in it
@@ -502,6 +516,7 @@ TEST_F(Cli, PaperProfileSeedsFollowTheClaims) {
   ASSERT_EQ(o.exit_code, 0) << o.err;
   EXPECT_EQ(seed_dirs(o.out), 10) << o.out;
   EXPECT_NE(o.out.find("tiny/ks/seed_10"), std::string::npos) << o.out;
+  EXPECT_EQ(described_seeds(), 10);
 }
 
 // --reuse-store: a run the store already has (same config, seed and parameters) is taken from
