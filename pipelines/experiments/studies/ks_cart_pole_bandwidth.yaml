@@ -28,7 +28,7 @@ runs:
   - {name: ks_0136, label: "σ_SA 0.136 (the CV's pick)", config: {algorithm: ks, model: {bandwidth: 0.136}}}
   - {name: ks_020, label: "σ_SA 0.2", config: {algorithm: ks, model: {bandwidth: 0.2}}}
 profiles:
-  # 10 seeds: a seed's final return spreads by about ±3 here. A fixed-σ seed takes about 6 s of
-  # CPU, a fine-grid CV seed about 100 s.
+  # 10 seeds: a seed's final return spreads by about ±3 here. In the committed quick seeds'
+  # timings.csv (beside other jobs) a fixed-σ seed took about 10 s, a fine-grid CV seed 136 s.
   quick: {seeds: 10, iterations: 20}   # 4000 samples
   full: {seeds: 20, iterations: 35}
